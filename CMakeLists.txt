@@ -1,0 +1,90 @@
+cmake_minimum_required(VERSION 3.25)
+project(skyshield VERSION 0.1.0 LANGUAGES C CXX)
+
+# Skyshield: a shielded, online-learning drone position controller as a Fast DDS service.
+# Layout: common/<lib> (DDS-free libraries), services/<name> (processes), idl/ (topic types),
+# tests/ (mirrors common/ and services/), deploy/ (set-up, QoS profiles, scenarios).
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SKYSHIELD_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(SKYSHIELD_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+# --- Dependencies: every one a Debian 12 package installed by deploy/setup.sh -------------
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Protobuf REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
+find_library(GLPK_LIBRARY glpk REQUIRED)
+add_library(glpk::glpk UNKNOWN IMPORTED)
+set_target_properties(glpk::glpk PROPERTIES IMPORTED_LOCATION "${GLPK_LIBRARY}"
+                                            INTERFACE_INCLUDE_DIRECTORIES "${GLPK_INCLUDE_DIR}")
+
+enable_testing()
+include(GoogleTest)
+
+# skyshield_add_library(<name> SOURCES ... [DEPS ...])
+#   One library per common/<name>: target skyshield_<name>, alias skyshield::<name>,
+#   headers included as "<name>/<file>.h" from common/.
+function(skyshield_add_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(skyshield_${name} STATIC ${ARG_SOURCES})
+  add_library(skyshield::${name} ALIAS skyshield_${name})
+  target_include_directories(skyshield_${name} PUBLIC ${PROJECT_SOURCE_DIR}/common)
+  target_link_libraries(skyshield_${name} PUBLIC ${ARG_DEPS})
+endfunction()
+
+# skyshield_add_test(<name> SOURCES ... DEPS ... [LABEL unit|integration])
+#   A GoogleTest executable registered with ctest through gtest_discover_tests.
+function(skyshield_add_test name)
+  cmake_parse_arguments(ARG "" "LABEL;TIMEOUT" "SOURCES;DEPS" ${ARGN})
+  if(NOT ARG_LABEL)
+    set(ARG_LABEL unit)
+  endif()
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main GTest::gmock)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} TIMEOUT ${ARG_TIMEOUT}
+                       DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endfunction()
+
+# skyshield_add_benchmark(<name> SOURCES ... DEPS ...)
+#   A Google Benchmark executable; ctest runs it once briefly (label benchmark) so it cannot rot.
+#   Figures for the README come from running it directly (see README "Performance").
+function(skyshield_add_benchmark name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} benchmark::benchmark benchmark::benchmark_main)
+  add_test(NAME ${name} COMMAND ${name} --benchmark_min_time=0.01)
+  set_tests_properties(${name} PROPERTIES LABELS benchmark TIMEOUT 300)
+endfunction()
+
+# Every sub-folder with a CMakeLists.txt is a component; targets may refer to each other in any order.
+function(skyshield_add_subdirectories parent)
+  file(GLOB children RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/${parent} ${CMAKE_CURRENT_SOURCE_DIR}/${parent}/*)
+  list(SORT children)
+  foreach(child ${children})
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${parent}/${child}/CMakeLists.txt)
+      add_subdirectory(${parent}/${child})
+    endif()
+  endforeach()
+endfunction()
+
+skyshield_add_subdirectories(common)
+skyshield_add_subdirectories(services)
+skyshield_add_subdirectories(tests)
