@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
@@ -12,7 +13,7 @@
 #include "control/matrix_checks.h"
 
 // Structure-preserving doubling algorithm: Chu, Fan, Lin & Wang (2004), Int. J. Control 77(8),
-// 767–788, §3; convergence (quadratic for a stabilizing solution with no unimodular eigenvalue of
+// 767–788; convergence (quadratic for a stabilizing solution with no unimodular eigenvalue of
 // the symplectic pencil, linear in the critical case): Lin & Xu (2006), SIAM J. Matrix Anal.
 // Appl. 28(1), 26–39.
 
@@ -52,8 +53,8 @@ Eigen::MatrixXd DiscreteAlgebraicRiccatiEquation(const Eigen::Ref<const Eigen::M
     throw std::invalid_argument(Arg("A must be square and non-empty, got ") + ShapeString(A));
   }
   if (m == 0 || B.rows() != n) {
-    throw std::invalid_argument(Arg("B must be ") + std::to_string(n) +
-                                " x m with m >= 1, got " + ShapeString(B));
+    throw std::invalid_argument(Arg("B must be ") + std::to_string(n) + " x m with m >= 1, got " +
+                                ShapeString(B));
   }
   RequireShape(Q, n, n, Arg("Q"));
   RequireShape(R, m, m, Arg("R"));
@@ -86,15 +87,14 @@ Eigen::MatrixXd DiscreteAlgebraicRiccatiEquation(const Eigen::Ref<const Eigen::M
     // A_{k+1} = A_k W_k⁻¹ A_k
     Eigen::MatrixXd A_next = A_k * W_k_inv_A_k;
     if (!H_next.allFinite() || !G_next.allFinite() || !A_next.allFinite()) {
-      throw std::invalid_argument(std::string(kName) +
-                                  ": the doubling iteration diverged after " +
+      throw std::invalid_argument(std::string(kName) + ": the doubling iteration diverged after " +
                                   std::to_string(doublings + 1) +
                                   " doublings: no stabilizing solution ((A, B) not stabilizable?)");
     }
     // Max-entry norms: a Frobenius norm of entries near the overflow limit would itself overflow.
     const double change = (H_next - H_k).lpNorm<Eigen::Infinity>();
-    converged = std::isfinite(change) &&
-                change <= kConvergenceTolerance * H_next.lpNorm<Eigen::Infinity>();
+    converged =
+        std::isfinite(change) && change <= kConvergenceTolerance * H_next.lpNorm<Eigen::Infinity>();
     A_k = std::move(A_next);
     G_k = std::move(G_next);
     H_k = std::move(H_next);
@@ -115,10 +115,9 @@ Eigen::MatrixXd DiscreteAlgebraicRiccatiEquation(const Eigen::Ref<const Eigen::M
   const Eigen::MatrixXd K = S_llt.solve(BtX * A);
   const double rho = SpectralRadius(A - B * K);
   if (!(rho < 1.0 - kStabilityMargin)) {
-    throw std::invalid_argument(std::string(kName) +
-                                ": no stabilizing solution, the limit gives rho(A - B K) = " +
-                                Number(rho) +
-                                " ((A, B) not stabilizable or (Q, A) not detectable?)");
+    throw std::invalid_argument(
+        std::string(kName) + ": no stabilizing solution, the limit gives rho(A - B K) = " +
+        Number(rho) + " ((A, B) not stabilizable or (Q, A) not detectable?)");
   }
   // Residual X − (Aᵀ X A − Aᵀ X B K + Q), relative to the size of its terms.
   const Eigen::MatrixXd AtXA = A.transpose() * X * A;

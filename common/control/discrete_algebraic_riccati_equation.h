@@ -15,7 +15,7 @@ namespace skyshield::control {
 /// ### Algorithm
 /// The structure-preserving doubling algorithm (SDA) of Chu, Fan, Lin & Wang (2004),
 /// "Structure-preserving algorithms for periodic discrete-time algebraic Riccati equations",
-/// Int. J. Control 77(8), 767–788, §3. With G = B R⁻¹ Bᵀ the DARE reads X = Aᵀ X (I + G X)⁻¹ A + Q
+/// Int. J. Control 77(8), 767–788. With G = B R⁻¹ Bᵀ the DARE reads X = Aᵀ X (I + G X)⁻¹ A + Q
 /// and, from A₀ = A, G₀ = G, H₀ = Q,
 ///   W_k = I + G_k H_k,  A_{k+1} = A_k W_k⁻¹ A_k,  G_{k+1} = G_k + A_k W_k⁻¹ G_k A_kᵀ,
 ///   H_{k+1} = H_k + A_kᵀ H_k W_k⁻¹ A_k,

@@ -15,8 +15,8 @@ LqrResult DiscreteTimeLinearQuadraticRegulator(const Eigen::Ref<const Eigen::Mat
   // K = (R + Bᵀ S B)⁻¹ Bᵀ S A; R + Bᵀ S B is symmetric PD since R ≻ 0 and S ⪰ 0.
   const Eigen::MatrixXd BtS = B.transpose() * result.S;
   const Eigen::MatrixXd R_plus_BtSB = 0.5 * (R + R.transpose()) + BtS * B;
-  result.K = Eigen::LLT<Eigen::MatrixXd>(0.5 * (R_plus_BtSB + R_plus_BtSB.transpose()))
-                 .solve(BtS * A);
+  result.K =
+      Eigen::LLT<Eigen::MatrixXd>(0.5 * (R_plus_BtSB + R_plus_BtSB.transpose())).solve(BtS * A);
   return result;
 }
 

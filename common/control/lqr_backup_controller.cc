@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "control/linear_quadratic_regulator.h"
 #include "control/matrix_checks.h"

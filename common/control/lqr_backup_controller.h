@@ -18,9 +18,9 @@ struct LqrWeights {
   static constexpr double kDefaultMaxVelocityErrorMps = 0.5;
 
   /// Bryson's rule (Bryson & Ho 1975, "Applied Optimal Control"; also Franklin, Powell &
-  /// Emami-Naeini, "Feedback Control of Dynamic Systems", on LQR weight selection): Q_ii = 1 / x_i,max²,
-  /// R_jj = 1 / u_j,max², with x_max the largest acceptable excursion of each state and u_max the
-  /// largest acceptable deviation input.
+  /// Emami-Naeini, "Feedback Control of Dynamic Systems", on LQR weight selection):
+  /// Q_ii = 1 / x_i,max², R_jj = 1 / u_j,max², with x_max the largest acceptable excursion of each
+  /// state and u_max the largest acceptable deviation input.
   /// @param max_state_deviation 6 entries, > 0 (m, m/s).
   /// @param max_input_deviation 3 entries, > 0 (N, rad, rad).
   /// @throws std::invalid_argument if any entry is non-finite or <= 0.
@@ -28,12 +28,12 @@ struct LqrWeights {
                            const Eigen::Vector3d& max_input_deviation);
 
   /// Bryson's rule with:
-  /// - position 0.2 m: twice the paper's goal step (0.10 m, §V), so that a goal step asks for about
-  ///   half of the tilt range and the backup acts unclipped (where it is the optimal, linear LQR)
-  ///   on every step the mission issues;
-  /// - velocity 0.5 m/s: with the above, the horizontal loop at 50 Hz has real closed-loop poles
-  ///   (≈ −2.7 and −6.3 rad/s, no overshoot) and stays stable with an unmodelled first-order
-  ///   attitude lag of up to 0.3 s;
+  /// - position 0.2 m: twice the paper's goal step (0.10 m, §IV-B), so that a goal step asks for
+  ///   less than half of the input range (0.16 of 0.35 rad of tilt) and the backup acts unclipped,
+  ///   where it is the optimal linear LQR, on every step the mission issues;
+  /// - velocity 0.5 m/s: with the above, the loop at 50 Hz has only real closed-loop poles (no
+  ///   overshoot; continuous equivalents −2.7 and −6.3 rad/s horizontally, −2.5 and −14.9 rad/s
+  ///   vertically) and stays stable with an unmodelled first-order attitude lag of up to 0.3 s;
   /// - thrust min(thrust_max − m g, m g − thrust_min) (the symmetric part of U − u_hover: 0.243 N
   ///   for the defaults) and tilt max_tilt_rad: the whole input authority, so the gain uses U
   ///   before it clips.
@@ -46,9 +46,9 @@ struct LqrWeights {
   void Validate() const;
 };
 
-/// The paper's replacement controller (§IV, §V-B: "a linear quadratic regulator designed according
-/// to the undisturbed version of the linearized dynamics"): the infinite-horizon discrete LQR of
-/// (A_d, B_d) with the weights above,
+/// The paper's replacement controller (§III, §IV-B: "a linear quadratic regulator designed
+/// according to the undisturbed version of the linearized dynamics"): the infinite-horizon
+/// discrete LQR of (A_d, B_d) with the weights above,
 ///   δu = clip_{U − u_hover}(−K (x − g)),   u = u_hover + δu,
 /// K = (R + B_dᵀ S B_d)⁻¹ B_dᵀ S A_d from the stabilizing DARE solution S. Immutable after
 /// construction, so it may be shared between threads.
@@ -66,8 +66,8 @@ class LqrBackupController {
   LqrBackupController(const dynamics::DiscreteLinearModel& model,
                       const dynamics::QuadrotorParams& params, const LqrWeights& weights);
 
-  /// −K (x − g), without clipping (the LQR action u^r of paper §IV-B as the learner's target, before
-  /// saturation).
+  /// −K (x − g), without clipping (the LQR action u^r of paper §III-A, the learner's target,
+  /// before saturation).
   /// @param x state, @param goal goal state g (m, m/s).
   /// @throws std::invalid_argument if x or goal has a non-finite entry.
   /// @throws std::invalid_argument if x − g is so large that −K (x − g) overflows.

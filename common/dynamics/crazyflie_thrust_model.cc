@@ -29,8 +29,8 @@ double CrazyflieMotorCommandForThrust(double thrust_n) {
   const double f_max = Polynomial(kCrazyflieThrustCommandFull);
   if (!std::isfinite(thrust_n) || thrust_n < f_min || thrust_n > f_max) {
     throw std::invalid_argument("CrazyflieMotorCommandForThrust: thrust_n must be in [" +
-                                std::to_string(f_min) + ", " + std::to_string(f_max) +
-                                "] N, got " + std::to_string(thrust_n));
+                                std::to_string(f_min) + ", " + std::to_string(f_max) + "] N, got " +
+                                std::to_string(thrust_n));
   }
   // a pwm² + b pwm + (c − F) = 0, positive root written as 2(F − c) / (b + √(b² + 4a(F − c)))
   // to avoid cancellation near F = c.

@@ -1,8 +1,9 @@
 #pragma once
 
 // Crazyflie 2.x motor thrust map (DESIGN §8): static thrust of one motor with its propeller as a
-// function of the 16-bit motor command, identified on a load cell by Förster (2015), "System
-// Identification of the Crazyflie 2.0 Nano Quadrocopter", ETH Zürich bachelor thesis (PWM-to-thrust fit):
+// function of the 16-bit motor command, the PWM-to-thrust fit that Förster (2015), "System
+// Identification of the Crazyflie 2.0 Nano Quadrocopter", ETH Zürich bachelor thesis, identified
+// on a load cell:
 //   F(pwm) = 2.130295e-11 pwm² + 1.032633e-6 pwm + 5.484560e-4   [N],  pwm ∈ [0, 65535].
 
 namespace skyshield::dynamics {

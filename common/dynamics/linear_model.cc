@@ -40,9 +40,9 @@ ContinuousLinearModel LinearizeAtHover(const QuadrotorParams& p) {
   m.A = Eigen::MatrixXd::Zero(kStateSize, kStateSize);
   m.A.topRightCorner<3, 3>().setIdentity();  // ṗ = v
   m.B = Eigen::MatrixXd::Zero(kStateSize, kInputSize);
-  m.B(3, kPitchIndex) = p.gravity_mps2;      // ∂v̇_x/∂θ = (f/m) cos φ cos θ = g
-  m.B(4, kRollIndex) = -p.gravity_mps2;      // ∂v̇_y/∂φ = −(f/m) cos φ = −g
-  m.B(5, kThrustIndex) = 1.0 / p.mass_kg;    // ∂v̇_z/∂f_T = cos φ cos θ / m = 1/m
+  m.B(3, kPitchIndex) = p.gravity_mps2;    // ∂v̇_x/∂θ = (f/m) cos φ cos θ = g
+  m.B(4, kRollIndex) = -p.gravity_mps2;    // ∂v̇_y/∂φ = −(f/m) cos φ = −g
+  m.B(5, kThrustIndex) = 1.0 / p.mass_kg;  // ∂v̇_z/∂f_T = cos φ cos θ / m = 1/m
   return m;
 }
 

@@ -5,7 +5,7 @@
 #include "dynamics/quadrotor_params.h"
 
 // The linearized model of paper §IV-A, its exact zero-order-hold discretization and the per-step
-// disturbance of paper §III-B / §IV-C.
+// disturbance of paper §III-B.
 
 namespace skyshield::dynamics {
 
@@ -33,8 +33,8 @@ struct DiscreteLinearModel {
 /// Exact zero-order-hold discretization for any A (Van Loan 1978, "Computing integrals involving
 /// the matrix exponential", IEEE TAC 23(3), Thm. 1):
 ///   exp([A B; 0 0] dt) = [A_d B_d; 0 I],  i.e.  A_d = e^{A dt},  B_d = ∫₀^dt e^{A s} ds B,
-/// evaluated with Eigen's MatrixFunctions (scaling and squaring with Padé approximants, Higham 2005).
-/// For the drone (A² = 0) this is A_d = I + A dt, B_d = (I dt + A dt²/2) B.
+/// evaluated with Eigen's MatrixFunctions (scaling and squaring with Padé approximants,
+/// Higham 2005). For the drone (A² = 0) this is A_d = I + A dt, B_d = (I dt + A dt²/2) B.
 /// @param m continuous model, A n × n (n ≥ 1), B n × k (k ≥ 1).
 /// @param dt_s sample time in s, > 0.
 /// @throws std::invalid_argument if dt_s is non-finite or <= 0.
@@ -55,7 +55,7 @@ DiscreteLinearModel DiscretizeHoverModel(const QuadrotorParams& p, double dt_s);
 /// @throws std::invalid_argument if m, x or delta_u has a non-finite entry.
 State PredictLinear(const DiscreteLinearModel& m, const State& x, const Eigen::Vector3d& delta_u);
 
-/// Paper §III-B / §IV-C: the additive disturbance of one step, everything the linear model misses,
+/// Paper §III-B: the additive disturbance of one step, everything the linear model misses,
 ///   w_t = x_{t+1} − (A_d x_t + B_d δu_t).
 /// @param m discrete model with A_d 6 × 6 and B_d 6 × 3.
 /// @param x_t state at step t; @param delta_u_t deviation input applied over [t, t+1);

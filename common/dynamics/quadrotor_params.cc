@@ -38,9 +38,9 @@ void QuadrotorParams::Validate() const {
   }
   const double hover_n = HoverThrustN();
   if (thrust_max_n <= hover_n) {
-    throw std::invalid_argument("QuadrotorParams: thrust_max_n must exceed the hover thrust m g = " +
-                                std::to_string(hover_n) + " N, got " +
-                                std::to_string(thrust_max_n));
+    throw std::invalid_argument(
+        "QuadrotorParams: thrust_max_n must exceed the hover thrust m g = " +
+        std::to_string(hover_n) + " N, got " + std::to_string(thrust_max_n));
   }
   if (thrust_min_n >= hover_n) {
     throw std::invalid_argument(
@@ -65,12 +65,8 @@ Input QuadrotorParams::InputUpper() const {
   return Input(thrust_max_n, max_tilt_rad, max_tilt_rad);
 }
 
-Eigen::Vector3d QuadrotorParams::DeviationInputLower() const {
-  return InputLower() - HoverInput();
-}
+Eigen::Vector3d QuadrotorParams::DeviationInputLower() const { return InputLower() - HoverInput(); }
 
-Eigen::Vector3d QuadrotorParams::DeviationInputUpper() const {
-  return InputUpper() - HoverInput();
-}
+Eigen::Vector3d QuadrotorParams::DeviationInputUpper() const { return InputUpper() - HoverInput(); }
 
 }  // namespace skyshield::dynamics

@@ -42,9 +42,9 @@ struct QuadrotorParams {
   /// @throws std::invalid_argument if mass_kg <= 0.
   /// @throws std::invalid_argument if gravity_mps2 <= 0.
   /// @throws std::invalid_argument if thrust_min_n < 0.
-  /// @throws std::invalid_argument if thrust_max_n <= mass_kg * gravity_mps2 (the drone cannot hover).
-  /// @throws std::invalid_argument if thrust_min_n >= mass_kg * gravity_mps2 (the drone cannot descend
-  ///         from hover, and U − u_hover would not contain 0).
+  /// @throws std::invalid_argument if thrust_max_n <= m g (the drone cannot hover).
+  /// @throws std::invalid_argument if thrust_min_n >= m g (the drone cannot descend from hover, and
+  ///         U − u_hover would not contain 0).
   /// @throws std::invalid_argument if max_tilt_rad is not in (0, π/2).
   void Validate() const;
 

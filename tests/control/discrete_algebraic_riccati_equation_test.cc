@@ -7,9 +7,9 @@
 #include <stdexcept>
 #include <string>
 
+#include <gtest/gtest.h>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 namespace skyshield::control {
@@ -55,7 +55,7 @@ TEST(DiscreteAlgebraicRiccatiEquationTest, RandomStabilizableSystemsHaveZeroResi
     const int n = 1 + trial % 8;
     const int m = 1 + (trial / 8) % 3;
     MatrixXd A = RandomMatrix(rng, n, n);
-    A *= radius(rng) / SpectralRadius(A);  // stable and unstable A alike
+    A *= radius(rng) / SpectralRadius(A);        // stable and unstable A alike
     const MatrixXd B = RandomMatrix(rng, n, m);  // generic, so (A, B) is controllable
     // Q = Cᵀ C with C of rank 1..n (PSD, singular for rank < n).
     const MatrixXd C = RandomMatrix(rng, 1 + trial % n, n);
@@ -93,9 +93,8 @@ TEST(DiscreteAlgebraicRiccatiEquationTest, ScalarEquationMatchesClosedFormRoot) 
 TEST(DiscreteAlgebraicRiccatiEquationTest, ZeroWeightOnAStableSystemGivesZero) {
   MatrixXd A(2, 2);
   A << 0.5, 0.2, 0.0, -0.3;
-  const MatrixXd X =
-      DiscreteAlgebraicRiccatiEquation(A, MatrixXd::Identity(2, 1), MatrixXd::Zero(2, 2),
-                                       MatrixXd::Identity(1, 1));
+  const MatrixXd X = DiscreteAlgebraicRiccatiEquation(
+      A, MatrixXd::Identity(2, 1), MatrixXd::Zero(2, 2), MatrixXd::Identity(1, 1));
   EXPECT_EQ(X, MatrixXd::Zero(2, 2));
 }
 
@@ -114,7 +113,8 @@ TEST(DiscreteAlgebraicRiccatiEquationTest, DoubleIntegratorConvergesToContinuous
   // ẍ = u, Q = I, R = 1: the continuous LQR gain is K = [1, √3] with P = [√3 1; 1 √3].
   // Discretized at dt with Q dt and R dt the discrete solution tends to it with O(dt) error.
   const MatrixXd K_continuous = (MatrixXd(1, 2) << 1.0, std::sqrt(3.0)).finished();
-  const MatrixXd P_continuous = (MatrixXd(2, 2) << std::sqrt(3.0), 1.0, 1.0, std::sqrt(3.0)).finished();
+  const MatrixXd P_continuous =
+      (MatrixXd(2, 2) << std::sqrt(3.0), 1.0, 1.0, std::sqrt(3.0)).finished();
   double previous_error = std::numeric_limits<double>::infinity();
   for (double dt : {1e-2, 1e-3, 1e-4}) {
     const MatrixXd A = (MatrixXd(2, 2) << 1.0, dt, 0.0, 1.0).finished();
@@ -165,7 +165,9 @@ struct Problem {
   MatrixXd Solve() const { return DiscreteAlgebraicRiccatiEquation(A, B, Q, R); }
 };
 
-TEST(DiscreteAlgebraicRiccatiEquationTest, ValidProblemSolves) { EXPECT_NO_THROW(Problem{}.Solve()); }
+TEST(DiscreteAlgebraicRiccatiEquationTest, ValidProblemSolves) {
+  EXPECT_NO_THROW(Problem{}.Solve());
+}
 
 TEST(DiscreteAlgebraicRiccatiEquationTest, ThrowsOnDimensionMismatch) {
   Problem p;
@@ -233,7 +235,8 @@ TEST(DiscreteAlgebraicRiccatiEquationTest, ThrowsWhenNotStabilizable) {
   EXPECT_THROW(p.Solve(), std::invalid_argument);
 }
 
-TEST(DiscreteAlgebraicRiccatiEquationTest, ThrowsWhenAnUnobservedUnimodularModeLeavesNoStabilizingSolution) {
+TEST(DiscreteAlgebraicRiccatiEquationTest,
+     ThrowsWhenAnUnobservedUnimodularModeLeavesNoStabilizingSolution) {
   // a = 1, q = 0: x = 0 solves the DARE but leaves the closed loop at 1.
   EXPECT_THROW(DiscreteAlgebraicRiccatiEquation(MatrixXd::Ones(1, 1), MatrixXd::Ones(1, 1),
                                                 MatrixXd::Zero(1, 1), MatrixXd::Ones(1, 1)),

@@ -4,9 +4,9 @@
 #include <random>
 #include <stdexcept>
 
+#include <gtest/gtest.h>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
-#include <gtest/gtest.h>
 
 #include "control/discrete_algebraic_riccati_equation.h"
 #include "dynamics/linear_model.h"
@@ -55,9 +55,8 @@ TEST(LinearQuadraticRegulatorTest, DroneClosedLoopIsSchurStable) {
       Eigen::VectorXd q(6), r(3);
       for (int i = 0; i < 6; ++i) q(i) = std::pow(10.0, log_weight(rng));
       for (int i = 0; i < 3; ++i) r(i) = std::pow(10.0, log_weight(rng));
-      const LqrResult lqr =
-          DiscreteTimeLinearQuadraticRegulator(d.A_d, d.B_d, q.asDiagonal().toDenseMatrix(),
-                                               r.asDiagonal().toDenseMatrix());
+      const LqrResult lqr = DiscreteTimeLinearQuadraticRegulator(
+          d.A_d, d.B_d, q.asDiagonal().toDenseMatrix(), r.asDiagonal().toDenseMatrix());
       EXPECT_LT(SpectralRadius(d.A_d - d.B_d * lqr.K), 1.0) << "dt " << dt << " trial " << trial;
     }
   }

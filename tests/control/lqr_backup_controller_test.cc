@@ -1,12 +1,14 @@
 #include "control/lqr_backup_controller.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
 #include <stdexcept>
+#include <vector>
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 #include "dynamics/linear_model.h"
 
@@ -61,16 +63,24 @@ TEST(LqrBackupControllerTest, GainIsThreeBySixAndClosedLoopIsStable) {
 }
 
 TEST(LqrBackupControllerTest, DefaultClosedLoopHasRealPolesOnly) {
-  // No overshoot: every eigenvalue of A_d − B_d K is real and in (0, 1).
+  // No overshoot: every eigenvalue of A_d − B_d K is real and in (0, 1). As continuous-time
+  // equivalents s = ln(λ)/dt the horizontal axes have −2.72 and −6.30 rad/s (x and y alike) and
+  // the vertical axis −2.54 and −14.91 rad/s (values from scipy, see the weights' documentation).
   const LqrBackupController c = DefaultController();
   const DiscreteLinearModel d = dynamics::DiscretizeHoverModel({}, kDt);
   const Eigen::VectorXcd eig =
       Eigen::EigenSolver<Eigen::MatrixXd>(d.A_d - d.B_d * c.gain(), false).eigenvalues();
+  std::vector<double> s_rad_per_s;
   for (Eigen::Index i = 0; i < eig.size(); ++i) {
     EXPECT_LT(std::abs(eig(i).imag()), 1e-9) << eig(i);
     EXPECT_GT(eig(i).real(), 0.0) << eig(i);
     EXPECT_LT(eig(i).real(), 1.0) << eig(i);
+    s_rad_per_s.push_back(std::log(eig(i).real()) / kDt);
   }
+  std::sort(s_rad_per_s.begin(), s_rad_per_s.end());
+  const std::vector<double> expected = {-14.906, -6.297, -6.297, -2.724, -2.724, -2.536};
+  ASSERT_EQ(s_rad_per_s.size(), expected.size());
+  for (size_t i = 0; i < expected.size(); ++i) EXPECT_NEAR(s_rad_per_s[i], expected[i], 1e-2);
 }
 
 TEST(LqrBackupControllerTest, DefaultGoalStepOfTenCentimetresStaysUnclippedWithinHalfTheRange) {
@@ -82,7 +92,7 @@ TEST(LqrBackupControllerTest, DefaultGoalStepOfTenCentimetresStaysUnclippedWithi
   for (int axis = 0; axis < 3; ++axis) {
     State x = State::Zero();
     State goal = State::Zero();
-    goal(axis) = 0.10;  // paper §V: goals advance by 0.10 m
+    goal(axis) = 0.10;  // paper §IV-B: goals advance by 0.10 m
     double max_abs = 0.0;
     for (int t = 0; t < 500; ++t) {
       const Eigen::Vector3d unclipped = c.UnclippedDeviationInput(x, goal);
@@ -115,8 +125,10 @@ TEST(LqrBackupControllerTest, DefaultGainToleratesAnUnmodelledAttitudeLag) {
     const DiscreteLinearModel d = dynamics::DiscretizeZeroOrderHold(lag, kDt);
     Eigen::MatrixXd K8 = Eigen::MatrixXd::Zero(3, 8);
     K8.leftCols(6) = c.gain();
-    const double rho =
-        Eigen::EigenSolver<Eigen::MatrixXd>(d.A_d - d.B_d * K8, false).eigenvalues().cwiseAbs().maxCoeff();
+    const double rho = Eigen::EigenSolver<Eigen::MatrixXd>(d.A_d - d.B_d * K8, false)
+                           .eigenvalues()
+                           .cwiseAbs()
+                           .maxCoeff();
     EXPECT_LT(rho, 1.0) << "tau " << tau_s;
   }
 }
@@ -208,9 +220,9 @@ TEST(LqrBackupControllerTest, ThrowsOnInvalidParams) {
   QuadrotorParams bad;
   bad.max_tilt_rad = 0.0;
   const QuadrotorParams p;
-  EXPECT_THROW(LqrBackupController(dynamics::DiscretizeHoverModel(p, kDt), bad,
-                                   LqrWeights::Default(p)),
-               std::invalid_argument);
+  EXPECT_THROW(
+      LqrBackupController(dynamics::DiscretizeHoverModel(p, kDt), bad, LqrWeights::Default(p)),
+      std::invalid_argument);
   EXPECT_THROW(LqrWeights::Default(bad), std::invalid_argument);
 }
 

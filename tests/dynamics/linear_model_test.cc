@@ -60,9 +60,8 @@ TEST(LinearModelTest, ZeroOrderHoldOfAScalarSystemIsTheExponentialFormula) {
 }
 
 // Classical RK4 for ẋ = A x + B u with u held.
-Eigen::VectorXd IntegrateRk4(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
-                             Eigen::VectorXd x, const Eigen::VectorXd& u, double t_end,
-                             int steps) {
+Eigen::VectorXd IntegrateRk4(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, Eigen::VectorXd x,
+                             const Eigen::VectorXd& u, double t_end, int steps) {
   const double h = t_end / steps;
   const auto f = [&](const Eigen::VectorXd& s) -> Eigen::VectorXd { return A * s + B * u; };
   for (int i = 0; i < steps; ++i) {

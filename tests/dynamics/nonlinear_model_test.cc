@@ -5,8 +5,8 @@
 #include <random>
 #include <stdexcept>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "dynamics/linear_model.h"
 
@@ -75,14 +75,14 @@ TEST(NonlinearModelTest, CentralDifferenceJacobianAtHoverEqualsLinearization) {
   for (int j = 0; j < 6; ++j) {
     State dx = State::Zero();
     dx(j) = h;
-    A_fd.col(j) = (NonlinearDerivative(p, x0 + dx, u0) - NonlinearDerivative(p, x0 - dx, u0)) /
-                  (2.0 * h);
+    A_fd.col(j) =
+        (NonlinearDerivative(p, x0 + dx, u0) - NonlinearDerivative(p, x0 - dx, u0)) / (2.0 * h);
   }
   for (int j = 0; j < 3; ++j) {
     Input du = Input::Zero();
     du(j) = h;
-    B_fd.col(j) = (NonlinearDerivative(p, x0, u0 + du) - NonlinearDerivative(p, x0, u0 - du)) /
-                  (2.0 * h);
+    B_fd.col(j) =
+        (NonlinearDerivative(p, x0, u0 + du) - NonlinearDerivative(p, x0, u0 - du)) / (2.0 * h);
   }
   EXPECT_LT((A_fd - lin.A).cwiseAbs().maxCoeff(), 1e-8) << A_fd;
   EXPECT_LT((B_fd - lin.B).cwiseAbs().maxCoeff(), 1e-6) << B_fd;

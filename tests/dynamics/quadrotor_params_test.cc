@@ -84,7 +84,8 @@ TEST(QuadrotorParamsTest, ThrowsWhenThrustMinReachesHover) {
 TEST(QuadrotorParamsTest, ThrowsOnTiltOutsideOpenQuarterTurn) {
   EXPECT_THROW(With(&QuadrotorParams::max_tilt_rad, 0.0).Validate(), std::invalid_argument);
   EXPECT_THROW(With(&QuadrotorParams::max_tilt_rad, -0.1).Validate(), std::invalid_argument);
-  EXPECT_THROW(With(&QuadrotorParams::max_tilt_rad, 1.5707963267948966).Validate(), std::invalid_argument);
+  EXPECT_THROW(With(&QuadrotorParams::max_tilt_rad, 1.5707963267948966).Validate(),
+               std::invalid_argument);
   EXPECT_THROW(With(&QuadrotorParams::max_tilt_rad, 2.0).Validate(), std::invalid_argument);
   EXPECT_NO_THROW(With(&QuadrotorParams::max_tilt_rad, 1.5).Validate());
 }

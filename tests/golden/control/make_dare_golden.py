@@ -5,7 +5,8 @@ Independent implementation: scipy.linalg.solve_discrete_are (generalized Schur /
 symplectic pencil, Arnold & Laub 1984), and the gain K = (R + B^T X B)^-1 B^T X A with numpy.
 
 Run from the repository root:
-    /usr/bin/python3 tests/golden/control/make_dare_golden.py > tests/golden/control/dare_golden.json
+    /usr/bin/python3 tests/golden/control/make_dare_golden.py \
+        > tests/golden/control/dare_golden.json
 Seeded, so the output is reproducible for a given numpy/scipy (recorded in the file).
 """
 import json
