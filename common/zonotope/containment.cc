@@ -1,0 +1,488 @@
+#include "zonotope/containment.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+#include "zonotope/containment_internal.h"
+#include "zonotope/halfspace_representation.h"
+
+namespace skyshield::zonotope {
+namespace {
+
+using internal::Check2D;
+using internal::CheckHalfspaces;
+using internal::Result2D;
+
+// Coordinates up to this many are handled with bit masks and stack buffers (the shield's case).
+constexpr int kMaskDimension = 64;
+// Columns per set and block gathered on the stack before falling back to the heap.
+constexpr int kStackColumns = 128;
+
+void RequireTolerance(const char* what, double tol) {
+  if (!(tol >= 0.0) || !std::isfinite(tol)) {
+    throw std::invalid_argument(std::string(what) + ": tol must be finite and >= 0, got " + std::to_string(tol));
+  }
+}
+
+// A buffer of doubles on the stack when small enough.
+class ScratchBuffer {
+ public:
+  explicit ScratchBuffer(std::size_t size) {
+    if (size > stack_.size()) {
+      heap_.resize(size);
+      data_ = heap_.data();
+    } else {
+      data_ = stack_.data();
+    }
+  }
+  double* data() { return data_; }
+
+ private:
+  std::array<double, 2 * kStackColumns> stack_;
+  std::vector<double> heap_;
+  double* data_;
+};
+
+// The decision on one block, with a witness direction in the block's coordinates.
+struct BlockResult {
+  bool contained = true;
+  bool exact = true;
+  Eigen::VectorXd direction;  // Empty unless a witness (h_in(d) > h_out(d)) is known.
+};
+
+// 1-D: inner [ci ± si] ⊆ outer [co ± so] with the margin, or within tol of a point outer.
+BlockResult Decide1D(double ci, double si, double co, double so, double tol) {
+  BlockResult b;
+  const double dc = ci - co;
+  const double v = std::abs(dc) + si - so;  // max(h_in(±1) − h_out(±1)).
+  b.contained = so > 0.0 ? v <= -tol : v <= tol;
+  if (!b.contained && v > 0.0) b.direction = Eigen::VectorXd::Constant(1, dc >= 0.0 ? 1.0 : -1.0);
+  return b;
+}
+
+BlockResult From2D(const Result2D& r) {
+  BlockResult b;
+  b.contained = r.contained;
+  if (r.has_witness) b.direction = Eigen::Vector2d(r.dx, r.dy);
+  return b;
+}
+
+BlockResult DecideHalfspace(const Eigen::VectorXd& ci, const Eigen::MatrixXd& Gi, const Zonotope& outer,
+                            double tol) {
+  const HalfspaceRepresentation h = ComputeHalfspaceRepresentation(outer);
+  const internal::HalfspaceCheck check = CheckHalfspaces(ci, Gi, h, tol, tol);
+  BlockResult b;
+  b.contained = check.satisfied;
+  if (!b.contained && check.largest_difference > 0.0) b.direction = check.direction;
+  return b;
+}
+
+BlockResult DecideLp(const Eigen::VectorXd& ci, const Eigen::MatrixXd& Gi, const Eigen::VectorXd& co,
+                     const Eigen::MatrixXd& Go, double tol) {
+  BlockResult b;
+  if (internal::SadraddiniTedrakeCertifies(ci, Gi, co, Go, tol)) return b;
+  b.contained = false;
+  const internal::DirectionSearch search = internal::SearchViolatedDirection(ci, Gi, co, Go);
+  // A direction within the margin decides "not contained" as the exact tests do; a positive one is a witness.
+  b.exact = search.largest_difference > -tol;
+  if (search.largest_difference > 0.0) b.direction = search.direction;
+  return b;
+}
+
+// Any block given by its rows: projects both sets (dropping the columns that vanish there) and decides.
+BlockResult DecideProjected(const Zonotope& inner, const Zonotope& outer, const std::vector<int>& rows, double tol) {
+  const int size = static_cast<int>(rows.size());
+  auto project = [&](const Zonotope& z) {
+    std::vector<Eigen::Index> cols;
+    for (Eigen::Index j = 0; j < z.generators().cols(); ++j) {
+      for (int r : rows) {
+        if (z.generators()(r, j) != 0.0) {
+          cols.push_back(j);
+          break;
+        }
+      }
+    }
+    Eigen::VectorXd c(size);
+    Eigen::MatrixXd G(size, static_cast<Eigen::Index>(cols.size()));
+    for (int i = 0; i < size; ++i) {
+      c[i] = z.center()[rows[i]];
+      for (std::size_t j = 0; j < cols.size(); ++j) G(i, static_cast<Eigen::Index>(j)) = z.generators()(rows[i], cols[j]);
+    }
+    return Zonotope(std::move(c), std::move(G));
+  };
+  const Zonotope zi = project(inner);
+  const Zonotope zo = project(outer);
+  const Eigen::VectorXd& ci = zi.center();
+  const Eigen::MatrixXd& Gi = zi.generators();
+  const Eigen::VectorXd& co = zo.center();
+  const Eigen::MatrixXd& Go = zo.generators();
+  if (size == 1) return Decide1D(ci[0], Gi.cwiseAbs().sum(), co[0], Go.cwiseAbs().sum(), tol);
+  if (size == 2) {
+    return From2D(Check2D(ci[0], ci[1], Gi.data(), 2, static_cast<int>(Gi.cols()), co[0], co[1], Go.data(), 2,
+                          static_cast<int>(Go.cols()), tol, tol));
+  }
+  if (size == 3) return DecideHalfspace(ci, Gi, zo, tol);
+  return DecideLp(ci, Gi, co, Go, tol);
+}
+
+ContainmentResult Finish(bool contained, bool exact, const Eigen::VectorXd* direction, const Zonotope& inner) {
+  ContainmentResult result;
+  result.contained = contained;
+  result.exact = exact;
+  if (!contained && direction != nullptr && direction->size() == inner.dimension()) {
+    result.witness_direction = *direction;
+    result.witness_point = inner.SupportPoint(*direction);
+  }
+  return result;
+}
+
+// Lifts a block's witness direction into R^n.
+Eigen::VectorXd Lift(const Eigen::VectorXd& d_block, const int* rows, int n) {
+  Eigen::VectorXd d = Eigen::VectorXd::Zero(n);
+  for (Eigen::Index i = 0; i < d_block.size(); ++i) d[rows[i]] = d_block[i];
+  return d;
+}
+
+// Bit mask of the rows where column j of G is non-zero (|G_rj| > tol).
+std::uint64_t ColumnMask(const Eigen::MatrixXd& G, Eigen::Index j, double tol) {
+  std::uint64_t mask = 0;
+  const double* g = G.data() + j * G.rows();
+  for (Eigen::Index r = 0; r < G.rows(); ++r) {
+    if (std::abs(g[r]) > tol) mask |= std::uint64_t{1} << r;
+  }
+  return mask;
+}
+
+// Disjoint row masks forming the finest block partition, for n ≤ kMaskDimension; returns their count.
+int BlockMasks(const Zonotope& a, const Zonotope& b, double tol, std::array<std::uint64_t, kMaskDimension>& blocks) {
+  const int n = a.dimension();
+  int count = 0;
+  auto absorb = [&](std::uint64_t m) {
+    if (m == 0) return;
+    for (int i = 0; i < count; ++i) {
+      if ((m & ~blocks[i]) == 0) return;  // Already inside one block.
+    }
+    std::uint64_t merged = m;
+    int kept = 0;
+    for (int i = 0; i < count; ++i) {
+      if (blocks[i] & merged) {
+        merged |= blocks[i];
+      } else {
+        blocks[kept++] = blocks[i];
+      }
+    }
+    blocks[kept++] = merged;
+    count = kept;
+  };
+  for (const Zonotope* z : {&a, &b}) {
+    for (Eigen::Index j = 0; j < z->generators().cols(); ++j) absorb(ColumnMask(z->generators(), j, tol));
+  }
+  std::uint64_t covered = 0;
+  for (int i = 0; i < count; ++i) covered |= blocks[i];
+  for (int r = 0; r < n; ++r) {
+    if (!(covered & (std::uint64_t{1} << r))) blocks[count++] = std::uint64_t{1} << r;
+  }
+  return count;
+}
+
+int MaskRows(std::uint64_t mask, int* rows) {
+  int size = 0;
+  while (mask) {
+    rows[size++] = __builtin_ctzll(mask);
+    mask &= mask - 1;
+  }
+  return size;
+}
+
+// Copies rows (r0, r1) of the columns of G that touch the block into out (interleaved); returns their count.
+int Gather2D(const Eigen::MatrixXd& G, int r0, int r1, double* out) {
+  const Eigen::Index n = G.rows();
+  const double* g = G.data();
+  int m = 0;
+  for (Eigen::Index j = 0; j < G.cols(); ++j, g += n) {
+    if (g[r0] != 0.0 || g[r1] != 0.0) {
+      out[2 * m] = g[r0];
+      out[2 * m + 1] = g[r1];
+      ++m;
+    }
+  }
+  return m;
+}
+
+ContainmentResult IsSubsetAuto(const Zonotope& inner, const Zonotope& outer, double tol) {
+  const int n = inner.dimension();
+  const Eigen::MatrixXd& Gi = inner.generators();
+  const Eigen::MatrixXd& Go = outer.generators();
+  const Eigen::VectorXd& ci = inner.center();
+  const Eigen::VectorXd& co = outer.center();
+
+  if (n == 2) {
+    const Result2D r = Check2D(ci[0], ci[1], Gi.data(), 2, static_cast<int>(Gi.cols()), co[0], co[1], Go.data(), 2,
+                               static_cast<int>(Go.cols()), tol, tol);
+    const BlockResult b = From2D(r);
+    return Finish(b.contained, true, b.direction.size() ? &b.direction : nullptr, inner);
+  }
+
+  if (n > kMaskDimension) {
+    // General path: union-find blocks and projected sub-problems.
+    bool all_exact = true;
+    for (const std::vector<int>& rows : DecoupledBlocks(inner, outer)) {
+      const BlockResult b = DecideProjected(inner, outer, rows, tol);
+      if (b.contained) continue;
+      if (b.exact) {
+        const Eigen::VectorXd d = b.direction.size() ? Lift(b.direction, rows.data(), n) : Eigen::VectorXd();
+        return Finish(false, true, d.size() ? &d : nullptr, inner);
+      }
+      all_exact = false;
+    }
+    return Finish(all_exact, all_exact, nullptr, inner);
+  }
+
+  std::array<std::uint64_t, kMaskDimension> blocks;
+  const int num_blocks = BlockMasks(inner, outer, 0.0, blocks);
+  std::array<int, kMaskDimension> rows;
+  // Pass 1: the cheap exact blocks (1-D and 2-D) without allocation; pass 2: the larger ones.
+  for (int i = 0; i < num_blocks; ++i) {
+    const int size = MaskRows(blocks[i], rows.data());
+    if (size > 2) continue;
+    BlockResult b;
+    if (size == 1) {
+      const int r = rows[0];
+      b = Decide1D(ci[r], Gi.row(r).cwiseAbs().sum(), co[r], Go.row(r).cwiseAbs().sum(), tol);
+    } else {
+      ScratchBuffer gi(2 * static_cast<std::size_t>(Gi.cols()));
+      ScratchBuffer go(2 * static_cast<std::size_t>(Go.cols()));
+      const int m = Gather2D(Gi, rows[0], rows[1], gi.data());
+      const int k = Gather2D(Go, rows[0], rows[1], go.data());
+      b = From2D(Check2D(ci[rows[0]], ci[rows[1]], gi.data(), 2, m, co[rows[0]], co[rows[1]], go.data(), 2, k, tol,
+                         tol));
+    }
+    if (!b.contained) {
+      const Eigen::VectorXd d = b.direction.size() ? Lift(b.direction, rows.data(), n) : Eigen::VectorXd();
+      return Finish(false, true, d.size() ? &d : nullptr, inner);
+    }
+  }
+  bool all_exact = true;
+  for (int i = 0; i < num_blocks; ++i) {
+    const int size = MaskRows(blocks[i], rows.data());
+    if (size <= 2) continue;
+    const std::vector<int> block_rows(rows.begin(), rows.begin() + size);
+    const BlockResult b = DecideProjected(inner, outer, block_rows, tol);
+    if (b.contained) continue;
+    if (b.exact) {
+      const Eigen::VectorXd d = b.direction.size() ? Lift(b.direction, rows.data(), n) : Eigen::VectorXd();
+      return Finish(false, true, d.size() ? &d : nullptr, inner);
+    }
+    all_exact = false;
+  }
+  return Finish(all_exact, all_exact, nullptr, inner);
+}
+
+}  // namespace
+
+namespace internal {
+
+HalfspaceCheck CheckHalfspaces(const Eigen::VectorXd& inner_center, const Eigen::MatrixXd& inner_generators,
+                               const HalfspaceRepresentation& outer, double facet_margin, double flat_slack) {
+  HalfspaceCheck check;
+  check.largest_difference = -std::numeric_limits<double>::infinity();
+  auto consider = [&](double difference, const Eigen::VectorXd& d) {
+    if (difference > check.largest_difference || check.direction.size() == 0) {
+      check.largest_difference = difference;
+      check.direction = d;
+    }
+  };
+  const Eigen::MatrixXd& A = outer.facet_normals;
+  if (A.cols() > 0) {
+    const Eigen::VectorXd h_in =
+        A.transpose() * inner_center + (A.transpose() * inner_generators).cwiseAbs().rowwise().sum();
+    const Eigen::VectorXd difference = h_in - outer.facet_offsets;
+    for (Eigen::Index j = 0; j < difference.size(); ++j) {
+      if (!(difference[j] <= -facet_margin)) check.satisfied = false;
+      if (difference[j] > check.largest_difference) consider(difference[j], A.col(j));
+    }
+  }
+  const Eigen::MatrixXd& F = outer.flat_normals;
+  if (F.cols() > 0) {
+    const Eigen::VectorXd offset = F.transpose() * inner_center - outer.flat_offsets;
+    const Eigen::VectorXd spread = (F.transpose() * inner_generators).cwiseAbs().rowwise().sum();
+    for (Eigen::Index j = 0; j < offset.size(); ++j) {
+      // max(h_in(±f) − h_out(±f)) = |f·(c_in − c_out)| + Σ|f·g_in| (h_out(±f) = ±f·c_out).
+      const double difference = std::abs(offset[j]) + spread[j];
+      if (!(difference <= flat_slack)) check.satisfied = false;
+      if (difference > check.largest_difference) {
+        consider(difference, offset[j] >= 0.0 ? Eigen::VectorXd(F.col(j)) : Eigen::VectorXd(-F.col(j)));
+      }
+    }
+  }
+  return check;
+}
+
+DirectionSearch SearchViolatedDirection(const Eigen::VectorXd& cx, const Eigen::MatrixXd& Gx,
+                                        const Eigen::VectorXd& cy, const Eigen::MatrixXd& Gy) {
+  const Eigen::Index n = cx.size();
+  Eigen::MatrixXd D(n, n + Gx.cols() + Gy.cols() + 1);
+  D << Eigen::MatrixXd::Identity(n, n), Gx, Gy, cx - cy;
+  DirectionSearch search;
+  search.largest_difference = -std::numeric_limits<double>::infinity();
+  for (Eigen::Index j = 0; j < D.cols(); ++j) {
+    const double norm = D.col(j).norm();
+    if (norm > 0.0) {
+      D.col(j) /= norm;
+    }
+  }
+  // max(h_x(±d) − h_y(±d)) = |d·(c_x − c_y)| + Σ|d·g_x| − Σ|d·g_y|.
+  const Eigen::VectorXd offset = D.transpose() * (cx - cy);
+  const Eigen::VectorXd sx = (D.transpose() * Gx).cwiseAbs().rowwise().sum();
+  const Eigen::VectorXd sy = (D.transpose() * Gy).cwiseAbs().rowwise().sum();
+  for (Eigen::Index j = 0; j < D.cols(); ++j) {
+    if (D.col(j).squaredNorm() == 0.0) continue;
+    const double difference = std::abs(offset[j]) + sx[j] - sy[j];
+    if (difference > search.largest_difference) {
+      search.largest_difference = difference;
+      search.direction = offset[j] >= 0.0 ? Eigen::VectorXd(D.col(j)) : Eigen::VectorXd(-D.col(j));
+    }
+  }
+  return search;
+}
+
+}  // namespace internal
+
+ContainmentResult IsSubset(const Zonotope& inner, const Zonotope& outer, ContainmentAlgorithm algorithm,
+                           double tol) {
+  if (inner.dimension() != outer.dimension()) {
+    throw std::invalid_argument("IsSubset: inner has dimension " + std::to_string(inner.dimension()) +
+                                ", outer has dimension " + std::to_string(outer.dimension()));
+  }
+  RequireTolerance("IsSubset", tol);
+  const int n = inner.dimension();
+  switch (algorithm) {
+    case ContainmentAlgorithm::kAuto:
+      return IsSubsetAuto(inner, outer, tol);
+    case ContainmentAlgorithm::kFacetNormals2D: {
+      if (n != 2) {
+        throw std::invalid_argument("IsSubset: kFacetNormals2D needs dimension 2, got " + std::to_string(n));
+      }
+      const Eigen::MatrixXd& Gi = inner.generators();
+      const Eigen::MatrixXd& Go = outer.generators();
+      const BlockResult b = From2D(Check2D(inner.center()[0], inner.center()[1], Gi.data(), 2,
+                                           static_cast<int>(Gi.cols()), outer.center()[0], outer.center()[1],
+                                           Go.data(), 2, static_cast<int>(Go.cols()), tol, tol));
+      return Finish(b.contained, true, b.direction.size() ? &b.direction : nullptr, inner);
+    }
+    case ContainmentAlgorithm::kHalfspace: {
+      const BlockResult b = DecideHalfspace(inner.center(), inner.generators(), outer, tol);
+      return Finish(b.contained, true, b.direction.size() ? &b.direction : nullptr, inner);
+    }
+    case ContainmentAlgorithm::kSadraddiniTedrake: {
+      const BlockResult b = DecideLp(inner.center(), inner.generators(), outer.center(), outer.generators(), tol);
+      return Finish(b.contained, b.exact, b.direction.size() ? &b.direction : nullptr, inner);
+    }
+  }
+  throw std::invalid_argument("IsSubset: unknown algorithm " + std::to_string(static_cast<int>(algorithm)));
+}
+
+ContainmentResult IsSubset2D(const Eigen::Ref<const Eigen::Vector2d>& inner_center,
+                             const Eigen::Ref<const Eigen::Matrix2Xd>& inner_generators,
+                             const Eigen::Ref<const Eigen::Vector2d>& outer_center,
+                             const Eigen::Ref<const Eigen::Matrix2Xd>& outer_generators, double tol) {
+  RequireTolerance("IsSubset2D", tol);
+  ContainmentResult result;
+  if (!inner_center.allFinite() || !inner_generators.allFinite() || !outer_center.allFinite() ||
+      !outer_generators.allFinite()) {
+    return result;  // Fail closed: not contained, not exact.
+  }
+  const Result2D r =
+      Check2D(inner_center[0], inner_center[1], inner_generators.data(), inner_generators.outerStride(),
+              static_cast<int>(inner_generators.cols()), outer_center[0], outer_center[1], outer_generators.data(),
+              outer_generators.outerStride(), static_cast<int>(outer_generators.cols()), tol, tol);
+  result.contained = r.contained;
+  result.exact = true;
+  if (r.has_witness) {
+    const Eigen::Vector2d d(r.dx, r.dy);
+    Eigen::Vector2d p = inner_center;
+    for (Eigen::Index j = 0; j < inner_generators.cols(); ++j) {
+      const double s = d.dot(inner_generators.col(j));
+      if (s > 0.0) p += inner_generators.col(j);
+      if (s < 0.0) p -= inner_generators.col(j);
+    }
+    result.witness_direction = Eigen::VectorXd(d);
+    result.witness_point = Eigen::VectorXd(p);
+  }
+  return result;
+}
+
+std::vector<std::vector<int>> DecoupledBlocks(const Zonotope& a, const Zonotope& b, double tol) {
+  if (a.dimension() != b.dimension()) {
+    throw std::invalid_argument("DecoupledBlocks: dimensions differ, " + std::to_string(a.dimension()) + " vs " +
+                                std::to_string(b.dimension()));
+  }
+  RequireTolerance("DecoupledBlocks", tol);
+  const int n = a.dimension();
+  // Union-find over the coordinates: the non-zero rows of each generator are joined.
+  std::vector<int> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int x) {
+    while (parent[x] != x) {
+      parent[x] = parent[parent[x]];
+      x = parent[x];
+    }
+    return x;
+  };
+  for (const Zonotope* z : {&a, &b}) {
+    const Eigen::MatrixXd& G = z->generators();
+    for (Eigen::Index j = 0; j < G.cols(); ++j) {
+      int first = -1;
+      for (int r = 0; r < n; ++r) {
+        if (!(std::abs(G(r, j)) > tol)) continue;
+        if (first < 0) {
+          first = find(r);
+        } else {
+          const int root = find(r);
+          if (root != first) parent[root] = first;
+        }
+      }
+    }
+  }
+  std::vector<std::vector<int>> blocks;
+  std::vector<int> block_of_root(n, -1);
+  for (int r = 0; r < n; ++r) {
+    const int root = find(r);
+    if (block_of_root[root] < 0) {
+      block_of_root[root] = static_cast<int>(blocks.size());
+      blocks.emplace_back();
+    }
+    blocks[block_of_root[root]].push_back(r);
+  }
+  return blocks;
+}
+
+bool ContainsPoint(const Zonotope& z, const Eigen::Ref<const Eigen::VectorXd>& p, double tol) {
+  const int n = z.dimension();
+  if (p.size() != n) {
+    throw std::invalid_argument("ContainsPoint: point has size " + std::to_string(p.size()) +
+                                ", zonotope has dimension " + std::to_string(n));
+  }
+  if (!p.allFinite()) throw std::invalid_argument("ContainsPoint: point is not finite");
+  RequireTolerance("ContainsPoint", tol);
+  const Eigen::VectorXd& c = z.center();
+  const Eigen::MatrixXd& G = z.generators();
+  if (n == 1) return std::abs(p[0] - c[0]) <= G.cwiseAbs().sum() + tol;
+  if (n == 2) {
+    return Check2D(p[0], p[1], nullptr, 2, 0, c[0], c[1], G.data(), 2, static_cast<int>(G.cols()), -tol, tol)
+        .contained;
+  }
+  if (n == 3) {
+    const HalfspaceRepresentation h = ComputeHalfspaceRepresentation(z);
+    return CheckHalfspaces(p, Eigen::MatrixXd(3, 0), h, -tol, tol).satisfied;
+  }
+  return internal::PointInZonotopeLp(c, G, p, tol);
+}
+
+}  // namespace skyshield::zonotope
