@@ -1,0 +1,125 @@
+#include "dlu_command.h"
+
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "exit_codes.h"
+#include "learning/dlu_replay.h"
+
+namespace skyshield::cli {
+namespace {
+
+learning::State ToState(const std::vector<double>& v) {
+  learning::State s;
+  for (int i = 0; i < learning::kStateSize; ++i) s(i) = v[i];
+  return s;
+}
+
+}  // namespace
+
+int RunDluCommand(const DluCommandOptions& options, std::istream& in, std::ostream& out,
+                  std::ostream& err) {
+  const std::string name = options.input == "-" ? "<stdin>" : options.input;
+  learning::DluReplayConfig config;
+  try {
+    if (!options.config_path.empty()) {
+      std::ifstream file(options.config_path);
+      if (!file) {
+        err << "skyshield dlu: cannot open config '" << options.config_path << "'\n";
+        return kExitBadInput;
+      }
+      nlohmann::json j;
+      try {
+        j = nlohmann::json::parse(file);
+      } catch (const nlohmann::json::parse_error& e) {
+        err << "skyshield dlu: " << options.config_path << ": not valid JSON: " << e.what()
+            << '\n';
+        return kExitBadInput;
+      }
+      config = learning::ParseDluReplayConfigJson(j, config);
+    }
+    if (options.horizon) config.dlu.horizon = *options.horizon;
+    if (options.k_sigma) config.dlu.k_sigma = *options.k_sigma;
+    if (options.restrictive) config.dlu.restrictive = true;
+    if (options.dt_s) config.dt_s = *options.dt_s;
+    if (options.mass_kg) config.mass_kg = *options.mass_kg;
+    for (const auto* v : {&options.worst_case_lower, &options.worst_case_upper}) {
+      if (!v->empty() && v->size() != static_cast<size_t>(learning::kStateSize)) {
+        err << "skyshield dlu: --worst-case-lower/--worst-case-upper need 6 values (x y z vx vy "
+               "vz), got "
+            << v->size() << '\n';
+        return kExitBadInput;
+      }
+    }
+    if (!options.worst_case_lower.empty()) {
+      config.dlu.worst_case_lower = ToState(options.worst_case_lower);
+    }
+    if (!options.worst_case_upper.empty()) {
+      config.dlu.worst_case_upper = ToState(options.worst_case_upper);
+    }
+    config.Validate();
+  } catch (const std::invalid_argument& e) {
+    err << "skyshield dlu: bad configuration: " << e.what() << '\n';
+    return kExitBadInput;
+  }
+
+  std::ifstream file;
+  std::istream* source = &in;
+  if (options.input != "-") {
+    file.open(options.input);
+    if (!file) {
+      err << "skyshield dlu: cannot open '" << options.input << "'\n";
+      return kExitBadInput;
+    }
+    source = &file;
+  }
+  learning::DluRecording recording;
+  try {
+    recording = learning::ParseDluCsv(*source);
+  } catch (const learning::CsvFormatError& e) {
+    err << "skyshield dlu: " << name << ": " << e.what() << '\n';
+    return kExitBadInput;
+  }
+  try {
+    const learning::DluReplayResult result = learning::RunDluReplay(config, recording);
+    out << learning::DluReplayResultToJson(result).dump(2) << '\n';
+  } catch (const std::invalid_argument& e) {
+    err << "skyshield dlu: " << name << ": " << e.what() << '\n';
+    return kExitBadInput;
+  }
+  return kExitOk;
+}
+
+void AddDluCommand(CLI::App& app) {
+  auto options = std::make_shared<DluCommandOptions>();
+  CLI::App* dlu = app.add_subcommand(
+      "dlu", "Replay the disturbance learning unit over a recorded flight (CSV) and report "
+             "coverage and bound widths as JSON");
+  dlu->add_option("-i,--input", options->input,
+                  "CSV: x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,thrust_n,roll_rad,pitch_rad per step; "
+                  "'-' for stdin")
+      ->capture_default_str();
+  dlu->add_option("-c,--config", options->config_path, "JSON configuration of the DLU replay");
+  dlu->add_option("--horizon", options->horizon, "prediction horizon N in steps");
+  dlu->add_option("--k", options->k_sigma, "k of the bounds mu +- k sigma");
+  dlu->add_flag("--restrictive", options->restrictive, "always use the worst-case envelope");
+  dlu->add_option("--worst-case-lower", options->worst_case_lower,
+                  "worst-case envelope, lower corner: 6 values x y z vx vy vz per step")
+      ->expected(6)
+      ->delimiter(',');
+  dlu->add_option("--worst-case-upper", options->worst_case_upper,
+                  "worst-case envelope, upper corner: 6 values x y z vx vy vz per step")
+      ->expected(6)
+      ->delimiter(',');
+  dlu->add_option("--dt", options->dt_s, "control period in s of the linear model");
+  dlu->add_option("--mass-kg", options->mass_kg, "mass in kg of the linear model");
+  dlu->callback([options]() {
+    throw CLI::RuntimeError(RunDluCommand(*options, std::cin, std::cout, std::cerr));
+  });
+}
+
+}  // namespace skyshield::cli

@@ -1,0 +1,27 @@
+skyshield_add_test(learning_test
+  SOURCES
+    sgd_regressor_test.cc
+    sgd_golden_test.cc
+    online_standard_scaler_test.cc
+    experience_log_test.cc
+    dlu_samples_test.cc
+    k_sigma_calibrator_test.cc
+    disturbance_learning_unit_test.cc
+    gaussian_mlp_policy_test.cc
+    learning_controller_test.cc
+    policy_checkpoint_test.cc
+    dlu_replay_test.cc
+  DEPS skyshield::learning)
+target_compile_definitions(learning_test PRIVATE
+  SKYSHIELD_LEARNING_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden/learning")
+
+# The `skyshield dlu` sub-command's code lives in services/skyshield (wired into the CLI by that
+# service); it is compiled and tested here against a bare CLI::App.
+skyshield_add_test(dlu_command_test
+  SOURCES
+    dlu_command_test.cc
+    ${PROJECT_SOURCE_DIR}/services/skyshield/dlu_command.cc
+  DEPS skyshield::learning CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_include_directories(dlu_command_test PRIVATE ${PROJECT_SOURCE_DIR}/services/skyshield)
+
+skyshield_add_benchmark(learning_benchmark SOURCES learning_benchmark.cc DEPS skyshield::learning)
