@@ -1,0 +1,35 @@
+#include "shield/shield_params.h"
+
+#include <set>
+#include <stdexcept>
+#include <string>
+
+namespace skyshield::shield {
+
+void ShieldParams::Validate(int state_dim, int input_dim) const {
+  if (horizon_steps < 1 || horizon_steps > 200) {
+    throw std::invalid_argument("ShieldParams: horizon_steps must be in [1, 200], got " + std::to_string(horizon_steps));
+  }
+  if (target_half_widths.size() != state_dim) {
+    throw std::invalid_argument("ShieldParams: target_half_widths has " + std::to_string(target_half_widths.size()) +
+                                " entries, the state has " + std::to_string(state_dim));
+  }
+  if (!target_half_widths.allFinite() || (target_half_widths.array() < 0.0).any()) {
+    throw std::invalid_argument("ShieldParams: target_half_widths must be finite and non-negative");
+  }
+  if (deviation_input_box.dimension() != input_dim) {
+    throw std::invalid_argument("ShieldParams: deviation_input_box has dimension " +
+                                std::to_string(deviation_input_box.dimension()) + ", the model has " +
+                                std::to_string(input_dim) + " inputs");
+  }
+  std::set<int> distinct(position_indices.begin(), position_indices.end());
+  if (position_indices.size() != 3 || distinct.size() != 3 || *distinct.begin() < 0 || *distinct.rbegin() >= state_dim) {
+    throw std::invalid_argument("ShieldParams: position_indices must be three distinct state indices in [0, " +
+                                std::to_string(state_dim) + ")");
+  }
+  if (!footprint_half_extents_m.allFinite() || (footprint_half_extents_m.array() < 0.0).any()) {
+    throw std::invalid_argument("ShieldParams: footprint_half_extents_m must be finite and non-negative");
+  }
+}
+
+}  // namespace skyshield::shield

@@ -1,0 +1,37 @@
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "zonotope/box.h"
+#include "zonotope/convex_prism.h"
+
+namespace skyshield::shield {
+
+/// Parameters of the reachability shield (paper §IV-D, DESIGN §3). All sets are in the coordinates of the
+/// discrete linear model x_{t+1} = A_d x_t + B_d δu_t + w_t: state x = [p; v] ∈ R⁶, deviation input
+/// δu = u − u_hover ∈ R³.
+struct ShieldParams {
+  /// N: the number of steps of the forward reachable set (paper eq. 12) and of the recoverability sets.
+  int horizon_steps = 10;
+  /// Half-widths of the target set T(x_t), a box centred at the current state (one per state coordinate).
+  /// Default: the paper's stabilization tolerances, 0.075 m and 0.1 m/s (§V-B).
+  Eigen::VectorXd target_half_widths = (Eigen::VectorXd(6) << 0.075, 0.075, 0.075, 0.1, 0.1, 0.1).finished();
+  /// U in deviation coordinates (U − u_hover), one interval per input.
+  zonotope::Box deviation_input_box = zonotope::Box(Eigen::VectorXd::Constant(3, -0.1), Eigen::VectorXd::Constant(3, 0.1));
+  /// Indices of the position coordinates in the state (for the obstacle test), default {0, 1, 2}.
+  std::vector<int> position_indices = {0, 1, 2};
+  /// Half extents of the drone's axis-aligned footprint box around its centre, m (x, y, z).
+  Eigen::Vector3d footprint_half_extents_m = Eigen::Vector3d(0.05, 0.05, 0.03);
+  /// The unsafe regions Obs of paper eq. (14).
+  std::vector<zonotope::ConvexPrism> obstacles;
+
+  /// Checks sizes and ranges against a model with `state_dim` states and `input_dim` inputs.
+  /// @throws std::invalid_argument horizon_steps not in [1, 200]; target_half_widths of the wrong size,
+  ///         negative or non-finite; deviation_input_box of the wrong dimension; position_indices not three
+  ///         distinct indices in range; footprint non-finite or negative.
+  void Validate(int state_dim, int input_dim) const;
+};
+
+}  // namespace skyshield::shield

@@ -1,0 +1,21 @@
+// skyshield: the operator's command-line tool. main only parses arguments and dispatches; each subcommand
+// lives in its own <name>_command.cc.
+#include <CLI/CLI.hpp>
+
+#include "exit_codes.h"
+#include "verify_command.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Skyshield: shielded online learning of a drone position controller"};
+  app.require_subcommand(1);
+  skyshield::cli::AddVerifyCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {
+    return e.get_exit_code();
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? skyshield::cli::kExitOk : skyshield::cli::kExitBadInput;
+  }
+  return skyshield::cli::kExitOk;
+}

@@ -1,0 +1,105 @@
+// Shield hot paths at N = 10 on the 6-D drone (README "Performance"):
+//   build/tests/shield/shield_benchmark
+#include <benchmark/benchmark.h>
+
+#include "shield/reachability_shield.h"
+#include "shield/reachable_sets.h"
+#include "shield_test_support.h"
+#include "zonotope/containment.h"
+
+namespace skyshield::shield {
+namespace {
+
+using testing::DroneModel;
+using testing::DroneShieldParams;
+using testing::SymmetricW;
+using zonotope::Box;
+
+Eigen::VectorXd State(double y, double vy) {
+  Eigen::VectorXd x(6);
+  x << 0.0, y, 1.0, 0.0, vy, 0.0;
+  return x;
+}
+
+ShieldParams CanyonLikeParams() {
+  ShieldParams params = DroneShieldParams();
+  params.obstacles.push_back(zonotope::ConvexPrism({{-1.0, 1.0}, {-0.3, 1.0}, {-0.15, 1.7}, {-1.0, 1.7}}, 0.0, 2.0));
+  params.obstacles.push_back(zonotope::ConvexPrism({{0.3, 1.0}, {1.0, 1.0}, {1.0, 1.7}, {0.15, 1.7}}, 0.0, 2.0));
+  return params;
+}
+
+void BM_ForwardReachableSets6D(benchmark::State& state) {
+  const auto model = DroneModel();
+  const Box W = SymmetricW(0.0005, 0.005);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(ForwardReachableSetsHeldInput(model.A_d, model.B_d, State(0.5, 0.1), Eigen::Vector3d::Zero(), W, 10));
+  }
+}
+BENCHMARK(BM_ForwardReachableSets6D);
+
+void BM_InnerRecoverableSets6D(benchmark::State& state) {
+  const dynamics::QuadrotorParams p;
+  const auto model = DroneModel(p);
+  const Box U(p.DeviationInputLower(), p.DeviationInputUpper());
+  const Box W = SymmetricW(0.0005, 0.005);
+  const Eigen::VectorXd x = State(0.5, 0.1);
+  const Box T(x.array() - 0.1, x.array() + 0.1);
+  for (auto _ : state) benchmark::DoNotOptimize(InnerRecoverableSets(model.A_d, model.B_d, T, U, W, 10));
+}
+BENCHMARK(BM_InnerRecoverableSets6D);
+
+void BM_Containment6DBlocksAuto(benchmark::State& state) {
+  const dynamics::QuadrotorParams p;
+  const auto model = DroneModel(p);
+  const Box U(p.DeviationInputLower(), p.DeviationInputUpper());
+  const Box W = SymmetricW(0.0005, 0.005);
+  const Eigen::VectorXd x = State(0.5, 0.0);
+  const auto Z = ForwardReachableSetsHeldInput(model.A_d, model.B_d, x, Eigen::Vector3d::Zero(), W, 10);
+  const Box T(x.array() - 0.1, x.array() + 0.1);
+  const auto Omega = InnerRecoverableSets(model.A_d, model.B_d, T, U, W, 10);
+  for (auto _ : state) benchmark::DoNotOptimize(zonotope::IsSubset(Z[10], *Omega[10]));
+}
+BENCHMARK(BM_Containment6DBlocksAuto);
+
+// The whole decision φ(x, u) at N = 10 with two canyon walls: a safe hover (the full check runs), and an
+// unsafe full tilt (early exit).
+void BM_ShieldDecisionSafe(benchmark::State& state) {
+  const auto model = DroneModel();
+  const ReachabilityShield shield(model.A_d, model.B_d, CanyonLikeParams());
+  const Box W = SymmetricW(0.0005, 0.005);
+  const Eigen::VectorXd x = State(1.2, 0.0);
+  if (!shield.Evaluate(x, Eigen::Vector3d::Zero(), W).safe) state.SkipWithError("expected a safe case");
+  for (auto _ : state) benchmark::DoNotOptimize(shield.Evaluate(x, Eigen::Vector3d::Zero(), W));
+}
+BENCHMARK(BM_ShieldDecisionSafe);
+
+void BM_ShieldDecisionUnsafe(benchmark::State& state) {
+  const auto model = DroneModel();
+  const ReachabilityShield shield(model.A_d, model.B_d, CanyonLikeParams());
+  const Box W = SymmetricW(0.0005, 0.005);
+  const Eigen::VectorXd x = State(1.2, 0.0);
+  const Eigen::Vector3d tilt(0.0, 0.0, 0.3);
+  if (shield.Evaluate(x, tilt, W).safe) state.SkipWithError("expected an unsafe case");
+  for (auto _ : state) benchmark::DoNotOptimize(shield.Evaluate(x, tilt, W));
+}
+BENCHMARK(BM_ShieldDecisionUnsafe);
+
+// The general path: the drone model with weak cross-axis coupling (one 6-D block), decided with the
+// Sadraddini–Tedrake LP.
+void BM_ShieldDecisionCoupledLp(benchmark::State& state) {
+  auto model = DroneModel();
+  model.A_d(3, 4) = 1e-3;
+  model.A_d(4, 5) = 1e-3;
+  model.A_d(5, 3) = 1e-3;
+  ShieldParams params = DroneShieldParams();
+  params.horizon_steps = static_cast<int>(state.range(0));
+  const ReachabilityShield shield(model.A_d, model.B_d, params);
+  const Box W = SymmetricW(0.0005, 0.005);
+  const Eigen::VectorXd x = State(0.5, 0.0);
+  for (auto _ : state) benchmark::DoNotOptimize(shield.Evaluate(x, Eigen::Vector3d::Zero(), W));
+  state.counters["blocks"] = static_cast<double>(shield.blocks().size());
+}
+BENCHMARK(BM_ShieldDecisionCoupledLp)->Arg(3)->Arg(10)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace skyshield::shield
