@@ -97,10 +97,12 @@ double Ratio(double num, std::int64_t den) {
 
 }  // namespace
 
-CsvFormatError::CsvFormatError(int line, int column, const std::string& message)
+CsvFormatError::CsvFormatError(int line, int column, const std::string& column_name,
+                               const std::string& message)
     : std::runtime_error("line " + std::to_string(line) +
                          (column > 0 ? ", column " + std::to_string(column) : std::string()) +
-                         ": " + message),
+                         (column_name.empty() ? std::string() : " (" + column_name + ")") + ": " +
+                         message),
       line_(line),
       column_(column) {}
 
@@ -126,12 +128,12 @@ DluRecording ParseDluCsv(std::istream& in) {
       // A header: must be exactly the column names.
       first_content = false;
       if (static_cast<int>(fields.size()) != kColumns) {
-        throw CsvFormatError(line_no, 0, "header has " + std::to_string(fields.size()) +
+        throw CsvFormatError(line_no, 0, "", "header has " + std::to_string(fields.size()) +
                                              " columns, expected 9");
       }
       for (int c = 0; c < kColumns; ++c) {
         if (fields[c] != DluCsvColumns()[c]) {
-          throw CsvFormatError(line_no, c + 1, "header is '" + fields[c] + "', expected '" +
+          throw CsvFormatError(line_no, c + 1, "", "header is '" + fields[c] + "', expected '" +
                                                    DluCsvColumns()[c] + "'");
         }
       }
@@ -139,26 +141,25 @@ DluRecording ParseDluCsv(std::istream& in) {
     }
     first_content = false;
     if (static_cast<int>(fields.size()) != kColumns) {
-      throw CsvFormatError(line_no, 0, "expected 9 columns (" + std::string(DluCsvColumns()[0]) +
+      throw CsvFormatError(line_no, 0, "", "expected 9 columns (" + std::string(DluCsvColumns()[0]) +
                                            ",...," + DluCsvColumns()[8] + "), found " +
                                            std::to_string(fields.size()));
     }
     double v[kColumns];
     for (int c = 0; c < kColumns; ++c) {
       if (!ParseDouble(fields[c], &v[c])) {
-        throw CsvFormatError(line_no, c + 1, std::string("(") + DluCsvColumns()[c] + "): '" +
-                                                 fields[c] + "' is not a number");
+        throw CsvFormatError(line_no, c + 1, DluCsvColumns()[c],
+                             "'" + fields[c] + "' is not a number");
       }
       if (!std::isfinite(v[c])) {
-        throw CsvFormatError(line_no, c + 1, std::string("(") + DluCsvColumns()[c] + "): '" +
-                                                 fields[c] + "' is not finite");
+        throw CsvFormatError(line_no, c + 1, DluCsvColumns()[c], "'" + fields[c] + "' is not finite");
       }
     }
     rec.states.push_back((State() << v[0], v[1], v[2], v[3], v[4], v[5]).finished());
     rec.inputs.push_back(Input(v[6], v[7], v[8]));
     rec.line_numbers.push_back(line_no);
   }
-  if (in.bad()) throw CsvFormatError(line_no, 0, "read error");
+  if (in.bad()) throw CsvFormatError(line_no, 0, "", "read error");
   return rec;
 }
 

@@ -39,7 +39,8 @@ struct DluRecording {
 /// problem; what() is one line, e.g. "line 7, column 4 (vx_mps): 'abc' is not a number".
 class CsvFormatError : public std::runtime_error {
  public:
-  CsvFormatError(int line, int column, const std::string& message);
+  /// @param column_name appended in parentheses after the column when not empty.
+  CsvFormatError(int line, int column, const std::string& column_name, const std::string& message);
   int line() const { return line_; }
   int column() const { return column_; }
 

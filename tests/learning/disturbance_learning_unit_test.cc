@@ -34,7 +34,7 @@ void ExpectEnvelope(const DisturbanceBounds& b, const DluConfig& cfg) {
 
 // Figures on this flight (6000 steps, N = 10, k = 3, default SGD), second half: learned bounds
 // are 10.3–10.7 % of the envelope's width (≈ 9.5× narrower), with per-dimension coverage
-// 96.6 % (vx), 96.6 % (vy), 98.7 % (vz), all three at once 93 %.
+// 97.4 % (vx), 96.6 % (vy), 98.7 % (vz).
 TEST(DisturbanceLearningUnitTest, LearnedBoundsAreMuchNarrowerThanWorstCaseWithHighCoverage) {
   const SyntheticFlight f = SimulateSyntheticFlight(6000, 42);
   const DluConfig cfg = SyntheticConfig();
@@ -68,6 +68,8 @@ TEST(DisturbanceLearningUnitTest, LearnedBoundsAreMuchNarrowerThanWorstCaseWithH
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(width_sum(i) / learned, worst_width(i), 1e-12);
   // The envelope is a true worst case of this flight.
   EXPECT_EQ(c.worst_case.inside_all, c.worst_case.steps);
+  RecordProperty("coverage_all", std::to_string(
+      static_cast<double>(c.learned.inside_all - at_half.learned.inside_all) / steps));
   EXPECT_GT(c.learned.Share(), 0.9);
 }
 
@@ -229,6 +231,10 @@ TEST(DisturbanceLearningUnitTest, CalibratedKKeepsCoverageAtTarget) {
   }
   for (int i = 3; i < 6; ++i) {
     RecordProperty(std::string("calibrated_k_") + kStateNames[i], std::to_string(cal.k_sigma(i)));
+    RecordProperty(std::string("k1_coverage_") + kStateNames[i],
+                   std::to_string(plain.coverage().learned.Share(i)));
+    RecordProperty(std::string("calibrated_coverage_") + kStateNames[i],
+                   std::to_string(cal.coverage().learned.Share(i)));
     EXPECT_LT(plain.coverage().learned.Share(i), 0.85) << kStateNames[i];
     EXPECT_GT(cal.coverage().learned.Share(i), 0.93) << kStateNames[i];
     EXPECT_GT(cal.k_sigma(i), 1.0);

@@ -49,7 +49,7 @@ TEST(DluCommandTest, MalformedCsvGivesExitTwoAndOneLineNamingLineAndColumn) {
   std::istringstream in("0,0,0,0,0,0,0.3,0,0\n0,0,0,0,oops,0,0.3,0,0\n");
   std::ostringstream out, err;
   EXPECT_EQ(RunDluCommand(DluCommandOptions{}, in, out, err), 2);
-  EXPECT_EQ(err.str(), "skyshield dlu: <stdin>: line 2, column 5: (vy_mps): 'oops' is not a number\n");
+  EXPECT_EQ(err.str(), "skyshield dlu: <stdin>: line 2, column 5 (vy_mps): 'oops' is not a number\n");
   EXPECT_TRUE(out.str().empty());
 }
 

@@ -62,7 +62,7 @@ TEST(DluCsvTest, MalformedLinesNameLineAndColumn) {
     ParseDluCsv(in);
     FAIL();
   } catch (const CsvFormatError& e) {
-    EXPECT_STREQ(e.what(), "line 1, column 5: (vy_mps): 'x5' is not a number");
+    EXPECT_STREQ(e.what(), "line 1, column 5 (vy_mps): 'x5' is not a number");
   }
 }
 

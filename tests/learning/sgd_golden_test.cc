@@ -2,6 +2,7 @@
 // SGDRegressor.partial_fit (and StandardScaler.partial_fit) sample by sample on stored streams.
 
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -70,7 +71,9 @@ TEST_P(SgdGoldenTest, CoefficientTrajectoryMatchesScikitLearn) {
     ASSERT_EQ(reg.t(), c["t"][i].get<double>()) << "sample " << i;
   }
   EXPECT_LT(worst_scaler, 1e-12);
-  RecordProperty("max_coefficient_error", std::to_string(worst_coef));
+  std::ostringstream os;
+  os << worst_coef;
+  RecordProperty("max_coefficient_error", os.str());
   // The trajectory must actually move (a golden file of zeros would prove nothing).
   EXPECT_GT(Vec(c["coef"][n - 1]).norm(), 1e-3);
 }
