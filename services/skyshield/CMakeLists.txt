@@ -4,5 +4,5 @@ target_include_directories(skyshield_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(skyshield_cli PUBLIC skyshield::shield skyshield::control skyshield::dynamics
                                            skyshield::util nlohmann_json::nlohmann_json)
 
-add_executable(skyshield main.cc verify_command.cc)
-target_link_libraries(skyshield PRIVATE skyshield_cli CLI11::CLI11)
+add_executable(skyshield main.cc verify_command.cc dlu_command.cc)
+target_link_libraries(skyshield PRIVATE skyshield_cli skyshield::learning CLI11::CLI11)

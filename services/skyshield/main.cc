@@ -2,6 +2,7 @@
 // lives in its own <name>_command.cc.
 #include <CLI/CLI.hpp>
 
+#include "dlu_command.h"
 #include "exit_codes.h"
 #include "verify_command.h"
 
@@ -9,6 +10,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Skyshield: shielded online learning of a drone position controller"};
   app.require_subcommand(1);
   skyshield::cli::AddVerifyCommand(app);
+  skyshield::cli::AddDluCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {
