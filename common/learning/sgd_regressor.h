@@ -51,7 +51,7 @@ class SgdDivergedError : public std::runtime_error {
 ///
 /// Deliberate difference: sklearn stores w as (scale, vector) ("wscale trick") to make the L2 shrink
 /// O(1) for sparse data; here w is scaled in place. The two differ only by floating-point rounding
-/// (agreement ~1e-13 on the golden streams in tests/golden/learning).
+/// (largest scaled difference 1.4e-14 on the golden streams of tests/golden/learning).
 class SgdRegressor {
  public:
   /// @param n_features length of x (> 0).
