@@ -112,7 +112,10 @@ struct CommandResult {
 };
 
 CommandResult RunCli(const std::string& arguments, const std::string& input) {
-  const std::string input_path = ::testing::TempDir() + "/verify_input.txt";
+  // One file per test and call: ctest runs the tests of this binary in parallel processes.
+  static int call = 0;
+  const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string input_path = ::testing::TempDir() + "/verify_input_" + test->name() + "_" + std::to_string(call++) + ".txt";
   std::ofstream(input_path) << input;
   const std::string command = std::string(SKYSHIELD_CLI_PATH) + " " + arguments + " < " + input_path + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
