@@ -1,0 +1,26 @@
+# Topic types generated from idl/skyshield.idl by fastddsgen at build time, into the build tree.
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+find_program(FASTDDSGEN fastddsgen REQUIRED)
+
+set(SKYSHIELD_IDL ${PROJECT_SOURCE_DIR}/idl/skyshield.idl)
+set(SKYSHIELD_MSG_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated/dds/msg)
+set(SKYSHIELD_MSG_SOURCES ${SKYSHIELD_MSG_DIR}/skyshield.cxx ${SKYSHIELD_MSG_DIR}/skyshieldPubSubTypes.cxx)
+add_custom_command(
+  OUTPUT ${SKYSHIELD_MSG_SOURCES} ${SKYSHIELD_MSG_DIR}/skyshield.h ${SKYSHIELD_MSG_DIR}/skyshieldPubSubTypes.h
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${SKYSHIELD_MSG_DIR}
+  COMMAND ${FASTDDSGEN} -replace -d ${SKYSHIELD_MSG_DIR} ${SKYSHIELD_IDL}
+  DEPENDS ${SKYSHIELD_IDL}
+  COMMENT "fastddsgen ${SKYSHIELD_IDL}"
+  VERBATIM)
+add_library(skyshield_msgs STATIC ${SKYSHIELD_MSG_SOURCES})
+add_library(skyshield::msgs ALIAS skyshield_msgs)
+# Generated code is not ours to warn about.
+target_compile_options(skyshield_msgs PRIVATE -w)
+target_include_directories(skyshield_msgs SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(skyshield_msgs PUBLIC fastcdr fastrtps)
+
+skyshield_add_library(dds
+  SOURCES codec.cc health_publisher.cc participant.cc qos_profiles.cc
+  DEPS skyshield::msgs skyshield::loop skyshield::util fastrtps fastcdr)
+target_compile_definitions(skyshield_dds PRIVATE SKYSHIELD_QOS_DIR="${PROJECT_SOURCE_DIR}/deploy/qos")

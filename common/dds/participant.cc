@@ -1,0 +1,84 @@
+#include "dds/participant.h"
+
+#include <set>
+#include <stdexcept>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+
+#include "dds/qos_profiles.h"
+
+namespace skyshield::dds {
+
+using eprosima::fastdds::dds::DomainParticipantFactory;
+using eprosima::fastdds::dds::StatusMask;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+void LoadQosFile(const std::string& path) {
+  static std::mutex mutex;
+  static std::set<std::string> loaded;
+  std::lock_guard<std::mutex> lock(mutex);
+  if (loaded.count(path) != 0) return;
+  if (DomainParticipantFactory::get_instance()->load_XML_profiles_file(path) != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error("cannot load QoS profiles from '" + path + "'");
+  }
+  loaded.insert(path);
+}
+
+Participant::Participant(const Options& options) : domain_id_(options.domain_id) {
+  if (options.domain_id < 0 || options.domain_id > 232) {
+    throw std::invalid_argument("DDS domain id must be in [0, 232], got " + std::to_string(options.domain_id));
+  }
+  const std::string qos_file = options.qos_file.empty() ? QosFilePath(QosFile::kDefault) : options.qos_file;
+  LoadQosFile(qos_file);
+  auto* factory = DomainParticipantFactory::get_instance();
+  eprosima::fastdds::dds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(kParticipantProfile, qos) != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error(std::string("QoS file '") + qos_file + "' has no participant profile '" + kParticipantProfile + "'");
+  }
+  if (!options.name.empty()) qos.name(options.name);
+  participant_ = factory->create_participant(options.domain_id, qos, nullptr, StatusMask::none());
+  if (participant_ == nullptr) throw std::runtime_error("cannot create a DDS participant on domain " + std::to_string(options.domain_id));
+  publisher_ = participant_->create_publisher(eprosima::fastdds::dds::PUBLISHER_QOS_DEFAULT, nullptr, StatusMask::none());
+  subscriber_ = participant_->create_subscriber(eprosima::fastdds::dds::SUBSCRIBER_QOS_DEFAULT, nullptr, StatusMask::none());
+  if (publisher_ == nullptr || subscriber_ == nullptr) {
+    participant_->delete_contained_entities();
+    factory->delete_participant(participant_);
+    throw std::runtime_error("cannot create a DDS publisher/subscriber");
+  }
+}
+
+Participant::~Participant() {
+  if (participant_ == nullptr) return;
+  participant_->delete_contained_entities();
+  DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+std::shared_ptr<std::atomic<uint64_t>> Participant::MalformedCounter(const std::string& topic) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto& counter = malformed_[topic];
+  if (!counter) counter = std::make_shared<std::atomic<uint64_t>>(0);
+  return counter;
+}
+
+eprosima::fastdds::dds::Topic& Participant::TopicFor(const std::string& name, eprosima::fastdds::dds::TypeSupport type) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = topics_.find(name);
+  if (it != topics_.end()) {
+    if (it->second->get_type_name() != type.get_type_name()) {
+      throw std::runtime_error("topic '" + name + "' already exists with type " + it->second->get_type_name());
+    }
+    return *it->second;
+  }
+  if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK &&
+      participant_->find_type(type.get_type_name()).empty()) {
+    throw std::runtime_error("cannot register type " + type.get_type_name());
+  }
+  eprosima::fastdds::dds::Topic* topic =
+      participant_->create_topic(name, type.get_type_name(), eprosima::fastdds::dds::TOPIC_QOS_DEFAULT, nullptr, StatusMask::none());
+  if (topic == nullptr) throw std::runtime_error("cannot create topic '" + name + "'");
+  topics_[name] = topic;
+  return *topic;
+}
+
+}  // namespace skyshield::dds

@@ -1,0 +1,73 @@
+#pragma once
+
+#include <atomic>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include "dds/counting_pub_sub_type.h"
+
+namespace skyshield::dds {
+
+/// One DDS domain participant with one publisher and one subscriber, configured from a QoS XML file
+/// (deploy/qos/). Owns every entity created through it: declare it before the readers and writers that use
+/// it, so that it outlives them.
+///
+/// Fast DDS pitfalls handled here (DESIGN §9): the XML file is loaded explicitly before any QoS is read;
+/// the participant is created with StatusMask::none() so that no participant listener swallows data.
+class Participant {
+ public:
+  struct Options {
+    int domain_id = 0;       ///< 0 … 232 (RTPS port mapping limit)
+    std::string qos_file;    ///< XML profile file; empty: deploy/qos/default.xml
+    std::string name;        ///< participant name seen by DDS tools, e.g. "skyshield.safety_verifier.cf1"
+  };
+
+  /// @throws std::invalid_argument domain id out of range.
+  /// @throws std::runtime_error the QoS file cannot be loaded or an entity cannot be created.
+  explicit Participant(const Options& options);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  eprosima::fastdds::dds::DomainParticipant& participant() { return *participant_; }
+  eprosima::fastdds::dds::Publisher& publisher() { return *publisher_; }
+  eprosima::fastdds::dds::Subscriber& subscriber() { return *subscriber_; }
+  int domain_id() const { return domain_id_; }
+
+  /// The topic of that name, created (and its type registered) on first use.
+  /// @throws std::runtime_error if the topic cannot be created or exists with another type.
+  eprosima::fastdds::dds::Topic& TopicFor(const std::string& name, eprosima::fastdds::dds::TypeSupport type);
+
+  /// The topic of that name with the generated type PubSubType, wrapped so that payloads failing to
+  /// deserialize are counted (MalformedCounter).
+  template <typename PubSubType>
+  eprosima::fastdds::dds::Topic& TopicOf(const std::string& name) {
+    return TopicFor(name, eprosima::fastdds::dds::TypeSupport(new CountingPubSubType<PubSubType>(MalformedCounter(name))));
+  }
+
+  /// Count of payloads on `topic` that failed to deserialize in this participant.
+  std::shared_ptr<std::atomic<uint64_t>> MalformedCounter(const std::string& topic);
+
+ private:
+  int domain_id_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::mutex mutex_;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+  std::map<std::string, std::shared_ptr<std::atomic<uint64_t>>> malformed_;
+};
+
+/// Loads a QoS XML file into the process-wide factory once (loading the same file twice is a no-op).
+/// @throws std::runtime_error if Fast DDS rejects the file.
+void LoadQosFile(const std::string& path);
+
+}  // namespace skyshield::dds

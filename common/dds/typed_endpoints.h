@@ -1,0 +1,132 @@
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
+#include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include "dds/participant.h"
+#include "dds/qos_profiles.h"
+
+namespace skyshield::dds {
+
+/// A DataWriter of one generated type on one topic, with QoS from the profile `<topic>_writer`
+/// (or an explicit profile name).
+template <typename PubSubType>
+class TypedWriter {
+ public:
+  using Message = typename PubSubType::type;
+
+  /// @throws std::runtime_error if the writer cannot be created (e.g. missing profile, denied by permissions).
+  TypedWriter(Participant& participant, const std::string& topic, const std::string& profile = "")
+      : participant_(participant) {
+    auto& t = participant.template TopicOf<PubSubType>(topic);
+    const std::string name = profile.empty() ? WriterProfile(topic) : profile;
+    writer_ = participant.publisher().create_datawriter_with_profile(&t, name, nullptr,
+                                                                     eprosima::fastdds::dds::StatusMask::none());
+    if (writer_ == nullptr) throw std::runtime_error("cannot create a writer on '" + topic + "' with profile '" + name + "'");
+  }
+  ~TypedWriter() { participant_.publisher().delete_datawriter(writer_); }
+  TypedWriter(const TypedWriter&) = delete;
+  TypedWriter& operator=(const TypedWriter&) = delete;
+
+  /// False if Fast DDS refused the sample (history full past the blocking time, entity deleted).
+  bool Write(const Message& message) { return writer_->write(const_cast<Message*>(&message)); }
+
+  int matched_readers() const {
+    eprosima::fastdds::dds::PublicationMatchedStatus status;
+    writer_->get_publication_matched_status(status);
+    return status.current_count;
+  }
+
+  /// Polls until at least `count` readers matched or the timeout passes.
+  bool WaitForReaders(int count, std::chrono::milliseconds timeout) const {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (matched_readers() < count) {
+      if (std::chrono::steady_clock::now() > deadline) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return true;
+  }
+
+ private:
+  Participant& participant_;
+  eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+};
+
+/// A DataReader of one generated type that hands every valid sample to a callback (on a Fast DDS thread:
+/// the callback must be thread-safe, typically by posting to the service's event loop).
+template <typename PubSubType>
+class TypedReader {
+ public:
+  using Message = typename PubSubType::type;
+  using Callback = std::function<void(Message&&)>;
+
+  /// @throws std::runtime_error if the reader cannot be created.
+  TypedReader(Participant& participant, const std::string& topic, Callback callback, const std::string& profile = "")
+      : participant_(participant), malformed_(participant.MalformedCounter(topic)), listener_(std::move(callback)) {
+    auto& t = participant.template TopicOf<PubSubType>(topic);
+    const std::string name = profile.empty() ? ReaderProfile(topic) : profile;
+    reader_ = participant.subscriber().create_datareader_with_profile(&t, name, &listener_,
+                                                                      eprosima::fastdds::dds::StatusMask::data_available());
+    if (reader_ == nullptr) throw std::runtime_error("cannot create a reader on '" + topic + "' with profile '" + name + "'");
+  }
+  ~TypedReader() {
+    reader_->set_listener(nullptr);
+    participant_.subscriber().delete_datareader(reader_);
+  }
+  TypedReader(const TypedReader&) = delete;
+  TypedReader& operator=(const TypedReader&) = delete;
+
+  /// Payloads of this topic that failed to deserialize (all readers of the topic in this participant share
+  /// one type, and so one count).
+  uint64_t malformed() const { return malformed_->load(std::memory_order_relaxed); }
+
+  int matched_writers() const {
+    eprosima::fastdds::dds::SubscriptionMatchedStatus status;
+    reader_->get_subscription_matched_status(status);
+    return status.current_count;
+  }
+
+  bool WaitForWriters(int count, std::chrono::milliseconds timeout) const {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (matched_writers() < count) {
+      if (std::chrono::steady_clock::now() > deadline) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return true;
+  }
+
+ private:
+  class Listener : public eprosima::fastdds::dds::DataReaderListener {
+   public:
+    explicit Listener(Callback callback) : callback_(std::move(callback)) {}
+    void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+      Message message;
+      eprosima::fastdds::dds::SampleInfo info;
+      while (reader->take_next_sample(&message, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+        if (info.valid_data) callback_(std::move(message));
+        message = Message();
+      }
+    }
+
+   private:
+    Callback callback_;
+  };
+
+  Participant& participant_;
+  std::shared_ptr<std::atomic<uint64_t>> malformed_;
+  Listener listener_;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+};
+
+}  // namespace skyshield::dds

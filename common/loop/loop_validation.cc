@@ -1,0 +1,128 @@
+#include "loop/loop_validation.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace skyshield::loop {
+namespace {
+
+std::optional<std::string> CheckDrone(const std::string& actual, const std::string& expected, const SampleLimits& limits) {
+  if (actual.size() > limits.max_drone_id_length) return "drone_id too long";
+  if (actual != expected) return "wrong drone '" + actual + "'";
+  return std::nullopt;
+}
+
+template <typename Vector>
+bool Within(const Vector& v, double limit) {
+  return v.allFinite() && (v.array().abs() <= limit).all();
+}
+
+std::optional<std::string> CheckMotion(const dynamics::State& x, const SampleLimits& limits, const char* what) {
+  if (!x.allFinite()) return std::string("non-finite ") + what;
+  if (!Within(x.head<3>(), limits.max_abs_position_m)) return std::string(what) + " position out of range";
+  if (!Within(x.tail<3>(), limits.max_abs_velocity_mps)) return std::string(what) + " velocity out of range";
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<std::string> CheckState(const StateSample& s, const std::string& drone_id, const SampleLimits& limits) {
+  if (auto e = CheckDrone(s.drone_id, drone_id, limits)) return e;
+  if (auto e = CheckMotion(s.x, limits, "state")) return e;
+  if (!Within(s.attitude_rad, limits.max_abs_angle_rad)) return "attitude non-finite or out of range";
+  if (!std::isfinite(s.sim_time_s) || s.sim_time_s < 0.0) return "sim_time_s non-finite or negative";
+  if (!s.applied.allFinite() || (s.applied.array().abs() > 1e3).any()) return "applied input non-finite or out of range";
+  return std::nullopt;
+}
+
+std::optional<std::string> CheckGoal(const GoalSample& s, const std::string& drone_id, const SampleLimits& limits) {
+  if (auto e = CheckDrone(s.drone_id, drone_id, limits)) return e;
+  return CheckMotion(s.goal, limits, "goal");
+}
+
+std::optional<std::string> CheckProposal(const ProposalSample& s, const std::string& drone_id, const SampleLimits& limits) {
+  if (auto e = CheckDrone(s.drone_id, drone_id, limits)) return e;
+  if (!s.u.allFinite()) return "non-finite action";
+  return std::nullopt;
+}
+
+std::optional<std::string> CheckBounds(const BoundsSample& s, const std::string& drone_id, const SampleLimits& limits) {
+  if (auto e = CheckDrone(s.drone_id, drone_id, limits)) return e;
+  if (!s.lower.allFinite() || !s.upper.allFinite() || !s.mean.allFinite() || !s.std_dev.allFinite()) return "non-finite bounds";
+  if ((s.lower.array() > s.upper.array()).any()) return "lower bound above upper bound";
+  if (!Within(s.lower, limits.max_abs_disturbance) || !Within(s.upper, limits.max_abs_disturbance)) return "bounds out of range";
+  if ((s.std_dev.array() < 0.0).any()) return "negative standard deviation";
+  return std::nullopt;
+}
+
+std::optional<std::string> CheckCommand(const CommandSample& s, const std::string& drone_id, const dynamics::Input& u_lower,
+                                        const dynamics::Input& u_upper, const SampleLimits& limits) {
+  if (auto e = CheckDrone(s.drone_id, drone_id, limits)) return e;
+  if (!s.u.allFinite()) return "non-finite command";
+  constexpr double kSlack = 1e-9;
+  if ((s.u.array() < u_lower.array() - kSlack).any() || (s.u.array() > u_upper.array() + kSlack).any()) {
+    return "command outside U";
+  }
+  if (s.source == CommandSource::kNone) return "command without source";
+  if (!std::isfinite(s.verify_time_us)) return "non-finite verify time";
+  return std::nullopt;
+}
+
+std::optional<std::string> CheckWorld(const WorldSample& s, const std::string& drone_id, const SampleLimits& limits) {
+  if (auto e = CheckDrone(s.drone_id, drone_id, limits)) return e;
+  if (s.obstacles.size() > limits.max_obstacles) return "too many obstacles";
+  if (!Within(s.footprint_half_extents_m, limits.max_abs_position_m) || (s.footprint_half_extents_m.array() < 0.0).any()) {
+    return "footprint non-finite or negative";
+  }
+  for (const PrismSample& prism : s.obstacles) {
+    if (prism.polygon_xy.size() < 3 || prism.polygon_xy.size() > limits.max_polygon_vertices) return "obstacle polygon size";
+    for (const auto& v : prism.polygon_xy) {
+      if (!Within(v, limits.max_abs_position_m)) return "obstacle vertex non-finite or out of range";
+    }
+    if (!std::isfinite(prism.z_min_m) || !std::isfinite(prism.z_max_m) || prism.z_min_m >= prism.z_max_m) return "obstacle z-interval";
+  }
+  const double region[] = {s.eval_x_min_m, s.eval_x_max_m, s.eval_y_min_m, s.eval_y_max_m};
+  for (double v : region) {
+    if (!std::isfinite(v)) return "non-finite evaluation region";
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> CheckTruth(const TruthSample& s, const std::string& drone_id, const SampleLimits& limits) {
+  if (auto e = CheckDrone(s.drone_id, drone_id, limits)) return e;
+  if (!s.true_position_m.allFinite() || !s.true_velocity_mps.allFinite() || !s.disturbance_accel_mps2.allFinite() ||
+      !std::isfinite(s.min_clearance_m)) {
+    return "non-finite truth";
+  }
+  return std::nullopt;
+}
+
+SequenceGate::Result SequenceGate::Offer(uint64_t seq) {
+  if (last_ && seq == *last_) return Result::kRepeated;
+  if (last_ && seq < *last_) return Result::kStale;
+  last_ = seq;
+  return Result::kAccepted;
+}
+
+void RejectionCounter::Count(const std::string& topic, const std::string& reason) {
+  Entry& entry = by_topic_[topic];
+  ++entry.count;
+  entry.last_reason = reason;
+  ++total_;
+}
+
+uint64_t RejectionCounter::count(const std::string& topic) const {
+  const auto it = by_topic_.find(topic);
+  return it == by_topic_.end() ? 0 : it->second.count;
+}
+
+std::string RejectionCounter::Summary() const {
+  std::ostringstream out;
+  for (const auto& [topic, entry] : by_topic_) {
+    if (out.tellp() > 0) out << ", ";
+    out << topic << ": " << entry.count << " (" << entry.last_reason << ")";
+  }
+  return out.str();
+}
+
+}  // namespace skyshield::loop

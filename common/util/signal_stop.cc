@@ -1,0 +1,21 @@
+#include "util/signal_stop.h"
+
+#include <csignal>
+#include <pthread.h>
+#include <thread>
+
+namespace skyshield::util {
+
+void StopOnTerminationSignals(std::function<void(int signal)> on_signal) {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+  std::thread([set, on_signal = std::move(on_signal)]() {
+    int signal = 0;
+    if (sigwait(&set, &signal) == 0) on_signal(signal);
+  }).detach();
+}
+
+}  // namespace skyshield::util
