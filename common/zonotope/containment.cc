@@ -4,6 +4,11 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -22,7 +27,7 @@ using internal::Result2D;
 // Coordinates up to this many are handled with bit masks and stack buffers (the shield's case).
 constexpr int kMaskDimension = 64;
 // Columns per set and block gathered on the stack before falling back to the heap.
-constexpr int kStackColumns = 128;
+constexpr int kStackColumns = 512;
 
 void RequireTolerance(const char* what, double tol) {
   if (!(tol >= 0.0) || !std::isfinite(tol)) {
@@ -149,46 +154,54 @@ Eigen::VectorXd Lift(const Eigen::VectorXd& d_block, const int* rows, int n) {
   return d;
 }
 
-// Bit mask of the rows where column j of G is non-zero (|G_rj| > tol).
-std::uint64_t ColumnMask(const Eigen::MatrixXd& G, Eigen::Index j, double tol) {
-  std::uint64_t mask = 0;
-  const double* g = G.data() + j * G.rows();
-  for (Eigen::Index r = 0; r < G.rows(); ++r) {
-    if (std::abs(g[r]) > tol) mask |= std::uint64_t{1} << r;
+// Sets bit i of the words (64 per word) iff data[i] != 0 (−0 counts as zero), for i < total; the words must have
+// room for total + 64 bits and are overwritten.
+void NonZeroBits(const double* data, int total, std::uint64_t* words) {
+  const int num_words = total / 64 + 1;
+  for (int w = 0; w < num_words; ++w) {
+    // Accumulated in a register: a read-modify-write of words[w] per pair would chain through memory.
+    std::uint64_t word = 0;
+    const int begin = 64 * w;
+    const int end = std::min(total, begin + 64);
+    int i = begin;
+#if defined(__SSE2__)
+    const __m128d zero = _mm_setzero_pd();
+    for (; i + 1 < end; i += 2) {
+      word |= static_cast<std::uint64_t>(_mm_movemask_pd(_mm_cmpneq_pd(_mm_loadu_pd(data + i), zero)))
+              << (i - begin);
+    }
+#endif
+    for (; i < end; ++i) word |= static_cast<std::uint64_t>(data[i] != 0.0) << (i - begin);
+    words[w] = word;
   }
-  return mask;
 }
 
-// Disjoint row masks forming the finest block partition, for n ≤ kMaskDimension; returns their count.
-int BlockMasks(const Zonotope& a, const Zonotope& b, double tol, std::array<std::uint64_t, kMaskDimension>& blocks) {
-  const int n = a.dimension();
-  int count = 0;
-  auto absorb = [&](std::uint64_t m) {
-    if (m == 0) return;
-    for (int i = 0; i < count; ++i) {
-      if ((m & ~blocks[i]) == 0) return;  // Already inside one block.
-    }
-    std::uint64_t merged = m;
-    int kept = 0;
-    for (int i = 0; i < count; ++i) {
-      if (blocks[i] & merged) {
-        merged |= blocks[i];
-      } else {
-        blocks[kept++] = blocks[i];
-      }
-    }
-    blocks[kept++] = merged;
-    count = kept;
-  };
-  for (const Zonotope* z : {&a, &b}) {
-    for (Eigen::Index j = 0; j < z->generators().cols(); ++j) absorb(ColumnMask(z->generators(), j, tol));
+// Bits [offset, offset + n) of the bit array, n ≤ 64.
+inline std::uint64_t ExtractBits(const std::uint64_t* words, int offset, int n) {
+  const int word = offset >> 6;
+  const int shift = offset & 63;
+  std::uint64_t bits = words[word] >> shift;
+  if (shift + n > 64) bits |= words[word + 1] << (64 - shift);
+  return n == 64 ? bits : bits & ((std::uint64_t{1} << n) - 1);
+}
+
+// Merges a generator's row mask into the disjoint block masks.
+inline void Absorb(std::uint64_t m, std::uint64_t* blocks, int& count) {
+  if (m == 0) return;
+  for (int i = 0; i < count; ++i) {
+    if ((m & ~blocks[i]) == 0) return;  // Already inside one block.
   }
-  std::uint64_t covered = 0;
-  for (int i = 0; i < count; ++i) covered |= blocks[i];
-  for (int r = 0; r < n; ++r) {
-    if (!(covered & (std::uint64_t{1} << r))) blocks[count++] = std::uint64_t{1} << r;
+  std::uint64_t merged = m;
+  int kept = 0;
+  for (int i = 0; i < count; ++i) {
+    if (blocks[i] & merged) {
+      merged |= blocks[i];
+    } else {
+      blocks[kept++] = blocks[i];
+    }
   }
-  return count;
+  blocks[kept++] = merged;
+  count = kept;
 }
 
 int MaskRows(std::uint64_t mask, int* rows) {
@@ -200,20 +213,24 @@ int MaskRows(std::uint64_t mask, int* rows) {
   return size;
 }
 
-// Copies rows (r0, r1) of the columns of G that touch the block into out (interleaved); returns their count.
-int Gather2D(const Eigen::MatrixXd& G, int r0, int r1, double* out) {
-  const Eigen::Index n = G.rows();
-  const double* g = G.data();
-  int m = 0;
-  for (Eigen::Index j = 0; j < G.cols(); ++j, g += n) {
-    if (g[r0] != 0.0 || g[r1] != 0.0) {
-      out[2 * m] = g[r0];
-      out[2 * m + 1] = g[r1];
-      ++m;
+// A small array of masks on the stack when it fits.
+class MaskBuffer {
+ public:
+  explicit MaskBuffer(std::size_t size) {
+    if (size > stack_.size()) {
+      heap_.resize(size);
+      data_ = heap_.data();
+    } else {
+      data_ = stack_.data();
     }
   }
-  return m;
-}
+  std::uint64_t* data() { return data_; }
+
+ private:
+  std::array<std::uint64_t, 2 * kStackColumns> stack_;
+  std::vector<std::uint64_t> heap_;
+  std::uint64_t* data_;
+};
 
 ContainmentResult IsSubsetAuto(const Zonotope& inner, const Zonotope& outer, double tol) {
   const int n = inner.dimension();
@@ -221,10 +238,11 @@ ContainmentResult IsSubsetAuto(const Zonotope& inner, const Zonotope& outer, dou
   const Eigen::MatrixXd& Go = outer.generators();
   const Eigen::VectorXd& ci = inner.center();
   const Eigen::VectorXd& co = outer.center();
+  const int mi = static_cast<int>(Gi.cols());
+  const int mo = static_cast<int>(Go.cols());
 
   if (n == 2) {
-    const Result2D r = Check2D(ci[0], ci[1], Gi.data(), 2, static_cast<int>(Gi.cols()), co[0], co[1], Go.data(), 2,
-                               static_cast<int>(Go.cols()), tol, tol);
+    const Result2D r = Check2D(ci[0], ci[1], Gi.data(), 2, mi, co[0], co[1], Go.data(), 2, mo, tol, tol);
     const BlockResult b = From2D(r);
     return Finish(b.contained, true, b.direction.size() ? &b.direction : nullptr, inner);
   }
@@ -244,39 +262,103 @@ ContainmentResult IsSubsetAuto(const Zonotope& inner, const Zonotope& outer, dou
     return Finish(all_exact, all_exact, nullptr, inner);
   }
 
+  // Row masks of all columns (inner first), then the block partition.
+  MaskBuffer masks(static_cast<std::size_t>(mi + mo));
+  std::uint64_t* mask = masks.data();
+  {
+    const int total = n * std::max(mi, mo);
+    MaskBuffer words(static_cast<std::size_t>(total / 64 + 2));
+    NonZeroBits(Gi.data(), n * mi, words.data());
+    for (int j = 0; j < mi; ++j) mask[j] = ExtractBits(words.data(), j * n, n);
+    NonZeroBits(Go.data(), n * mo, words.data());
+    for (int j = 0; j < mo; ++j) mask[mi + j] = ExtractBits(words.data(), j * n, n);
+  }
   std::array<std::uint64_t, kMaskDimension> blocks;
-  const int num_blocks = BlockMasks(inner, outer, 0.0, blocks);
+  int num_blocks = 0;
+  std::uint64_t previous = 0;
+  for (int j = 0; j < mi + mo; ++j) {
+    if (mask[j] != previous) Absorb(mask[j], blocks.data(), num_blocks);
+    previous = mask[j];
+  }
+  std::uint64_t covered = 0;
+  for (int b = 0; b < num_blocks; ++b) covered |= blocks[b];
+  for (int r = 0; r < n; ++r) {
+    if (!(covered & (std::uint64_t{1} << r))) blocks[num_blocks++] = std::uint64_t{1} << r;
+  }
+
+  // Per block: size, first two rows; per row: its block.
+  std::array<int, kMaskDimension> size;
+  std::array<int, kMaskDimension> row0;
+  std::array<int, kMaskDimension> row1;
+  std::array<int, kMaskDimension> block_of_row;
   std::array<int, kMaskDimension> rows;
-  // Pass 1: the cheap exact blocks (1-D and 2-D) without allocation; pass 2: the larger ones.
-  for (int i = 0; i < num_blocks; ++i) {
-    const int size = MaskRows(blocks[i], rows.data());
-    if (size > 2) continue;
-    BlockResult b;
-    if (size == 1) {
-      const int r = rows[0];
-      b = Decide1D(ci[r], Gi.row(r).cwiseAbs().sum(), co[r], Go.row(r).cwiseAbs().sum(), tol);
-    } else {
-      ScratchBuffer gi(2 * static_cast<std::size_t>(Gi.cols()));
-      ScratchBuffer go(2 * static_cast<std::size_t>(Go.cols()));
-      const int m = Gather2D(Gi, rows[0], rows[1], gi.data());
-      const int k = Gather2D(Go, rows[0], rows[1], go.data());
-      b = From2D(Check2D(ci[rows[0]], ci[rows[1]], gi.data(), 2, m, co[rows[0]], co[rows[1]], go.data(), 2, k, tol,
-                         tol));
+  for (int b = 0; b < num_blocks; ++b) {
+    size[b] = MaskRows(blocks[b], rows.data());
+    row0[b] = rows[0];
+    row1[b] = size[b] > 1 ? rows[1] : rows[0];
+    for (int i = 0; i < size[b]; ++i) block_of_row[rows[i]] = b;
+  }
+
+  // Gather the columns of each 2-D block into contiguous 2 × m buffers (one pass per block, the count kept in a
+  // register), blocks one after the other.
+  ScratchBuffer buffer_in(2 * static_cast<std::size_t>(mi + 1));
+  ScratchBuffer buffer_out(2 * static_cast<std::size_t>(mo + 1));
+  std::array<int, kMaskDimension> start_in;
+  std::array<int, kMaskDimension> start_out;
+  std::array<int, kMaskDimension> count_in;
+  std::array<int, kMaskDimension> count_out;
+  // Branch-free: every column is written at the fill position, which advances only for the block's columns
+  // (the buffers hold one spare column for the last write).
+  auto gather = [n](const Eigen::MatrixXd& G, const std::uint64_t* column_mask, int m, std::uint64_t block, int r0,
+                    int r1, double* out) {
+    int count = 0;
+    const double* g = G.data();
+    for (int j = 0; j < m; ++j, g += n) {
+      out[2 * count] = g[r0];
+      out[2 * count + 1] = g[r1];
+      count += (column_mask[j] & block) != 0 ? 1 : 0;
     }
-    if (!b.contained) {
-      const Eigen::VectorXd d = b.direction.size() ? Lift(b.direction, rows.data(), n) : Eigen::VectorXd();
+    return count;
+  };
+  int filled_in = 0;
+  int filled_out = 0;
+  for (int b = 0; b < num_blocks; ++b) {
+    if (size[b] != 2) continue;
+    start_in[b] = filled_in;
+    start_out[b] = filled_out;
+    count_in[b] = gather(Gi, mask, mi, blocks[b], row0[b], row1[b], buffer_in.data() + 2 * filled_in);
+    count_out[b] = gather(Go, mask + mi, mo, blocks[b], row0[b], row1[b], buffer_out.data() + 2 * filled_out);
+    filled_in += count_in[b];
+    filled_out += count_out[b];
+  }
+
+  // Pass 1: the cheap exact blocks (1-D and 2-D) without allocation; pass 2: the larger ones.
+  for (int b = 0; b < num_blocks; ++b) {
+    if (size[b] > 2) continue;
+    BlockResult result;
+    const int r0 = row0[b];
+    const int r1 = row1[b];
+    if (size[b] == 1) {
+      result = Decide1D(ci[r0], Gi.row(r0).cwiseAbs().sum(), co[r0], Go.row(r0).cwiseAbs().sum(), tol);
+    } else {
+      result = From2D(Check2D(ci[r0], ci[r1], buffer_in.data() + 2 * start_in[b], 2, count_in[b], co[r0], co[r1],
+                              buffer_out.data() + 2 * start_out[b], 2, count_out[b], tol, tol));
+    }
+    if (!result.contained) {
+      const int block_rows[2] = {r0, r1};
+      const Eigen::VectorXd d = result.direction.size() ? Lift(result.direction, block_rows, n) : Eigen::VectorXd();
       return Finish(false, true, d.size() ? &d : nullptr, inner);
     }
   }
   bool all_exact = true;
-  for (int i = 0; i < num_blocks; ++i) {
-    const int size = MaskRows(blocks[i], rows.data());
-    if (size <= 2) continue;
-    const std::vector<int> block_rows(rows.begin(), rows.begin() + size);
-    const BlockResult b = DecideProjected(inner, outer, block_rows, tol);
-    if (b.contained) continue;
-    if (b.exact) {
-      const Eigen::VectorXd d = b.direction.size() ? Lift(b.direction, rows.data(), n) : Eigen::VectorXd();
+  for (int b = 0; b < num_blocks; ++b) {
+    if (size[b] <= 2) continue;
+    MaskRows(blocks[b], rows.data());
+    const std::vector<int> block_rows(rows.begin(), rows.begin() + size[b]);
+    const BlockResult result = DecideProjected(inner, outer, block_rows, tol);
+    if (result.contained) continue;
+    if (result.exact) {
+      const Eigen::VectorXd d = result.direction.size() ? Lift(result.direction, rows.data(), n) : Eigen::VectorXd();
       return Finish(false, true, d.size() ? &d : nullptr, inner);
     }
     all_exact = false;
@@ -394,14 +476,16 @@ ContainmentResult IsSubset2D(const Eigen::Ref<const Eigen::Vector2d>& inner_cent
                              const Eigen::Ref<const Eigen::Matrix2Xd>& outer_generators, double tol) {
   RequireTolerance("IsSubset2D", tol);
   ContainmentResult result;
-  if (!inner_center.allFinite() || !inner_generators.allFinite() || !outer_center.allFinite() ||
-      !outer_generators.allFinite()) {
-    return result;  // Fail closed: not contained, not exact.
-  }
+  // Non-finite data cannot pass the kernel's comparisons (it fails closed); it is told apart only on the
+  // "not contained" path, to keep the common path free of extra passes.
   const Result2D r =
       Check2D(inner_center[0], inner_center[1], inner_generators.data(), inner_generators.outerStride(),
               static_cast<int>(inner_generators.cols()), outer_center[0], outer_center[1], outer_generators.data(),
               outer_generators.outerStride(), static_cast<int>(outer_generators.cols()), tol, tol);
+  if (!r.contained && (!inner_center.allFinite() || !inner_generators.allFinite() || !outer_center.allFinite() ||
+                       !outer_generators.allFinite())) {
+    return result;  // Not contained, not exact, no witness.
+  }
   result.contained = r.contained;
   result.exact = true;
   if (r.has_witness) {

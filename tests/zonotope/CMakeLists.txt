@@ -10,3 +10,5 @@ skyshield_add_test(zonotope_test
     order_reduction_test.cc
     zonotope_test.cc
   DEPS skyshield::zonotope)
+
+skyshield_add_benchmark(zonotope_benchmark SOURCES zonotope_benchmark.cc DEPS skyshield::zonotope)
