@@ -1,0 +1,83 @@
+#include "dds/service_runtime.h"
+
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "dds/qos_profiles.h"
+#include "util/input_error.h"
+#include "util/signal_stop.h"
+
+namespace skyshield::dds {
+
+void AddServiceOptions(CLI::App& app, ServiceOptions& options) {
+  app.add_option("--scenario", options.scenario_path, "scenario file (text-format Protobuf)")->required()->check(CLI::ExistingFile);
+  app.add_option("--drone-id", options.drone_id, "drone id (topic key)")
+      ->capture_default_str()
+      ->check([](const std::string& id) { return id.empty() || id.size() > 64 ? std::string("1 to 64 characters") : std::string(); });
+  app.add_option("--domain", options.domain_id, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 232));
+  app.add_option("--qos", options.qos, "QoS: default, udp_only, discovery_client or an XML file")->capture_default_str();
+  app.add_option("--log-level", options.log_level, "trace, debug, info, warn, error, off")->capture_default_str();
+  app.add_flag("--lockstep,!--real-time", options.lockstep, "lockstep (default) or 50 Hz real time");
+}
+
+Participant::Options ParticipantOptionsFor(const std::string& service, const ServiceOptions& options) {
+  Participant::Options p;
+  p.domain_id = options.domain_id;
+  p.qos_file = ResolveQosFile(options.qos);
+  p.name = "skyshield." + service + "." + options.drone_id;
+  return p;
+}
+
+void ConfigureLogging(const std::string& service, const ServiceOptions& options) {
+  const spdlog::level::level_enum level = spdlog::level::from_str(options.log_level);
+  if (level == spdlog::level::off && options.log_level != "off") {
+    throw std::invalid_argument("unknown log level '" + options.log_level + "'");
+  }
+  auto logger = spdlog::stderr_color_mt(service + "[" + options.drone_id + "]");
+  logger->set_level(level);
+  spdlog::set_default_logger(logger);
+  spdlog::set_pattern("%Y-%m-%dT%H:%M:%S.%e %n %^%l%$ %v");
+}
+
+int RunServiceMain(const std::string& service, CLI::App& app, ServiceOptions& options, int argc, char** argv,
+                   const std::function<int(std::function<void(std::function<void()>)> set_stop)>& run) {
+  // The stop action is installed by `run` once its loop exists; a signal before that just marks the request.
+  auto mutex = std::make_shared<std::mutex>();
+  auto stop = std::make_shared<std::function<void()>>();
+  auto requested = std::make_shared<bool>(false);
+  util::StopOnTerminationSignals([mutex, stop, requested](int signal) {
+    std::lock_guard<std::mutex> lock(*mutex);
+    spdlog::info("signal {} received, stopping", signal);
+    *requested = true;
+    if (*stop) (*stop)();
+  });
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  try {
+    ConfigureLogging(service, options);
+    return run([mutex, stop, requested](std::function<void()> action) {
+      std::lock_guard<std::mutex> lock(*mutex);
+      *stop = std::move(action);
+      if (*requested) (*stop)();
+    });
+  } catch (const util::InputError& e) {
+    std::cerr << service << ": " << e.what() << '\n';
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << service << ": " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << service << ": " << e.what() << '\n';
+    return 1;
+  }
+}
+
+}  // namespace skyshield::dds

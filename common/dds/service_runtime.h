@@ -1,0 +1,42 @@
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "dds/participant.h"
+#include "util/event_loop.h"
+
+namespace skyshield::dds {
+
+/// Options every service takes (README "Services"): --scenario, --drone-id, --domain, --qos, --log-level.
+struct ServiceOptions {
+  std::string scenario_path;
+  std::string drone_id = "cf1";
+  int domain_id = 0;
+  std::string qos = "default";   ///< default | udp_only | discovery_client | path to an XML file
+  std::string log_level = "info";
+  bool lockstep = true;          ///< --lockstep / --real-time
+};
+
+/// Adds the common options to a service's CLI11 app (with ranges: domain 0..232, drone id 1..64 chars).
+void AddServiceOptions(CLI::App& app, ServiceOptions& options);
+
+/// Participant options for a service: its name on the bus is "skyshield.<service>.<drone_id>".
+/// @throws std::invalid_argument if the QoS name/path is not valid.
+Participant::Options ParticipantOptionsFor(const std::string& service, const ServiceOptions& options);
+
+/// Sets spdlog's default logger to "<service>[<drone>]" at the given level.
+/// @throws std::invalid_argument for an unknown level.
+void ConfigureLogging(const std::string& service, const ServiceOptions& options);
+
+/// The common main of every service: blocks SIGINT/SIGTERM first (so DDS threads never get them), parses
+/// `argv` with `app`, configures logging, then calls `run`, which builds the node and runs its loop; a signal
+/// calls `stop`. Returns 0 on a clean stop, 2 on bad arguments or configuration (one line on stderr), 1 on a
+/// runtime failure.
+int RunServiceMain(const std::string& service, CLI::App& app, ServiceOptions& options, int argc, char** argv,
+                   const std::function<int(std::function<void(std::function<void()>)> set_stop)>& run);
+
+}  // namespace skyshield::dds

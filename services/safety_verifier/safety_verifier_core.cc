@@ -1,0 +1,214 @@
+#include "safety_verifier_core.h"
+
+#include <stdexcept>
+
+#include "zonotope/convex_prism.h"
+
+namespace skyshield::safety_verifier {
+namespace {
+
+constexpr size_t kKeepPerTopic = 16;  // samples kept per topic while their state is pending
+
+}  // namespace
+
+void SafetyVerifierConfig::Validate() const {
+  quadrotor.Validate();
+  if (!(dt_s > 0.0 && dt_s < 1.0)) throw std::invalid_argument("SafetyVerifierConfig: dt_s must be in (0, 1) s");
+  if (worst_case.dimension() != 6) throw std::invalid_argument("SafetyVerifierConfig: worst_case must be 6-D");
+  if (lockstep_wait.count() <= 0 || realtime_decision_delay.count() < 0) {
+    throw std::invalid_argument("SafetyVerifierConfig: waits must be positive");
+  }
+  if (dead_after_missing_steps < 1) throw std::invalid_argument("SafetyVerifierConfig: dead_after_missing_steps must be >= 1");
+  if (drone_id.empty()) throw std::invalid_argument("SafetyVerifierConfig: empty drone_id");
+  shield.Validate(6, 3);
+}
+
+SafetyVerifierCore::SafetyVerifierCore(SafetyVerifierConfig config)
+    : config_((config.Validate(), std::move(config))),
+      model_(dynamics::DiscretizeZeroOrderHold(dynamics::LinearizeAtHover(config_.quadrotor), config_.dt_s)),
+      backup_(model_, config_.quadrotor, config_.lqr) {}
+
+template <typename Sample>
+void SafetyVerifierCore::Keep(std::map<uint64_t, Sample>& by_seq, uint64_t seq, const Sample& sample) {
+  by_seq[seq] = sample;
+  while (by_seq.size() > kKeepPerTopic) by_seq.erase(by_seq.begin());
+}
+
+void SafetyVerifierCore::OnWorld(const loop::WorldSample& world) {
+  if (auto reason = loop::CheckWorld(world, config_.drone_id)) {
+    rejections_.Count("world", *reason);
+    return;
+  }
+  shield::ShieldParams params = config_.shield;
+  params.obstacles.clear();
+  try {
+    for (const loop::PrismSample& prism : world.obstacles) {
+      params.obstacles.emplace_back(prism.polygon_xy, prism.z_min_m, prism.z_max_m);
+    }
+    params.footprint_half_extents_m = world.footprint_half_extents_m;
+    auto shield = std::make_unique<shield::ReachabilityShield>(model_.A_d, model_.B_d, std::move(params));
+    replacement_ = std::make_unique<shield::ActionReplacement>(*shield, backup_, config_.quadrotor);
+    shield_ = std::move(shield);
+  } catch (const std::invalid_argument& e) {
+    rejections_.Count("world", e.what());  // e.g. a non-convex obstacle: keep the previous world
+  }
+}
+
+void SafetyVerifierCore::OnGoal(const loop::GoalSample& goal) {
+  if (auto reason = loop::CheckGoal(goal, config_.drone_id)) {
+    rejections_.Count("goal", *reason);
+    return;
+  }
+  Keep(goals_, goal.seq, goal);
+}
+
+void SafetyVerifierCore::OnState(const loop::StateSample& state, Clock::time_point now) {
+  if (auto reason = loop::CheckState(state, config_.drone_id)) {
+    rejections_.Count("state", *reason);
+    return;
+  }
+  switch (state_gate_.Offer(state.seq)) {
+    case loop::SequenceGate::Result::kRepeated: rejections_.Count("state", "repeated seq"); return;
+    case loop::SequenceGate::Result::kStale: rejections_.Count("state", "stale seq"); return;
+    case loop::SequenceGate::Result::kAccepted: break;
+  }
+  ++counters_.states;
+  if (pending_) ++counters_.skipped_states;  // a newer state supersedes an undecided one
+  pending_ = state;
+  pending_deadline_ = now + (config_.mode == TimingMode::kLockstep
+                                 ? std::chrono::duration_cast<Clock::duration>(config_.lockstep_wait)
+                                 : std::chrono::duration_cast<Clock::duration>(config_.realtime_decision_delay));
+}
+
+void SafetyVerifierCore::OnProposal(const loop::ProposalSample& proposal) {
+  if (auto reason = loop::CheckProposal(proposal, config_.drone_id)) {
+    rejections_.Count("action_proposal", *reason);
+    return;
+  }
+  if (state_gate_.last() && proposal.state_seq + kKeepPerTopic < *state_gate_.last()) {
+    rejections_.Count("action_proposal", "stale state_seq");
+    return;
+  }
+  if (proposals_.count(proposal.state_seq) != 0) {
+    rejections_.Count("action_proposal", "repeated state_seq");
+    return;
+  }
+  Keep(proposals_, proposal.state_seq, proposal);
+}
+
+void SafetyVerifierCore::OnBounds(const loop::BoundsSample& bounds) {
+  if (auto reason = loop::CheckBounds(bounds, config_.drone_id)) {
+    rejections_.Count("disturbance_bounds", *reason);
+    return;
+  }
+  if (state_gate_.last() && bounds.state_seq + kKeepPerTopic < *state_gate_.last()) {
+    rejections_.Count("disturbance_bounds", "stale state_seq");
+    return;
+  }
+  if (bounds_.count(bounds.state_seq) != 0) {
+    rejections_.Count("disturbance_bounds", "repeated state_seq");
+    return;
+  }
+  Keep(bounds_, bounds.state_seq, bounds);
+}
+
+bool SafetyVerifierCore::Ready(const loop::StateSample& state) const {
+  if (config_.mode == TimingMode::kRealTime) {
+    return proposals_.count(state.seq) != 0 && bounds_.count(state.seq) != 0;
+  }
+  // Lockstep: wait for each input unless its source is presumed dead; the goal in force at k must be final,
+  // i.e. the mission has published for step k (it publishes every step).
+  const bool proposal_ok = proposals_.count(state.seq) != 0 || proposal_missing_streak_ >= config_.dead_after_missing_steps;
+  const bool bounds_ok = bounds_.count(state.seq) != 0 || bounds_missing_streak_ >= config_.dead_after_missing_steps;
+  const bool goal_ok = !goals_.empty() && goals_.rbegin()->first >= state.seq;
+  return proposal_ok && bounds_ok && goal_ok && shield_ != nullptr;
+}
+
+std::optional<loop::CommandSample> SafetyVerifierCore::Poll(Clock::time_point now) {
+  if (!pending_) return std::nullopt;
+  const bool expired = now >= pending_deadline_;
+  if (!Ready(*pending_) && !expired) return std::nullopt;
+  if (expired && config_.mode == TimingMode::kLockstep && !Ready(*pending_)) ++counters_.timeouts;
+  loop::StateSample state = std::move(*pending_);
+  pending_.reset();
+  pending_deadline_ = Clock::time_point::max();
+  return Decide(state, now);
+}
+
+Clock::time_point SafetyVerifierCore::NextDeadline() const { return pending_ ? pending_deadline_ : Clock::time_point::max(); }
+
+loop::CommandSample SafetyVerifierCore::Decide(const loop::StateSample& state, Clock::time_point now) {
+  (void)now;
+  loop::CommandSample command;
+  command.drone_id = config_.drone_id;
+  command.state_seq = state.seq;
+
+  // The goal in force at step k: the newest with seq <= k; without any, hold the current position.
+  dynamics::State goal = state.x;
+  goal.tail<3>().setZero();
+  const auto goal_it = goals_.upper_bound(state.seq);
+  if (goal_it != goals_.begin()) goal = std::prev(goal_it)->second.goal;
+
+  // W: the bounds for this step, else the newest fresh ones, else the worst case (fail closed).
+  zonotope::Box W = config_.worst_case;
+  command.bounds_kind = loop::BoundsKind::kWorstCase;
+  const auto bounds_it = bounds_.upper_bound(state.seq);
+  bool have_bounds = false;
+  if (bounds_it != bounds_.begin()) {
+    const loop::BoundsSample& b = std::prev(bounds_it)->second;
+    if (b.state_seq + config_.bounds_staleness_steps >= state.seq) {
+      W = zonotope::Box(b.lower, b.upper);
+      command.bounds_kind = b.kind;
+      have_bounds = true;
+    }
+  }
+  if (bounds_.count(state.seq) != 0) {
+    bounds_missing_streak_ = 0;
+  } else {
+    ++bounds_missing_streak_;
+  }
+  if (!have_bounds) ++counters_.worst_case_fallbacks;
+
+  const auto proposal_it = proposals_.find(state.seq);
+  command.proposal_received = proposal_it != proposals_.end();
+  if (command.proposal_received) {
+    proposal_missing_streak_ = 0;
+  } else {
+    ++proposal_missing_streak_;
+    ++counters_.missing_proposals;
+  }
+
+  const auto started = Clock::now();
+  if (shield_ == nullptr) {
+    // No world yet: obstacles unknown, nothing can be proven safe.
+    command.u = backup_.Command(state.x, goal);
+    command.source = loop::CommandSource::kBackup;
+    command.safe = false;
+    command.reason = "no_world";
+  } else if (!command.proposal_received) {
+    command.u = backup_.Command(state.x, goal);
+    command.source = loop::CommandSource::kBackup;
+    command.safe = false;
+    command.reason = "no_proposal";
+  } else {
+    const shield::ShieldDecision decision = replacement_->Decide(state.x, goal, proposal_it->second.u, W);
+    command.u = decision.command;
+    command.source = decision.source == shield::CommandSource::kPolicy ? loop::CommandSource::kPolicy : loop::CommandSource::kBackup;
+    command.safe = decision.verdict.safe;
+    command.reason = shield::ToString(decision.verdict.reason);
+    command.verdict_step = decision.verdict.step;
+  }
+  command.verify_time_us = std::chrono::duration<double, std::micro>(Clock::now() - started).count();
+  verify_time_us_.Add(command.verify_time_us);
+  ++counters_.commands;
+  if (command.safe) {
+    ++counters_.safe;
+  } else {
+    ++counters_.replaced;
+  }
+  // Inputs for steps up to k are no longer needed.
+  proposals_.erase(proposals_.begin(), proposals_.upper_bound(state.seq));
+  return command;
+}
+
+}  // namespace skyshield::safety_verifier

@@ -1,0 +1,113 @@
+#pragma once
+
+#include <chrono>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "control/lqr_backup_controller.h"
+#include "dynamics/linear_model.h"
+#include "dynamics/quadrotor_params.h"
+#include "loop/loop_messages.h"
+#include "loop/loop_validation.h"
+#include "shield/action_replacement.h"
+#include "shield/reachability_shield.h"
+#include "shield/shield_params.h"
+#include "util/latency_stats.h"
+#include "zonotope/box.h"
+
+namespace skyshield::safety_verifier {
+
+using Clock = std::chrono::steady_clock;
+
+enum class TimingMode { kLockstep, kRealTime };
+
+struct SafetyVerifierConfig {
+  std::string drone_id = "cf1";
+  dynamics::QuadrotorParams quadrotor;
+  double dt_s = 0.02;
+  /// Horizon, target, U, footprint; obstacles are replaced by those of the `world` topic.
+  shield::ShieldParams shield;
+  control::LqrWeights lqr = control::LqrWeights::Default(dynamics::QuadrotorParams{});
+  /// The a-priori worst-case per-step W, used whenever the predictor's bounds are missing or stale.
+  zonotope::Box worst_case{Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6)};
+  TimingMode mode = TimingMode::kLockstep;
+  /// Lockstep: how long to wait for proposal(k) and bounds(k) before deciding without them.
+  std::chrono::milliseconds lockstep_wait{250};
+  /// Real time: decide this long after state(k) arrived, with whatever is there.
+  std::chrono::milliseconds realtime_decision_delay{5};
+  /// Bounds answering a state older than k − staleness_steps are stale: worst case is used instead.
+  uint64_t bounds_staleness_steps = 5;
+  /// After this many consecutive steps without an input from a source, stop waiting for it (the source is
+  /// presumed dead) until it is heard from again.
+  int dead_after_missing_steps = 3;
+
+  /// @throws std::invalid_argument on bad values (dt, waits, worst-case dimension, invalid shield params).
+  void Validate() const;
+};
+
+struct SafetyVerifierCounters {
+  uint64_t states = 0;
+  uint64_t commands = 0;
+  uint64_t safe = 0;
+  uint64_t replaced = 0;
+  uint64_t missing_proposals = 0;
+  uint64_t worst_case_fallbacks = 0;  ///< steps decided with the worst case because bounds were missing/stale
+  uint64_t timeouts = 0;              ///< lockstep waits that expired
+  uint64_t skipped_states = 0;        ///< state(k) superseded by state(k+1) before it could be decided
+};
+
+/// The safety verifier's logic without DDS (paper Fig. 1 "safety mechanism"): collects state(k), the policy's
+/// proposal(k), the DLU's bounds(k), the goal and the world, and decides with the shield (paper eq. 13–14).
+/// Single-threaded; time is passed in, so it is deterministic under test.
+class SafetyVerifierCore {
+ public:
+  /// @throws std::invalid_argument if the config is invalid.
+  explicit SafetyVerifierCore(SafetyVerifierConfig config);
+
+  void OnWorld(const loop::WorldSample& world);
+  void OnGoal(const loop::GoalSample& goal);
+  void OnState(const loop::StateSample& state, Clock::time_point now);
+  void OnProposal(const loop::ProposalSample& proposal);
+  void OnBounds(const loop::BoundsSample& bounds);
+
+  /// Decides the pending step if its inputs are complete or its wait expired. At most one command.
+  std::optional<loop::CommandSample> Poll(Clock::time_point now);
+  /// When Poll next needs to run for a pending step (time_point::max() if none pending).
+  Clock::time_point NextDeadline() const;
+
+  const SafetyVerifierCounters& counters() const { return counters_; }
+  const loop::RejectionCounter& rejections() const { return rejections_; }
+  const util::LatencyStats& verify_time_us() const { return verify_time_us_; }
+  bool has_world() const { return shield_ != nullptr; }
+  const std::string& drone_id() const { return config_.drone_id; }
+
+ private:
+  loop::CommandSample Decide(const loop::StateSample& state, Clock::time_point now);
+  bool Ready(const loop::StateSample& state) const;
+  template <typename Sample>
+  static void Keep(std::map<uint64_t, Sample>& by_seq, uint64_t seq, const Sample& sample);
+
+  SafetyVerifierConfig config_;
+  dynamics::DiscreteLinearModel model_;
+  control::LqrBackupController backup_;
+  std::unique_ptr<shield::ReachabilityShield> shield_;
+  std::unique_ptr<shield::ActionReplacement> replacement_;
+
+  std::optional<loop::StateSample> pending_;
+  Clock::time_point pending_deadline_ = Clock::time_point::max();
+  loop::SequenceGate state_gate_;
+  std::map<uint64_t, loop::ProposalSample> proposals_;
+  std::map<uint64_t, loop::BoundsSample> bounds_;
+  std::map<uint64_t, loop::GoalSample> goals_;
+  int proposal_missing_streak_ = 0;
+  int bounds_missing_streak_ = 0;
+
+  SafetyVerifierCounters counters_;
+  loop::RejectionCounter rejections_;
+  util::LatencyStats verify_time_us_;
+};
+
+}  // namespace skyshield::safety_verifier
