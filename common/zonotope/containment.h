@@ -44,8 +44,8 @@ struct ContainmentResult {
 /// radius tol is still inside outer, and a set touching outer's boundary is "not contained". Only where outer is
 /// flat (its affine hull has dimension < n: parallel generators, a point) inner is accepted within tol of that
 /// hull, h_inner(f) ≤ h_outer(f) + tol along its normals f, since nothing could be contained otherwise. The LP
-/// path certifies the margin with a box: inner ⊕ tol·[−1, 1]^n ⊆ outer, and with tol = 0 it certifies only an
-/// exactly zero residual.
+/// path certifies the margin with a box, inner ⊕ tol·[−1, 1]^n ⊆ outer (stricter), re-checking GLPK's solution
+/// in double precision, and certifies nothing for a flat outer.
 ///
 /// Exactness: the 1-D, 2-D and halfspace decisions are exact up to tol (exact = true). The LP test is sufficient:
 /// when it fails, directions (coordinate axes, generators of both sets, the centre offset) are tried, and one with

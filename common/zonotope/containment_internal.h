@@ -36,7 +36,7 @@ HalfspaceCheck CheckHalfspaces(const Eigen::VectorXd& inner_center, const Eigen:
                                const HalfspaceRepresentation& outer, double facet_margin, double flat_slack);
 
 /// Sadraddini & Tedrake 2019, Thm. 3, solved with GLPK and re-checked: true only if
-/// <cx, Gx> ⊕ tol·[−1, 1]^n ⊆ <cy, Gy> is certified (see IsSubset).
+/// <cx, Gx> ⊕ tol·[−1, 1]^n ⊆ <cy, Gy> is certified (see sadraddini_tedrake.cc); false for a flat <cy, Gy>.
 bool SadraddiniTedrakeCertifies(const Eigen::VectorXd& cx, const Eigen::MatrixXd& Gx, const Eigen::VectorXd& cy,
                                 const Eigen::MatrixXd& Gy, double tol);
 

@@ -3,8 +3,8 @@
 // Sadraddini & Tedrake 2019, "Linear encodings for polytope containment problems", CDC, Thm. 3: for zonotopes
 // X = <c_x, G_x> and Y = <c_y, G_y>, X ⊆ Y if there are Γ and β with
 //   G_x = G_y Γ,   c_y − c_x = G_y β,   ‖[Γ, β]‖_∞ ≤ 1   (each row i: Σ_j |Γ_ij| + |β_i| ≤ 1).
-// Absolute values are split, Γ = P − N and β = b⁺ − b⁻ with P, N, b⁺, b⁻ ≥ 0, and the LP minimises a common
-// bound t on the row sums Σ_j (P_ij + N_ij) + b⁺_i + b⁻_i (feasible with t ≤ 1 iff the encoding is).
+// Absolute values are split, Γ = P − N and β = b⁺ − b⁻ with P, N, b⁺, b⁻ ≥ 0, and the feasibility LP bounds the
+// row sums Σ_j (P_ij + N_ij) + b⁺_i + b⁻_i by 1 − 1e-6 (feasible iff the encoding is, up to that slack).
 //
 // Certifying X ⊕ tol·[−1, 1]^n ⊆ Y in floating point. From GLPK's (Γ, β) the residuals R = G_x − G_y Γ,
 // r_c = (c_y − c_x) − G_y β are folded back with the pseudo-inverse G_y⁺ (G_y of full row rank, G_y G_y⁺ = I):
@@ -36,6 +36,10 @@ Eigen::MatrixXd NonZeroColumns(const Eigen::MatrixXd& G) {
   return out;
 }
 
+// The LP bounds the row sums by 1 − kRowSumSlack, so that a vertex solution (tight rows) still leaves room to
+// absorb the margin tol and the residuals in the certificate below.
+constexpr double kRowSumSlack = 1e-6;
+
 // Singular values below this times the largest count as zero (G_y must have full row rank to certify).
 constexpr double kRankTol = 1e-12;
 
@@ -63,17 +67,15 @@ bool SadraddiniTedrakeCertifies(const Eigen::VectorXd& cx, const Eigen::MatrixXd
   // Rows: equality (r, j) for j ≤ kx (j = kx: the centre), then one row sum per i.
   auto eq_row = [per_row](int r, int j) { return r * per_row + j; };
   const int sum_row0 = n * per_row;
-  const int t_col = 2 * ky * per_row;
+  const int num_cols = 2 * ky * per_row;
 
-  GlpkProblem lp(sum_row0 + ky, t_col + 1);
-  for (int c = 0; c < t_col; ++c) lp.SetColLower(c, 0.0);
-  lp.SetColRange(t_col, 0.0, 1.0);
-  lp.SetObjective(t_col, 1.0);
+  GlpkProblem lp(sum_row0 + ky, num_cols);
+  for (int c = 0; c < num_cols; ++c) lp.SetColLower(c, 0.0);
   for (int r = 0; r < n; ++r) {
     for (int j = 0; j < kx; ++j) lp.SetRowFixed(eq_row(r, j), Gx(r, j));
     lp.SetRowFixed(eq_row(r, kx), dc[r]);
   }
-  for (int i = 0; i < ky; ++i) lp.SetRowUpper(sum_row0 + i, 0.0);
+  for (int i = 0; i < ky; ++i) lp.SetRowUpper(sum_row0 + i, 1.0 - kRowSumSlack);
   for (int i = 0; i < ky; ++i) {
     for (int j = 0; j <= kx; ++j) {
       for (int r = 0; r < n; ++r) {
@@ -85,7 +87,6 @@ bool SadraddiniTedrakeCertifies(const Eigen::VectorXd& cx, const Eigen::MatrixXd
       lp.Add(sum_row0 + i, col(i, j), 1.0);
       lp.Add(sum_row0 + i, col(i, j) + 1, 1.0);
     }
-    lp.Add(sum_row0 + i, t_col, -1.0);  // Σ_j (P_ij + N_ij) + b⁺_i + b⁻_i − t ≤ 0.
   }
   if (!lp.Solve()) return false;
 
