@@ -75,11 +75,13 @@ function(skyshield_add_benchmark name)
 endfunction()
 
 # Every sub-folder with a CMakeLists.txt is a component; targets may refer to each other in any order.
+# SKYSHIELD_EXCLUDE (a list such as "services/policy;tests/policy") leaves components out of a development build.
+set(SKYSHIELD_EXCLUDE "" CACHE STRING "Components (parent/child) to leave out of the build")
 function(skyshield_add_subdirectories parent)
   file(GLOB children RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/${parent} ${CMAKE_CURRENT_SOURCE_DIR}/${parent}/*)
   list(SORT children)
   foreach(child ${children})
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${parent}/${child}/CMakeLists.txt)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${parent}/${child}/CMakeLists.txt AND NOT "${parent}/${child}" IN_LIST SKYSHIELD_EXCLUDE)
       add_subdirectory(${parent}/${child})
     endif()
   endforeach()

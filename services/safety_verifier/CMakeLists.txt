@@ -4,3 +4,6 @@ target_link_libraries(safety_verifier_core PUBLIC skyshield::shield skyshield::c
 
 add_library(safety_verifier_node STATIC safety_verifier_node.cc)
 target_link_libraries(safety_verifier_node PUBLIC safety_verifier_core skyshield::dds)
+
+add_executable(safety_verifier main.cc)
+target_link_libraries(safety_verifier PRIVATE safety_verifier_node skyshield::config)

@@ -1,0 +1,30 @@
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "dynamics/quadrotor_params.h"
+#include "loop/loop_messages.h"
+
+namespace skyshield::drone_gateway {
+
+/// What the gateway drives: the simulated drone (SimBackend) now, the Crazyflie radio later, behind the same
+/// interface.
+class DroneBackend {
+ public:
+  virtual ~DroneBackend() = default;
+  /// The drone's current measured state (seq, drone id and applied input are filled in by the gateway).
+  virtual loop::StateSample Measure() const = 0;
+  /// Applies `u` for one control period (the simulation advances; a radio sends the setpoint). Returns the
+  /// input actually applied (after the drone's own saturation).
+  /// @throws std::invalid_argument for a non-finite input (nothing is applied).
+  virtual dynamics::Input Apply(const dynamics::Input& u) = 0;
+  /// Simulation only: ground truth after the last Apply.
+  virtual std::optional<loop::TruthSample> Truth() const = 0;
+  /// The drone has hit something and stopped.
+  virtual bool collided() const = 0;
+  /// "sim", "radio", ...
+  virtual std::string name() const = 0;
+};
+
+}  // namespace skyshield::drone_gateway

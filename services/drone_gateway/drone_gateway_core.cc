@@ -1,0 +1,116 @@
+#include "drone_gateway_core.h"
+
+#include <stdexcept>
+
+namespace skyshield::drone_gateway {
+
+void DroneGatewayConfig::Validate() const {
+  quadrotor.Validate();
+  if (drone_id.empty()) throw std::invalid_argument("DroneGatewayConfig: empty drone_id");
+  if (!(dt_s > 0.0 && dt_s < 1.0)) throw std::invalid_argument("DroneGatewayConfig: dt_s must be in (0, 1) s");
+  if (lockstep_command_timeout.count() <= 0) throw std::invalid_argument("DroneGatewayConfig: lockstep_command_timeout must be > 0");
+}
+
+DroneGatewayCore::DroneGatewayCore(DroneGatewayConfig config, std::unique_ptr<DroneBackend> backend)
+    : config_((config.Validate(), std::move(config))),
+      backend_(std::move(backend)),
+      model_(dynamics::DiscretizeZeroOrderHold(dynamics::LinearizeAtHover(config_.quadrotor), config_.dt_s)),
+      failsafe_(model_, config_.quadrotor, config_.lqr) {
+  if (!backend_) throw std::invalid_argument("DroneGatewayCore: null backend");
+}
+
+loop::StateSample DroneGatewayCore::State() const {
+  loop::StateSample s = backend_->Measure();
+  s.drone_id = config_.drone_id;
+  s.seq = step_;
+  s.applied = last_applied_;
+  s.applied_source = last_source_;
+  return s;
+}
+
+std::optional<loop::TruthSample> DroneGatewayCore::Truth() const {
+  auto truth = backend_->Truth();
+  if (truth) {
+    truth->drone_id = config_.drone_id;
+    truth->state_seq = step_;
+  }
+  return truth;
+}
+
+void DroneGatewayCore::MarkPublished(Clock::time_point now) {
+  published_at_ = now;
+  published_ = true;
+}
+
+void DroneGatewayCore::OnCommand(const loop::CommandSample& command, Clock::time_point now) {
+  if (auto reason = loop::CheckCommand(command, config_.drone_id, config_.quadrotor.InputLower(), config_.quadrotor.InputUpper())) {
+    rejections_.Count("command", *reason);
+    return;
+  }
+  if (command.state_seq < step_) {
+    rejections_.Count("command", "stale state_seq");
+    return;
+  }
+  if (command.state_seq > step_) {
+    rejections_.Count("command", "command for a future step");
+    return;
+  }
+  if (command_) {
+    rejections_.Count("command", "repeated state_seq");
+    return;
+  }
+  if (published_) loop_latency_us_.Add(std::chrono::duration<double, std::micro>(now - published_at_).count());
+  command_ = command;
+}
+
+void DroneGatewayCore::OnGoal(const loop::GoalSample& goal) {
+  if (auto reason = loop::CheckGoal(goal, config_.drone_id)) {
+    rejections_.Count("goal", *reason);
+    return;
+  }
+  plan_complete_ = plan_complete_ || goal.plan_complete;
+}
+
+bool DroneGatewayCore::ReadyToAdvance(Clock::time_point now) const {
+  if (command_) return true;
+  return published_ && now - published_at_ >= config_.lockstep_command_timeout;
+}
+
+void DroneGatewayCore::Advance(Clock::time_point /*now*/) {
+  dynamics::Input u;
+  if (command_) {
+    u = command_->u;
+    last_source_ = command_->source;
+    hold_goal_.reset();
+    ++counters_.applied_commands;
+  } else {
+    // Local fail-safe: LQR hold at the position where the hold began (DESIGN §2).
+    const loop::StateSample now_state = backend_->Measure();
+    if (!hold_goal_) {
+      dynamics::State hold = now_state.x;
+      hold.tail<3>().setZero();
+      hold_goal_ = hold;
+    }
+    u = failsafe_.Command(now_state.x, *hold_goal_);
+    last_source_ = loop::CommandSource::kFailsafe;
+    ++counters_.failsafes;
+    ++counters_.failsafe_no_command;
+    if (config_.mode == TimingMode::kRealTime) ++counters_.missed_deadlines;
+  }
+  last_applied_ = backend_->Apply(u);
+  command_.reset();
+  published_ = false;
+  ++step_;
+  ++counters_.steps;
+}
+
+bool DroneGatewayCore::finished() const { return !finish_reason().empty(); }
+
+std::string DroneGatewayCore::finish_reason() const {
+  if (backend_->collided()) return "collided";
+  if (config_.stop_when_plan_complete && plan_complete_) return "plan_complete";
+  if (config_.max_steps > 0 && step_ >= config_.max_steps) return "max_steps";
+  return "";
+}
+
+}  // namespace skyshield::drone_gateway

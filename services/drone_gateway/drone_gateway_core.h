@@ -1,0 +1,101 @@
+#pragma once
+
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "control/lqr_backup_controller.h"
+#include "drone_backend.h"
+#include "dynamics/linear_model.h"
+#include "loop/loop_messages.h"
+#include "loop/loop_validation.h"
+#include "util/latency_stats.h"
+
+namespace skyshield::drone_gateway {
+
+using Clock = std::chrono::steady_clock;
+
+enum class TimingMode { kLockstep, kRealTime };
+
+struct DroneGatewayConfig {
+  std::string drone_id = "cf1";
+  TimingMode mode = TimingMode::kLockstep;
+  dynamics::QuadrotorParams quadrotor;
+  double dt_s = 0.02;
+  control::LqrWeights lqr = control::LqrWeights::Default(dynamics::QuadrotorParams{});
+  /// Lockstep: how long state(k) waits for command(k) before the fail-safe acts for step k.
+  std::chrono::milliseconds lockstep_command_timeout{500};
+  /// Stop after this many steps (0: no limit).
+  uint64_t max_steps = 0;
+  /// Stop once the mission reports the plan complete.
+  bool stop_when_plan_complete = true;
+
+  /// @throws std::invalid_argument on bad values.
+  void Validate() const;
+};
+
+struct DroneGatewayCounters {
+  uint64_t steps = 0;
+  uint64_t applied_commands = 0;    ///< steps flown with the verifier's command
+  uint64_t failsafes = 0;           ///< steps flown with the local LQR hold
+  uint64_t failsafe_no_command = 0; ///< … because no valid command arrived in time
+  uint64_t missed_deadlines = 0;    ///< real time: no valid command(k) by the next tick (a late one is stale)
+};
+
+/// The gateway's logic without DDS (DESIGN §2 "Fail-safe at the gateway"): it owns the drone, publishes
+/// state(k), applies command(k) when a valid one arrives in time and otherwise its own LQR hold at the position
+/// where the hold began. It never trusts the network: a command for another drone, another step, with
+/// non-finite numbers or outside U is rejected and counted, and the fail-safe flies that step.
+class DroneGatewayCore {
+ public:
+  /// @throws std::invalid_argument for an invalid config or a null backend.
+  DroneGatewayCore(DroneGatewayConfig config, std::unique_ptr<DroneBackend> backend);
+
+  /// state(k): the measurement, seq k, the input applied from k−1 to k and its source.
+  loop::StateSample State() const;
+  std::optional<loop::TruthSample> Truth() const;
+  uint64_t step() const { return step_; }
+
+  /// Call when state(k) has been published: the wait for command(k) starts.
+  void MarkPublished(Clock::time_point now);
+  void OnCommand(const loop::CommandSample& command, Clock::time_point now);
+  void OnGoal(const loop::GoalSample& goal);
+
+  /// Lockstep: command(k) arrived or its wait expired.
+  bool ReadyToAdvance(Clock::time_point now) const;
+  /// Flies step k (the verifier's command or the fail-safe) and moves to k + 1.
+  void Advance(Clock::time_point now);
+
+  bool finished() const;
+  /// "plan_complete", "collided", "max_steps" or "" while flying.
+  std::string finish_reason() const;
+
+  const DroneGatewayCounters& counters() const { return counters_; }
+  const loop::RejectionCounter& rejections() const { return rejections_; }
+  /// state(k) published → command(k) received, µs: the loop latency through the three hops.
+  const util::LatencyStats& loop_latency_us() const { return loop_latency_us_; }
+  const DroneBackend& backend() const { return *backend_; }
+  const std::string& drone_id() const { return config_.drone_id; }
+
+ private:
+  DroneGatewayConfig config_;
+  std::unique_ptr<DroneBackend> backend_;
+  dynamics::DiscreteLinearModel model_;
+  control::LqrBackupController failsafe_;
+
+  uint64_t step_ = 0;
+  Clock::time_point published_at_{};
+  bool published_ = false;
+  std::optional<loop::CommandSample> command_;  ///< valid command(k), if it arrived
+  std::optional<dynamics::State> hold_goal_;    ///< latched while consecutive fail-safes fly
+  dynamics::Input last_applied_ = dynamics::Input::Zero();
+  loop::CommandSource last_source_ = loop::CommandSource::kNone;
+  bool plan_complete_ = false;
+
+  DroneGatewayCounters counters_;
+  loop::RejectionCounter rejections_;
+  util::LatencyStats loop_latency_us_;
+};
+
+}  // namespace skyshield::drone_gateway

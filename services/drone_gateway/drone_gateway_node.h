@@ -1,0 +1,51 @@
+#pragma once
+
+#include <chrono>
+
+#include "dds/health_publisher.h"
+#include "dds/msg/skyshieldPubSubTypes.h"
+#include "dds/participant.h"
+#include "dds/typed_endpoints.h"
+#include "drone_gateway_core.h"
+#include "util/event_loop.h"
+
+namespace skyshield::drone_gateway {
+
+struct DroneGatewayNodeOptions {
+  /// Before state(0): wait until this many readers of `state` have matched (the four services), or the timeout.
+  int wait_for_state_readers = 4;
+  std::chrono::milliseconds match_timeout{15000};
+};
+
+/// Wires DroneGatewayCore to DDS: publishes `state` and (simulation) `truth`, reads `command` and `goal`.
+/// Lockstep: advances as soon as command(k) arrives (or its wait expires). Real time: one step per control
+/// period of the wall clock. Stops by itself when the flight has finished.
+class DroneGatewayNode {
+ public:
+  DroneGatewayNode(const dds::Participant::Options& participant, DroneGatewayConfig config,
+                   std::unique_ptr<DroneBackend> backend, DroneGatewayNodeOptions options = {});
+  /// Returns 0 when the flight finished or Stop() was called.
+  int Run();
+  void Stop() { loop_.Stop(); }
+  const DroneGatewayCore& core() const { return core_; }
+
+ private:
+  void PublishState();
+  void StepLockstep();
+  void StepRealTime();
+  void PublishHealth();
+
+  util::EventLoop loop_;
+  DroneGatewayCore core_;
+  DroneGatewayNodeOptions options_;
+  bool lockstep_;
+  double dt_s_;
+  dds::Participant participant_;
+  dds::TypedWriter<msg::StatePubSubType> state_writer_;
+  dds::TypedWriter<msg::TruthPubSubType> truth_writer_;
+  dds::HealthPublisher health_;
+  dds::TypedReader<msg::GoalPubSubType> goal_reader_;
+  dds::TypedReader<msg::CommandPubSubType> command_reader_;
+};
+
+}  // namespace skyshield::drone_gateway
