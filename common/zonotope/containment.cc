@@ -136,13 +136,25 @@ BlockResult DecideProjected(const Zonotope& inner, const Zonotope& outer, const 
   return DecideLp(ci, Gi, co, Go, tol);
 }
 
+// inner's support point along d: c + Σ_j sign(d·g_j) g_j, without temporaries.
+Eigen::VectorXd SupportPointOf(const Zonotope& inner, const Eigen::VectorXd& d) {
+  Eigen::VectorXd p = inner.center();
+  const Eigen::MatrixXd& G = inner.generators();
+  for (Eigen::Index j = 0; j < G.cols(); ++j) {
+    const double s = G.col(j).dot(d);
+    if (s > 0.0) p += G.col(j);
+    if (s < 0.0) p -= G.col(j);
+  }
+  return p;
+}
+
 ContainmentResult Finish(bool contained, bool exact, const Eigen::VectorXd* direction, const Zonotope& inner) {
   ContainmentResult result;
   result.contained = contained;
   result.exact = exact;
   if (!contained && direction != nullptr && direction->size() == inner.dimension()) {
+    result.witness_point = SupportPointOf(inner, *direction);
     result.witness_direction = *direction;
-    result.witness_point = inner.SupportPoint(*direction);
   }
   return result;
 }

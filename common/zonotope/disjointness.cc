@@ -1,6 +1,7 @@
 #include "zonotope/disjointness.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -133,26 +134,42 @@ DisjointnessResult AreDisjoint(const Box& box3, const ConvexPrism& prism, double
       return result;
     }
   }
-  // Not disjoint: clip the rectangle by the polygon's half-planes (Sutherland–Hodgman) for a common point.
-  std::vector<Eigen::Vector2d> poly = {{lo[0], lo[1]}, {hi[0], lo[1]}, {hi[0], hi[1]}, {lo[0], hi[1]}};
-  std::vector<Eigen::Vector2d> next;
-  for (std::size_t e = 0; e < normals.size() && !poly.empty(); ++e) {
-    next.clear();
+  // Not disjoint: clip the rectangle by the polygon's half-planes (Sutherland–Hodgman) for a common point. Each
+  // clip adds at most one vertex, so 4 + V vertices suffice; small polygons are clipped on the stack.
+  const std::size_t capacity = 4 + normals.size();
+  constexpr std::size_t kStackVertices = 64;
+  std::array<Eigen::Vector2d, 2 * kStackVertices> stack;
+  std::vector<Eigen::Vector2d> heap;
+  Eigen::Vector2d* poly = stack.data();
+  Eigen::Vector2d* next = stack.data() + kStackVertices;
+  if (capacity > kStackVertices) {
+    heap.resize(2 * capacity);
+    poly = heap.data();
+    next = heap.data() + capacity;
+  }
+  std::size_t size = 4;
+  poly[0] = {lo[0], lo[1]};
+  poly[1] = {hi[0], lo[1]};
+  poly[2] = {hi[0], hi[1]};
+  poly[3] = {lo[0], hi[1]};
+  for (std::size_t e = 0; e < normals.size() && size > 0; ++e) {
+    std::size_t next_size = 0;
     const Eigen::Vector2d& a = normals[e];
-    for (std::size_t i = 0; i < poly.size(); ++i) {
+    for (std::size_t i = 0; i < size; ++i) {
       const Eigen::Vector2d& p = poly[i];
-      const Eigen::Vector2d& q = poly[(i + 1) % poly.size()];
+      const Eigen::Vector2d& q = poly[(i + 1) % size];
       const double sp = a.dot(p) - offsets[e];
       const double sq = a.dot(q) - offsets[e];
-      if (sp <= 0.0) next.push_back(p);
-      if ((sp < 0.0 && sq > 0.0) || (sp > 0.0 && sq < 0.0)) next.push_back(p + (sp / (sp - sq)) * (q - p));
+      if (sp <= 0.0) next[next_size++] = p;
+      if ((sp < 0.0 && sq > 0.0) || (sp > 0.0 && sq < 0.0)) next[next_size++] = p + (sp / (sp - sq)) * (q - p);
     }
-    poly.swap(next);
+    std::swap(poly, next);
+    size = next_size;
   }
-  if (!poly.empty()) {
+  if (size > 0) {
     Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-    for (const Eigen::Vector2d& p : poly) mean += p;
-    mean /= static_cast<double>(poly.size());
+    for (std::size_t i = 0; i < size; ++i) mean += poly[i];
+    mean /= static_cast<double>(size);
     const double z = 0.5 * (std::max(lo[2], prism.z_min_m()) + std::min(hi[2], prism.z_max_m()));
     const Eigen::Vector3d point(mean.x(), mean.y(), z);
     if (prism.Contains(point) && box3.Contains(point)) result.common_point = point;
