@@ -59,10 +59,14 @@ DisjointnessResult AreDisjoint(const Zonotope& z3, const ConvexPrism& prism, dou
   const Eigen::Vector3d e_z = Eigen::Vector3d::UnitZ();
   const auto& vertices = prism.vertices();
   const int V = static_cast<int>(vertices.size());
+  auto disjoint = [&result]() {
+    result.disjoint = true;
+    return result;
+  };
   // P's faces.
-  if (separates(e_z)) return result.disjoint = true, result;
+  if (separates(e_z)) return disjoint();
   for (const Eigen::Vector2d& a : prism.edge_normals()) {
-    if (separates(Eigen::Vector3d(a.x(), a.y(), 0.0))) return result.disjoint = true, result;
+    if (separates(Eigen::Vector3d(a.x(), a.y(), 0.0))) return disjoint();
   }
   // Z's edges against P's edges, and Z's 2-faces.
   for (int i = 0; i < k; ++i) {
@@ -70,23 +74,17 @@ DisjointnessResult AreDisjoint(const Zonotope& z3, const ConvexPrism& prism, dou
     const double g2 = g.squaredNorm();
     if (!(g2 > 0.0)) continue;
     const Eigen::Vector3d gz = g.cross(e_z);
-    if (gz.squaredNorm() > kParallelSine * kParallelSine * g2 && separates(gz)) {
-      return result.disjoint = true, result;
-    }
+    if (gz.squaredNorm() > kParallelSine * kParallelSine * g2 && separates(gz)) return disjoint();
     for (int e = 0; e < V; ++e) {
       const Eigen::Vector2d edge2 = vertices[(e + 1) % V] - vertices[e];
       const Eigen::Vector3d edge(edge2.x(), edge2.y(), 0.0);
       const Eigen::Vector3d n = g.cross(edge);
-      if (n.squaredNorm() > kParallelSine * kParallelSine * g2 * edge.squaredNorm() && separates(n)) {
-        return result.disjoint = true, result;
-      }
+      if (n.squaredNorm() > kParallelSine * kParallelSine * g2 * edge.squaredNorm() && separates(n)) return disjoint();
     }
     for (int j = i + 1; j < k; ++j) {
       const Eigen::Vector3d h = G.col(j);
       const Eigen::Vector3d n = g.cross(h);
-      if (n.squaredNorm() > kParallelSine * kParallelSine * g2 * h.squaredNorm() && separates(n)) {
-        return result.disjoint = true, result;
-      }
+      if (n.squaredNorm() > kParallelSine * kParallelSine * g2 * h.squaredNorm() && separates(n)) return disjoint();
     }
   }
   result.separating_direction.reset();
@@ -99,9 +97,14 @@ DisjointnessResult AreDisjoint(const Box& box3, const ConvexPrism& prism, double
   DisjointnessResult result;
   const Eigen::VectorXd& lo = box3.lower();
   const Eigen::VectorXd& hi = box3.upper();
+  auto separated_along = [&result](double x, double y, double z) {
+    result.disjoint = true;
+    result.separating_direction = Eigen::Vector3d(x, y, z);
+    return result;
+  };
   // z-interval.
-  if (hi[2] < prism.z_min_m() - tol) return result.disjoint = true, result.separating_direction = Eigen::Vector3d(0, 0, 1), result;
-  if (prism.z_max_m() < lo[2] - tol) return result.disjoint = true, result.separating_direction = Eigen::Vector3d(0, 0, -1), result;
+  if (hi[2] < prism.z_min_m() - tol) return separated_along(0, 0, 1);
+  if (prism.z_max_m() < lo[2] - tol) return separated_along(0, 0, -1);
   // xy: the rectangle's axes, then the polygon's edge normals.
   const auto& vertices = prism.vertices();
   double px_min = std::numeric_limits<double>::infinity();
@@ -114,10 +117,10 @@ DisjointnessResult AreDisjoint(const Box& box3, const ConvexPrism& prism, double
     py_min = std::min(py_min, v.y());
     py_max = std::max(py_max, v.y());
   }
-  if (hi[0] < px_min - tol) return result.disjoint = true, result.separating_direction = Eigen::Vector3d(1, 0, 0), result;
-  if (px_max < lo[0] - tol) return result.disjoint = true, result.separating_direction = Eigen::Vector3d(-1, 0, 0), result;
-  if (hi[1] < py_min - tol) return result.disjoint = true, result.separating_direction = Eigen::Vector3d(0, 1, 0), result;
-  if (py_max < lo[1] - tol) return result.disjoint = true, result.separating_direction = Eigen::Vector3d(0, -1, 0), result;
+  if (hi[0] < px_min - tol) return separated_along(1, 0, 0);
+  if (px_max < lo[0] - tol) return separated_along(-1, 0, 0);
+  if (hi[1] < py_min - tol) return separated_along(0, 1, 0);
+  if (py_max < lo[1] - tol) return separated_along(0, -1, 0);
   const double cx = 0.5 * (lo[0] + hi[0]);
   const double cy = 0.5 * (lo[1] + hi[1]);
   const double rx = 0.5 * (hi[0] - lo[0]);
@@ -128,11 +131,7 @@ DisjointnessResult AreDisjoint(const Box& box3, const ConvexPrism& prism, double
     const Eigen::Vector2d& a = normals[e];
     // min over the rectangle of a·x is above the polygon's max b_e: separated along a.
     const double rect_min = a.x() * cx + a.y() * cy - std::abs(a.x()) * rx - std::abs(a.y()) * ry;
-    if (rect_min > offsets[e] + tol) {
-      result.disjoint = true;
-      result.separating_direction = Eigen::Vector3d(-a.x(), -a.y(), 0.0);
-      return result;
-    }
+    if (rect_min > offsets[e] + tol) return separated_along(-a.x(), -a.y(), 0.0);
   }
   // Not disjoint: clip the rectangle by the polygon's half-planes (Sutherland–Hodgman) for a common point. Each
   // clip adds at most one vertex, so 4 + V vertices suffice; small polygons are clipped on the stack.

@@ -136,6 +136,23 @@ TEST(Containment2DTest, AgreesWithBruteForceOnRandomCases) {
   EXPECT_GT(not_contained, 300);
 }
 
+// Outer sets with more than 32 facets take the kernel's plain-loop path; it must agree with the general
+// H-representation code.
+TEST(Containment2DTest, ManyFacetsAgreeWithHalfspace) {
+  std::mt19937 rng(606);
+  int contained = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const Zonotope outer = RandomZonotope(rng, 2, 33 + trial % 10, 0.2, 0.3);
+    const Zonotope inner = RandomZonotope(rng, 2, 1 + trial % 8, 4.0, 1.5);
+    const ContainmentResult a = IsSubset(inner, outer);
+    ASSERT_EQ(a.contained, IsSubset(inner, outer, ContainmentAlgorithm::kHalfspace).contained) << trial;
+    contained += a.contained ? 1 : 0;
+    if (!a.contained) ExpectValidWitness(a, inner, outer);
+  }
+  EXPECT_GT(contained, 30);
+  EXPECT_LT(contained, 170);
+}
+
 TEST(Containment2DTest, IsSubset2DAcceptsBlocksOfLargerMatrices) {
   // A 2-row block of a 6-row matrix, as the shield passes it.
   std::mt19937 rng(9);

@@ -52,7 +52,7 @@ TEST(OrderReductionTest, EnclosesTheOriginalInRandomDirections) {
     const double max_order = 1.0 + (trial % 7) * 0.5;
     const Zonotope z = testing::RandomZonotope(rng, n, g);
     const Zonotope r = ReduceOrderGirard(z, max_order);
-    EXPECT_LE(r.num_generators(), static_cast<int>(std::floor(max_order * n)) + 0 * g);
+    EXPECT_LE(r.num_generators(), static_cast<int>(std::floor(max_order * n)));
     EXPECT_LE(r.num_generators(), std::max(g, 0));
     EXPECT_EQ(r.center(), z.center());
     for (int s = 0; s < 100; ++s) {
