@@ -4,6 +4,7 @@
 
 #include "dlu_command.h"
 #include "exit_codes.h"
+#include "up_command.h"
 #include "verify_command.h"
 
 int main(int argc, char** argv) {
@@ -11,6 +12,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   skyshield::cli::AddVerifyCommand(app);
   skyshield::cli::AddDluCommand(app);
+  skyshield::cli::AddUpCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {

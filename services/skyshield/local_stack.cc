@@ -1,0 +1,120 @@
+#include "local_stack.h"
+
+#include <climits>
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace skyshield::cli {
+namespace {
+
+std::filesystem::path SelfDirectory() {
+  char buffer[PATH_MAX];
+  const ssize_t n = readlink("/proc/self/exe", buffer, sizeof(buffer) - 1);
+  if (n <= 0) return std::filesystem::current_path();
+  buffer[n] = '\0';
+  return std::filesystem::path(buffer).parent_path();
+}
+
+}  // namespace
+
+std::string ServiceExecutable(const std::string& name, const std::string& bin_dir) {
+  if (const char* env = std::getenv("SKYSHIELD_BIN_DIR"); env != nullptr && *env != '\0') {
+    return (std::filesystem::path(env) / name).string();
+  }
+  if (!bin_dir.empty()) return (std::filesystem::path(bin_dir) / name).string();
+  const std::filesystem::path self = SelfDirectory();
+  // Build tree: <build>/services/skyshield/skyshield and <build>/services/<name>/<name>.
+  const std::filesystem::path sibling = self.parent_path() / name / name;
+  if (std::filesystem::exists(sibling)) return sibling.string();
+  return (self / name).string();  // installed flat
+}
+
+LocalStack::LocalStack(LocalStackOptions options) : options_(std::move(options)) {
+  if (options_.mode != "learned" && options_.mode != "restrictive") {
+    throw std::invalid_argument("mode must be learned or restrictive, got '" + options_.mode + "'");
+  }
+  if (options_.log_dir.empty()) {
+    std::string pattern = (std::filesystem::temp_directory_path() / "skyshield-up-XXXXXX").string();
+    if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("cannot create a log directory");
+    log_dir_ = pattern;
+  } else {
+    std::filesystem::create_directories(options_.log_dir);
+    log_dir_ = options_.log_dir;
+  }
+}
+
+LocalStack::~LocalStack() { Stop(); }
+
+std::vector<std::string> LocalStack::ServiceArgs(const std::string& name) const {
+  std::vector<std::string> args = {"--scenario", options_.scenario_path, "--drone-id", options_.drone_id,
+                                   "--domain", std::to_string(options_.domain_id), "--qos", options_.qos,
+                                   "--log-level", options_.log_level, options_.lockstep ? "--lockstep" : "--real-time"};
+  if (name == "disturbance_predictor" && options_.mode == "restrictive") args.push_back("--restrictive");
+  if ((name == "drone_gateway" || name == "policy") && options_.seed) {
+    args.push_back("--seed");
+    args.push_back(std::to_string(*options_.seed));
+  }
+  return args;
+}
+
+void LocalStack::StartService(const std::string& name) {
+  util::ProcessSupervisor::Spec spec;
+  spec.name = name;
+  spec.executable = ServiceExecutable(name, options_.bin_dir);
+  spec.args = ServiceArgs(name);
+  spec.log_path = log_dir_ + "/" + name + ".log";
+  supervisor_.Start(spec);
+}
+
+void LocalStack::Start() {
+  if (!options_.record_path.empty()) {
+    util::ProcessSupervisor::Spec spec;
+    spec.name = "record";
+    spec.executable = ServiceExecutable("skyshield", options_.bin_dir);
+    if (!std::filesystem::exists(spec.executable)) spec.executable = (SelfDirectory() / "skyshield").string();
+    spec.args = {"record", "--scenario", options_.scenario_path, "--out", options_.record_path, "--domain",
+                 std::to_string(options_.domain_id), "--drone-id", options_.drone_id, "--qos", options_.qos,
+                 "--mode", options_.mode, "--until-complete"};
+    if (options_.seed) {
+      spec.args.push_back("--seed");
+      spec.args.push_back(std::to_string(*options_.seed));
+    }
+    spec.log_path = log_dir_ + "/record.log";
+    supervisor_.Start(spec);
+  }
+  for (const std::string& name : options_.services) StartService(name);
+}
+
+std::vector<util::ProcessSupervisor::Exit> LocalStack::WaitForFlight(std::chrono::milliseconds timeout) {
+  std::vector<util::ProcessSupervisor::Exit> exits;
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < deadline) {
+    auto exit = supervisor_.WaitAny(std::chrono::milliseconds(100));
+    if (!exit) continue;
+    exits.push_back(*exit);
+    if (exit->name != "record") break;  // the gateway finished, or a service died: the run is over
+  }
+  return exits;
+}
+
+std::vector<util::ProcessSupervisor::Exit> LocalStack::Stop() {
+  std::vector<util::ProcessSupervisor::Exit> exits;
+  // Services first (reverse start order keeps the recorder, started first, for last).
+  for (const std::string& name : supervisor_.running_names()) {
+    if (name == "record") continue;
+    if (auto exit = supervisor_.Stop(name)) exits.push_back(*exit);
+  }
+  if (supervisor_.running("record")) {
+    // The recorder stops by itself once the plan completed; give it a moment to write the tail.
+    if (auto exit = supervisor_.WaitAny(std::chrono::seconds(3))) {
+      exits.push_back(*exit);
+    } else if (auto stopped = supervisor_.Stop("record")) {
+      exits.push_back(*stopped);
+    }
+  }
+  return exits;
+}
+
+}  // namespace skyshield::cli

@@ -1,0 +1,62 @@
+#pragma once
+
+#include <chrono>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "util/process_supervisor.h"
+
+namespace skyshield::cli {
+
+/// The five services of one drone (DESIGN §1) as separate processes on one machine: what `skyshield up`
+/// starts, and what the experiment and the integration tests fly through.
+struct LocalStackOptions {
+  std::string scenario_path;
+  std::string drone_id = "cf1";
+  int domain_id = 0;
+  std::string qos = "default";
+  std::string mode = "learned";   ///< learned | restrictive (the predictor's --restrictive)
+  std::optional<uint64_t> seed;   ///< simulation seed (gateway) and policy seeds offset; default: the scenario's
+  bool lockstep = true;
+  std::string log_dir;            ///< one <service>.log per service; empty: a temporary directory
+  std::string log_level = "info";
+  std::string record_path;        ///< if set, `skyshield record` runs beside the services into this file
+  std::string bin_dir;            ///< where the service executables are; empty: next to this executable
+  std::vector<std::string> services = {"mission", "disturbance_predictor", "policy", "safety_verifier", "drone_gateway"};
+};
+
+/// Path of a service executable: $SKYSHIELD_BIN_DIR/<name>, else <bin_dir>/<name>, else the build tree's
+/// services/<name>/<name> next to this executable's services/skyshield/.
+std::string ServiceExecutable(const std::string& name, const std::string& bin_dir);
+
+class LocalStack {
+ public:
+  explicit LocalStack(LocalStackOptions options);
+  ~LocalStack();
+
+  /// Starts the recorder (if any) and the services, the gateway last (it waits for the others to match).
+  /// @throws std::runtime_error if an executable is missing or cannot be started.
+  void Start();
+  /// The command line of one service (for logs and docs).
+  std::vector<std::string> ServiceArgs(const std::string& name) const;
+
+  /// Waits until the gateway exits (the flight ended), another process exits, or the timeout. Returns the
+  /// exits seen.
+  std::vector<util::ProcessSupervisor::Exit> WaitForFlight(std::chrono::milliseconds timeout);
+  /// Stops everything still running (recorder last, so that it sees the final samples).
+  std::vector<util::ProcessSupervisor::Exit> Stop();
+
+  util::ProcessSupervisor& supervisor() { return supervisor_; }
+  const LocalStackOptions& options() const { return options_; }
+  const std::string& log_dir() const { return log_dir_; }
+  /// Starts (or restarts) one service by name, e.g. after a test killed it.
+  void StartService(const std::string& name);
+
+ private:
+  LocalStackOptions options_;
+  std::string log_dir_;
+  util::ProcessSupervisor supervisor_;
+};
+
+}  // namespace skyshield::cli

@@ -1,0 +1,67 @@
+// The mission's protocol: goal(0) first, then goal(k+1) after each state(k), with bad samples rejected.
+#include "mission_core.h"
+
+#include <limits>
+
+#include <gtest/gtest.h>
+
+namespace skyshield::mission_service {
+namespace {
+
+MissionConfig Config() {
+  MissionConfig config;
+  config.drone_id = "cf1";
+  config.plan.min_goal_dwell_s = 0.0;
+  config.world.scenario_name = "test";
+  return config;
+}
+
+loop::StateSample State(uint64_t seq, double z) {
+  loop::StateSample s;
+  s.drone_id = "cf1";
+  s.seq = seq;
+  s.sim_time_s = 0.02 * static_cast<double>(seq);
+  s.x << 0.0, 0.0, z, 0.0, 0.0, 0.0;
+  return s;
+}
+
+TEST(MissionCore, PublishesTheGoalForTheNextStepAfterEachState) {
+  MissionCore core(Config());
+  EXPECT_EQ(core.InitialGoal().seq, 0u);
+  EXPECT_EQ(core.World().drone_id, "cf1");
+  for (uint64_t k = 0; k < 50; ++k) {
+    const auto goal = core.OnState(State(k, 0.03));
+    ASSERT_TRUE(goal.has_value());
+    EXPECT_EQ(goal->seq, k + 1);
+    EXPECT_EQ(goal->drone_id, "cf1");
+    EXPECT_FALSE(goal->plan_complete);
+  }
+  // Taking off: the goal's altitude ramps up from the floor.
+  EXPECT_GT(core.OnState(State(50, 0.03))->goal(2), 0.03);
+}
+
+TEST(MissionCore, RejectsBadStates) {
+  MissionCore core(Config());
+  loop::StateSample wrong = State(0, 0.03);
+  wrong.drone_id = "other";
+  EXPECT_FALSE(core.OnState(wrong).has_value());
+  loop::StateSample nan = State(0, 0.03);
+  nan.x(1) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(core.OnState(nan).has_value());
+  EXPECT_TRUE(core.OnState(State(3, 0.03)).has_value());
+  EXPECT_FALSE(core.OnState(State(3, 0.03)).has_value());
+  EXPECT_FALSE(core.OnState(State(2, 0.03)).has_value());
+  EXPECT_EQ(core.rejections().count("state"), 4u);
+}
+
+TEST(MissionConfig, ValidatePreconditionsThrow) {
+  MissionConfig config = Config();
+  config.drone_id.clear();
+  EXPECT_THROW(MissionCore{config}, std::invalid_argument);
+  config = Config();
+  config.plan.flight_altitude_m = -1.0;
+  EXPECT_THROW(MissionCore{config}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace skyshield::mission_service
