@@ -1,0 +1,84 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "control/lqr_backup_controller.h"
+#include "dynamics/quadrotor_params.h"
+#include "learning/dlu_config.h"
+#include "learning/learning_controller.h"
+#include "mission/flight_plan_config.h"
+#include "shield/shield_params.h"
+#include "sim/closed_loop_flight.h"
+#include "sim/disturbance_envelope.h"
+#include "sim/sim_config.h"
+
+// A validated scenario (the schema is common/config/proto/scenario.proto): the libraries' own
+// configuration structs, consistent with each other, so that every service and tool of a run can be
+// built from one file.
+
+namespace skyshield::config {
+
+enum class ShieldMode {
+  kRestrictive,  ///< the paper's baseline: always the worst-case envelope
+  kLearned,      ///< DLU bounds (worst case during warm-up)
+};
+
+/// "restrictive" or "learned".
+const char* ShieldModeName(ShieldMode mode);
+
+struct ScenarioSeeds {
+  std::uint64_t simulation = 1;
+  std::uint64_t policy_init = 1;
+  std::uint64_t policy_sampling = 2;
+};
+
+struct ExperimentConfig {
+  std::vector<ShieldMode> modes = {ShieldMode::kRestrictive, ShieldMode::kLearned};
+  /// Flight i of a mode uses the simulation seed seeds.simulation + i.
+  int flights_per_mode = 5;
+};
+
+/// Where the worst-case envelope came from.
+struct EnvelopeProvenance {
+  double margin = 1.25;
+  std::vector<std::uint64_t> calibration_seeds;
+  std::string text;
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+
+  dynamics::QuadrotorParams quadrotor;
+  double control_period_s = 0.02;
+  control::LqrWeights lqr;
+  /// Horizon, target set, U − u_hover, footprint and the world's walls as obstacles.
+  shield::ShieldParams shield;
+  /// Horizon = shield.horizon_steps, envelope = worst_case_envelope, restrictive = (mode ==
+  /// kRestrictive).
+  learning::DluConfig dlu;
+  /// Action centre u_hover and half range from U (GaussianMlpConfig::ForInputBox), seeds from `seeds`.
+  learning::LearningControllerConfig policy;
+  /// Drone, world, field and sensors of the simulation (quadrotor and control period as above).
+  sim::SimConfig sim;
+  mission::FlightPlanConfig flight_plan;
+  double max_duration_s = 900.0;
+  /// False only when loaded for calibration without one (ScenarioFromProto's require_envelope);
+  /// then worst_case_envelope and the DLU's envelope keep the DluConfig defaults.
+  bool has_worst_case_envelope = true;
+  sim::DisturbanceEnvelope worst_case_envelope;
+  EnvelopeProvenance envelope_provenance;
+  ScenarioSeeds seeds;
+  ShieldMode mode = ShieldMode::kLearned;
+  ExperimentConfig experiment;
+
+  /// The in-process flight of the scenario (sim/closed_loop_flight.h), with the envelope to check
+  /// (none if has_worst_case_envelope is false).
+  sim::FlightSetup MakeFlightSetup() const;
+  /// `dlu` with restrictive set for `mode`.
+  learning::DluConfig DluConfigFor(ShieldMode mode) const;
+};
+
+}  // namespace skyshield::config

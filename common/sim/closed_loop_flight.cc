@@ -1,0 +1,178 @@
+#include "sim/closed_loop_flight.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "dynamics/linear_model.h"
+
+namespace skyshield::sim {
+namespace {
+
+// Accumulates sums of squares for RegionDisturbance.
+struct RegionAccumulator {
+  std::int64_t steps = 0;
+  Eigen::Vector3d w_squares = Eigen::Vector3d::Zero();
+  Eigen::Vector3d accel_squares = Eigen::Vector3d::Zero();
+
+  void Add(const FlightStepRecord& r) {
+    ++steps;
+    w_squares += r.measured_w.tail<3>().cwiseAbs2();
+    accel_squares += r.disturbance_accel_mps2.cwiseAbs2();
+  }
+  RegionDisturbance Result() const {
+    RegionDisturbance d;
+    d.steps = steps;
+    if (steps > 0) {
+      d.measured_w_velocity_rms = (w_squares / static_cast<double>(steps)).cwiseSqrt();
+      d.true_accel_rms_mps2 = (accel_squares / static_cast<double>(steps)).cwiseSqrt();
+    }
+    return d;
+  }
+};
+
+}  // namespace
+
+void FlightSetup::Validate() const {
+  sim.Validate();
+  plan.Validate();
+  lqr.Validate();
+  if (!std::isfinite(max_duration_s) || max_duration_s <= 0.0) {
+    throw std::invalid_argument("FlightSetup: max_duration_s must be finite and > 0, got " +
+                                std::to_string(max_duration_s));
+  }
+  if (envelope) envelope->Validate();
+}
+
+Controller MakeLqrController(const control::LqrBackupController& lqr) {
+  return [lqr](const Measurement& m, const mission::PlanStep& plan) {
+    return lqr.Command(m.state, plan.goal);
+  };
+}
+
+FlightSummary FlyWithLqr(const FlightSetup& setup, std::uint64_t seed,
+                         const std::function<void(const FlightStepRecord&)>& on_step) {
+  setup.Validate();
+  const control::LqrBackupController lqr(
+      dynamics::DiscretizeHoverModel(setup.sim.quadrotor, setup.sim.control_period_s),
+      setup.sim.quadrotor, setup.lqr);
+  return FlyClosedLoop(setup, seed, MakeLqrController(lqr), on_step);
+}
+
+FlightSummary FlyClosedLoop(const FlightSetup& setup, std::uint64_t seed, const Controller& controller,
+                            const std::function<void(const FlightStepRecord&)>& on_step) {
+  setup.Validate();
+  const SimConfig& sc = setup.sim;
+  const Eigen::Vector3d start(setup.plan.start_xy_m.x(), setup.plan.start_xy_m.y(),
+                              sc.world.floor_z_m() + sc.drone.footprint_half_extents_m.z());
+  SimulatedDrone drone(sc, start, seed);
+  mission::FlightPlan plan(setup.plan);
+  const CanyonRegions& regions = sc.world.regions();
+  const dynamics::Input hover = sc.quadrotor.HoverInput();
+
+  FlightSummary summary;
+  summary.plan_length = plan.plan_length();
+  RegionAccumulator open_space, narrow_part;
+  double tracking_squares = 0.0;
+  std::int64_t tracking_steps = 0;
+
+  Measurement measurement = drone.measurement();
+  for (std::int64_t step = 0;; ++step) {
+    const double t = measurement.time_s;
+    const mission::PlanStep plan_step = plan.Update(t, measurement.state);
+    if (plan.finished()) {
+      summary.completed = true;
+      break;
+    }
+    if (plan.timed_out() || t >= setup.max_duration_s) {
+      summary.timed_out = true;
+      break;
+    }
+    FlightStepRecord record;
+    record.step = step;
+    record.time_s = t;
+    record.measured = measurement.state;
+    record.true_state = drone.truth().state;
+    record.plan = plan_step;
+    record.command = controller(measurement, plan_step);
+    if (!record.command.allFinite()) {
+      throw std::invalid_argument("FlyClosedLoop: the controller returned a non-finite command at t = " +
+                                  std::to_string(t));
+    }
+    const Measurement next = drone.Step(record.command);
+    const Truth& truth = drone.truth();
+    record.applied = truth.applied_input;
+    record.disturbance_accel_mps2 = truth.disturbance_accel_mps2;
+    record.true_w = truth.model_disturbance;
+    record.measured_w = dynamics::DisturbanceFromTransition(drone.linear_model(), measurement.state,
+                                                            record.applied - hover, next.state);
+    record.ground_contact = truth.ground_contact_in_step;
+    record.wall_clearance_m = truth.wall_clearance_m;
+    record.confinement = truth.confinement;
+
+    if (!record.ground_contact && setup.envelope) {
+      summary.envelope_check.Add(*setup.envelope, record.measured_w);
+    }
+    if (plan_step.phase == mission::FlightPhase::kTraverse) {
+      const double error = (record.true_state.head<3>() - plan_step.goal.head<3>()).norm();
+      tracking_squares += error * error;
+      ++tracking_steps;
+      summary.tracking_error_max_m = std::max(summary.tracking_error_max_m, error);
+      if (!record.ground_contact) {
+        const double y = record.measured(1);
+        if (regions.InOpenSpace(y)) open_space.Add(record);
+        if (regions.InNarrowPart(y)) narrow_part.Add(record);
+      }
+    }
+    if (on_step) on_step(record);
+    summary.plan_index = plan_step.plan_index;
+    measurement = next;
+    if (truth.collided) {
+      summary.collided = true;
+      summary.collision = truth.collision;
+      if (truth.collision_wall >= 0) {
+        summary.collision_wall = sc.world.walls()[truth.collision_wall].name;
+      }
+      break;
+    }
+  }
+  summary.plan_index = plan.current().plan_index;
+  summary.steps = drone.step_count();
+  summary.duration_s = drone.truth().time_s;
+  summary.min_clearance_m = drone.truth().min_wall_clearance_m;
+  summary.tracking_error_rms_m =
+      tracking_steps > 0 ? std::sqrt(tracking_squares / static_cast<double>(tracking_steps)) : 0.0;
+  summary.open_space = open_space.Result();
+  summary.narrow_part = narrow_part.Result();
+  return summary;
+}
+
+EnvelopeCalibration CalibrateEnvelope(const FlightSetup& setup, const std::vector<std::uint64_t>& seeds,
+                                      double margin) {
+  if (seeds.empty()) throw std::invalid_argument("CalibrateEnvelope: no seeds");
+  if (!std::isfinite(margin) || margin < 1.0) {
+    throw std::invalid_argument("CalibrateEnvelope: margin must be finite and >= 1, got " +
+                                std::to_string(margin));
+  }
+  FlightSetup calibration_setup = setup;
+  calibration_setup.envelope.reset();
+  std::vector<dynamics::State> samples;
+  EnvelopeCalibration result;
+  result.margin = margin;
+  result.seeds = seeds;
+  for (std::uint64_t seed : seeds) {
+    const FlightSummary s = FlyWithLqr(calibration_setup, seed, [&](const FlightStepRecord& r) {
+      if (!r.ground_contact) samples.push_back(r.measured_w);
+    });
+    if (!s.completed) ++result.failed_flights;
+  }
+  if (samples.empty()) throw std::invalid_argument("CalibrateEnvelope: no airborne steps");
+  result.samples = static_cast<std::int64_t>(samples.size());
+  result.envelope = EnvelopeFromSamples(samples, margin);
+  result.largest_abs_w = result.envelope.upper / margin;
+  return result;
+}
+
+}  // namespace skyshield::sim

@@ -1,0 +1,197 @@
+#include "fly_command.h"
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "config/scenario_loader.h"
+#include "exit_codes.h"
+#include "sim/closed_loop_flight.h"
+#include "util/input_error.h"
+
+namespace skyshield::cli {
+
+const char* const kFlyTraceHeader =
+    "time_s,step,plan_index,phase,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,"
+    "meas_x_m,meas_y_m,meas_z_m,meas_vx_mps,meas_vy_mps,meas_vz_mps,"
+    "goal_x_m,goal_y_m,goal_z_m,goal_vx_mps,goal_vy_mps,goal_vz_mps,"
+    "thrust_n,roll_rad,pitch_rad,dist_ax_mps2,dist_ay_mps2,dist_az_mps2,"
+    "true_w_x,true_w_y,true_w_z,true_w_vx,true_w_vy,true_w_vz,"
+    "meas_w_x,meas_w_y,meas_w_z,meas_w_vx,meas_w_vy,meas_w_vz,"
+    "wall_clearance_m,confinement,ground_contact";
+
+namespace {
+
+// A finite number, or null (JSON has no infinity).
+nlohmann::json FiniteOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+template <typename Vector>
+nlohmann::json Array(const Vector& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v(i));
+  return a;
+}
+
+nlohmann::json RegionJson(const sim::RegionDisturbance& r) {
+  return {{"steps", r.steps},
+          {"measured_w_velocity_rms_mps", Array(r.measured_w_velocity_rms)},
+          {"true_accel_rms_mps2", Array(r.true_accel_rms_mps2)}};
+}
+
+const char* CollisionName(sim::CollisionKind kind) {
+  switch (kind) {
+    case sim::CollisionKind::kWall:
+      return "wall";
+    case sim::CollisionKind::kFloor:
+      return "floor";
+    case sim::CollisionKind::kNone:
+      break;
+  }
+  return "none";
+}
+
+nlohmann::json SummaryJson(const config::Scenario& scenario, const FlyCommandOptions& options,
+                           std::uint64_t seed, const sim::FlightSummary& s) {
+  nlohmann::json ratio = nlohmann::json::array();
+  for (int i = 0; i < 3; ++i) {
+    const double open = s.open_space.measured_w_velocity_rms(i);
+    ratio.push_back(FiniteOrNull(open > 0.0 ? s.narrow_part.measured_w_velocity_rms(i) / open : NAN));
+  }
+  const sim::EnvelopeCheck& e = s.envelope_check;
+  nlohmann::json per_dimension = nlohmann::json::array();
+  nlohmann::json largest = nlohmann::json::array();
+  for (int i = 0; i < 6; ++i) {
+    per_dimension.push_back(e.OutsideFractionPerDimension()[i]);
+    largest.push_back(FiniteOrNull(e.largest_ratio()[i]));
+  }
+  return {{"scenario", scenario.name},
+          {"controller", options.controller},
+          {"seed", seed},
+          {"completed", s.completed},
+          {"collided", s.collided},
+          {"collision", CollisionName(s.collision)},
+          {"collision_wall", s.collision_wall.empty() ? nlohmann::json() : nlohmann::json(s.collision_wall)},
+          {"timed_out", s.timed_out},
+          {"min_clearance_m", FiniteOrNull(s.min_clearance_m)},
+          {"duration_s", s.duration_s},
+          {"steps", s.steps},
+          {"plan_index", s.plan_index},
+          {"plan_length", s.plan_length},
+          {"tracking_error_m", s.tracking_error_rms_m},
+          {"tracking_error_max_m", s.tracking_error_max_m},
+          {"disturbance",
+           {{"open_space", RegionJson(s.open_space)},
+            {"narrow_part", RegionJson(s.narrow_part)},
+            {"narrow_to_open_ratio", ratio}}},
+          {"envelope",
+           {{"steps", e.steps()},
+            {"outside_steps", e.outside_steps()},
+            {"outside_fraction", e.OutsideFraction()},
+            {"outside_fraction_per_dimension", per_dimension},
+            {"largest_ratio_to_half_width", largest}}}};
+}
+
+void WriteTraceRow(std::ostream& out, const sim::FlightStepRecord& r) {
+  out << r.time_s << ',' << r.step << ',' << r.plan.plan_index << ',' << mission::FlightPhaseName(r.plan.phase);
+  const auto put = [&out](const auto& v) {
+    for (Eigen::Index i = 0; i < v.size(); ++i) out << ',' << v(i);
+  };
+  put(r.true_state);
+  put(r.measured);
+  put(r.plan.goal);
+  put(r.applied);
+  put(r.disturbance_accel_mps2);
+  put(r.true_w);
+  put(r.measured_w);
+  out << ',' << r.wall_clearance_m << ',' << r.confinement << ',' << (r.ground_contact ? 1 : 0) << '\n';
+}
+
+}  // namespace
+
+int RunFlyCommand(const FlyCommandOptions& options, std::ostream& out, std::ostream& err) {
+  if (options.controller != "lqr") {
+    err << "skyshield fly: unknown controller '" << options.controller << "' (available: lqr)\n";
+    return kExitBadInput;
+  }
+  if (options.calibrate_envelope_flights < 0) {
+    err << "skyshield fly: --calibrate-envelope needs a number of flights >= 1\n";
+    return kExitBadInput;
+  }
+  config::Scenario scenario;
+  try {
+    scenario = config::LoadScenarioFile(options.scenario_path,
+                                        /*require_envelope=*/options.calibrate_envelope_flights == 0);
+  } catch (const config::ScenarioSyntaxError& e) {
+    err << "skyshield fly: " << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const util::InputError& e) {
+    err << "skyshield fly: " << options.scenario_path << ": " << e.what() << '\n';
+    return kExitBadInput;
+  }
+  const sim::FlightSetup setup = scenario.MakeFlightSetup();
+
+  if (options.calibrate_envelope_flights > 0) {
+    const std::uint64_t first = options.seed.value_or(1000);
+    std::vector<std::uint64_t> seeds;
+    for (int i = 0; i < options.calibrate_envelope_flights; ++i) seeds.push_back(first + i);
+    const sim::EnvelopeCalibration calibration =
+        sim::CalibrateEnvelope(setup, seeds, scenario.envelope_provenance.margin);
+    out << config::FormatEnvelopeTextproto(calibration, options.scenario_path);
+    if (calibration.failed_flights > 0) {
+      err << "skyshield fly: " << calibration.failed_flights << " of " << seeds.size()
+          << " calibration flights did not complete\n";
+      return kExitFailure;
+    }
+    return kExitOk;
+  }
+
+  std::ofstream trace;
+  if (!options.trace_path.empty()) {
+    trace.open(options.trace_path);
+    if (!trace) {
+      err << "skyshield fly: cannot write the trace '" << options.trace_path << "'\n";
+      return kExitBadInput;
+    }
+    trace.precision(9);
+    trace << kFlyTraceHeader << '\n';
+  }
+  const std::uint64_t seed = options.seed.value_or(scenario.seeds.simulation);
+  const sim::FlightSummary summary = sim::FlyWithLqr(setup, seed, [&](const sim::FlightStepRecord& r) {
+    if (trace.is_open()) WriteTraceRow(trace, r);
+  });
+  out << SummaryJson(scenario, options, seed, summary).dump() << '\n';
+  if (trace.is_open()) {
+    trace.flush();
+    if (!trace) {
+      err << "skyshield fly: writing the trace '" << options.trace_path << "' failed\n";
+      return kExitFailure;
+    }
+  }
+  return summary.completed && !summary.collided ? kExitOk : kExitFailure;
+}
+
+void AddFlyCommand(CLI::App& app) {
+  auto options = std::make_shared<FlyCommandOptions>();
+  CLI::App* fly = app.add_subcommand(
+      "fly", "Fly the simulated drone through a scenario in-process and print a JSON summary");
+  fly->add_option("-s,--scenario", options->scenario_path, "scenario file (text format)")->required();
+  fly->add_option("--controller", options->controller, "controller: lqr")
+      ->check(CLI::IsMember({"lqr"}))
+      ->capture_default_str();
+  fly->add_option("--seed", options->seed, "simulation seed (default: the scenario's)");
+  fly->add_option("--trace", options->trace_path,
+                  "write a CSV trace: time, state, measurement, goal, input, true disturbance");
+  fly->add_option("--calibrate-envelope", options->calibrate_envelope_flights,
+                  "derive the worst-case envelope from N LQR flights (seeds --seed ... , default "
+                  "1000 ...) and print the worst_case_envelope block")
+      ->check(CLI::PositiveNumber);
+  fly->callback([options]() {
+    throw CLI::RuntimeError(RunFlyCommand(*options, std::cout, std::cerr));
+  });
+}
+
+}  // namespace skyshield::cli

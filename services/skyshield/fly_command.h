@@ -1,0 +1,41 @@
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace skyshield::cli {
+
+/// Options of `skyshield fly`.
+struct FlyCommandOptions {
+  std::string scenario_path;
+  /// Only "lqr" so far (the shielded stack comes with the services).
+  std::string controller = "lqr";
+  /// Simulation seed; unset: the scenario's seeds.simulation (flight) or 1000 (calibration).
+  std::optional<std::uint64_t> seed;
+  /// CSV trace of every step (empty: none).
+  std::string trace_path;
+  /// > 0: calibrate the worst-case envelope over this many LQR flights (seeds seed … seed + N − 1)
+  /// instead of flying once, and print the scenario's worst_case_envelope block.
+  int calibrate_envelope_flights = 0;
+};
+
+/// The first line of the CSV trace (one row per control step, written by RunFlyCommand).
+extern const char* const kFlyTraceHeader;
+
+/// Flies the scenario in-process and writes the JSON summary to `out` (README "skyshield fly"), or,
+/// with calibrate_envelope_flights > 0, the calibrated worst_case_envelope block.
+/// Exit codes: 0 the flight completed without collision (every calibration flight did); 1 it
+/// collided or did not complete; 2 bad input (scenario, trace file, options), one line on `err`
+/// naming the file and the line:column or the field path.
+int RunFlyCommand(const FlyCommandOptions& options, std::ostream& out, std::ostream& err);
+
+/// `skyshield fly --scenario FILE [--controller lqr] [--seed S] [--trace FILE.csv]
+///                [--calibrate-envelope N]`. The callback throws CLI::RuntimeError carrying the exit
+/// code.
+void AddFlyCommand(CLI::App& app);
+
+}  // namespace skyshield::cli
