@@ -1,0 +1,13 @@
+#pragma once
+
+#include "config/scenario.h"
+#include "disturbance_predictor_core.h"
+
+namespace skyshield::disturbance_predictor {
+
+/// The scenario's part of the predictor's configuration: quadrotor (A_d, B_d, u_hover), control period and the
+/// DLU (horizon = the shield's, envelope = the scenario's worst case, restrictive iff the scenario's mode is
+/// restrictive). The drone id comes from the command line, as may an override of the mode.
+DisturbancePredictorConfig BuildDisturbancePredictorConfig(const config::Scenario& scenario);
+
+}  // namespace skyshield::disturbance_predictor

@@ -1,0 +1,76 @@
+#include "disturbance_predictor_node.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include <spdlog/spdlog.h>
+
+#include "dds/codec.h"
+#include "dds/qos_profiles.h"
+
+namespace skyshield::disturbance_predictor {
+namespace {
+
+// "0.973" or "n/a" before the first measured step.
+std::string Share(double share) {
+  if (std::isnan(share)) return "n/a";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4f", share);
+  return text;
+}
+
+}  // namespace
+
+DisturbancePredictorNode::DisturbancePredictorNode(const dds::Participant::Options& participant,
+                                                   DisturbancePredictorConfig config)
+    : core_(std::move(config)),
+      participant_(participant),
+      bounds_writer_(participant_, dds::kBoundsTopic),
+      health_(participant_, "disturbance_predictor", core_.drone_id()),
+      state_reader_(participant_, dds::kStateTopic,
+                    [this](msg::State&& m) { loop_.Post([this, s = dds::Decode(m)] { OnState(s); }); }) {
+  loop_.Every(std::chrono::seconds(1), [this] { PublishHealth(); });
+}
+
+int DisturbancePredictorNode::Run() {
+  spdlog::info("disturbance predictor running on domain {}{}", participant_.domain_id(),
+               core_.dlu().config().restrictive ? " (restrictive: worst case only)" : "");
+  loop_.Run();
+  const auto& c = core_.counters();
+  spdlog::info("disturbance predictor stopped: {} bounds ({} learned, {} worst case, {} warm-up), coverage {}, {} rejected samples",
+               c.bounds, c.learned, c.worst_case, c.warmup, Share(core_.dlu().coverage().in_force.Share()),
+               core_.rejections().total());
+  return 0;
+}
+
+void DisturbancePredictorNode::OnState(const loop::StateSample& state) {
+  if (auto bounds = core_.OnState(state)) {
+    bounds->stamp_ns = dds::NowNs();
+    if (!bounds_writer_.Write(dds::Encode(*bounds))) spdlog::warn("bounds {} could not be written", bounds->state_seq);
+  }
+}
+
+void DisturbancePredictorNode::PublishHealth() {
+  loop::HealthReport report;
+  const auto& c = core_.counters();
+  const auto& coverage = core_.dlu().coverage();
+  const uint64_t malformed = state_reader_.malformed();
+  // Degraded when a measured disturbance left the a-priori envelope (DESIGN §6: a finding) or a model failed.
+  const bool envelope_held = coverage.worst_case.inside_all == coverage.worst_case.steps;
+  report.status = envelope_held && core_.dlu().statistics().model_failures == 0 ? loop::HealthStatus::kOk
+                                                                                 : loop::HealthStatus::kDegraded;
+  report.processed = c.bounds;
+  report.rejected_samples = core_.rejections().total() + malformed;
+  report.latency_us_p50 = core_.predict_time_us().Percentile(50);
+  report.latency_us_p99 = core_.predict_time_us().Percentile(99);
+  report.detail = "coverage=" + Share(coverage.in_force.Share()) + " coverage_learned=" + Share(coverage.learned.Share()) +
+                  " coverage_worst_case=" + Share(coverage.worst_case.Share()) + " learned=" + std::to_string(c.learned) +
+                  " worst_case=" + std::to_string(c.worst_case) + " warmup=" + std::to_string(c.warmup) +
+                  " gaps=" + std::to_string(c.gaps) + " restarts=" + std::to_string(c.restarts) +
+                  " model_failures=" + std::to_string(core_.dlu().statistics().model_failures) +
+                  " malformed=" + std::to_string(malformed) +
+                  (core_.rejections().total() ? " rejected: " + core_.rejections().Summary() : "");
+  health_.Publish(std::move(report));
+}
+
+}  // namespace skyshield::disturbance_predictor

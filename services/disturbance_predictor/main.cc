@@ -1,0 +1,50 @@
+// disturbance_predictor: the disturbance learning unit of paper §IV-C as a service. Publishes the per-step
+// disturbance bounds for every state, learned online from the flight's own measured disturbances.
+#include <memory>
+
+#include <CLI/CLI.hpp>
+
+#include "config/scenario_loader.h"
+#include "dds/service_runtime.h"
+#include "disturbance_predictor_config.h"
+#include "disturbance_predictor_node.h"
+#include "util/input_error.h"
+
+namespace skyshield::disturbance_predictor {
+namespace {
+
+int Main(int argc, char** argv) {
+  CLI::App app{"Skyshield disturbance predictor: learned per-step disturbance bounds for the shield"};
+  dds::ServiceOptions options;
+  dds::AddServiceOptions(app, options);
+  bool restrictive = false;
+  bool learned = false;
+  auto* restrictive_flag =
+      app.add_flag("--restrictive", restrictive, "always publish the worst-case envelope (the paper's baseline)");
+  app.add_flag("--learned", learned, "publish learned bounds whatever the scenario's mode")->excludes(restrictive_flag);
+
+  return dds::RunServiceMain("disturbance_predictor", app, options, argc, argv, [&](auto set_stop) {
+    config::Scenario scenario;
+    try {
+      scenario = config::LoadScenarioFile(options.scenario_path);
+    } catch (const config::ScenarioSyntaxError& e) {
+      throw util::InputError("--scenario", e.what());
+    }
+    DisturbancePredictorConfig service_config = BuildDisturbancePredictorConfig(scenario);
+    service_config.drone_id = options.drone_id;
+    if (restrictive) service_config.dlu.restrictive = true;
+    if (learned) service_config.dlu.restrictive = false;
+
+    auto node = std::make_unique<DisturbancePredictorNode>(
+        dds::ParticipantOptionsFor("disturbance_predictor", options), std::move(service_config));
+    set_stop([&node] { node->Stop(); });
+    const int code = node->Run();
+    set_stop([] {});  // the node is about to go
+    return code;
+  });
+}
+
+}  // namespace
+}  // namespace skyshield::disturbance_predictor
+
+int main(int argc, char** argv) { return skyshield::disturbance_predictor::Main(argc, argv); }

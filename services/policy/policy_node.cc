@@ -1,0 +1,82 @@
+#include "policy_node.h"
+
+#include <spdlog/spdlog.h>
+
+#include "dds/codec.h"
+#include "dds/qos_profiles.h"
+#include "learning/policy_checkpoint.h"
+
+namespace skyshield::policy {
+
+PolicyNode::PolicyNode(const dds::Participant::Options& participant, PolicyConfig config)
+    : core_(std::move(config)),
+      participant_(participant),
+      proposal_writer_(participant_, dds::kProposalTopic),
+      health_(participant_, "policy", core_.drone_id()),
+      goal_reader_(participant_, dds::kGoalTopic,
+                   [this](msg::Goal&& m) { loop_.Post([this, s = dds::Decode(m)] { core_.OnGoal(s); TryPropose(); }); }),
+      command_reader_(participant_, dds::kCommandTopic, [this](msg::Command&& m) {
+        loop_.Post([this, s = dds::Decode(m)] {
+          core_.OnCommand(s);
+          AfterCommand();
+        });
+      }),
+      state_reader_(participant_, dds::kStateTopic, [this](msg::State&& m) {
+        loop_.Post([this, s = dds::Decode(m)] {
+          core_.OnState(s, Clock::now());
+          TryPropose();
+        });
+      }) {
+  loop_.Every(std::chrono::milliseconds(1), [this] { TryPropose(); });
+  loop_.Every(std::chrono::seconds(1), [this] { PublishHealth(); });
+}
+
+int PolicyNode::Run() {
+  spdlog::info("policy running on domain {} (policy version {})", participant_.domain_id(), core_.learner().trained_steps());
+  loop_.Run();
+  const auto& c = core_.counters();
+  spdlog::info("policy stopped: {} proposals, {} trained, {} skipped, {} rejected samples", c.proposals, c.trained, c.skipped,
+               core_.rejections().total());
+  try {
+    core_.WriteCheckpoint();
+  } catch (const learning::CheckpointError& e) {
+    spdlog::error("final checkpoint not written: {}", e.what());
+    return 1;
+  }
+  return 0;
+}
+
+void PolicyNode::TryPropose() {
+  if (auto proposal = core_.Poll(Clock::now())) {
+    proposal->stamp_ns = dds::NowNs();
+    if (!proposal_writer_.Write(dds::Encode(*proposal))) spdlog::warn("proposal {} could not be written", proposal->state_seq);
+  }
+}
+
+void PolicyNode::AfterCommand() {
+  if (core_.counters().checkpoint_failures != reported_checkpoint_failures_) {
+    reported_checkpoint_failures_ = core_.counters().checkpoint_failures;
+    spdlog::warn("checkpoint not written: {}", core_.last_checkpoint_error());
+  }
+}
+
+void PolicyNode::PublishHealth() {
+  loop::HealthReport report;
+  const auto& c = core_.counters();
+  const uint64_t malformed = state_reader_.malformed() + goal_reader_.malformed() + command_reader_.malformed();
+  report.status = core_.has_goal() && c.checkpoint_failures == 0 ? loop::HealthStatus::kOk : loop::HealthStatus::kDegraded;
+  report.processed = c.proposals;
+  report.rejected_samples = core_.rejections().total() + malformed;
+  report.timeouts = c.goal_timeouts;
+  report.latency_us_p50 = core_.propose_time_us().Percentile(50);
+  report.latency_us_p99 = core_.propose_time_us().Percentile(99);
+  report.detail = "trained=" + std::to_string(core_.learner().trained_steps()) +
+                  " skipped=" + std::to_string(core_.learner().skipped_steps()) + " proposals=" + std::to_string(c.proposals) +
+                  " unanswered=" + std::to_string(c.unanswered_proposals) + " without_goal=" + std::to_string(c.without_goal) +
+                  " checkpoints=" + std::to_string(c.checkpoints_written) + " checkpoint_failures=" +
+                  std::to_string(c.checkpoint_failures) + " malformed=" + std::to_string(malformed) +
+                  (core_.rejections().total() ? " rejected: " + core_.rejections().Summary() : "");
+  health_.Publish(std::move(report));
+}
+
+}  // namespace skyshield::policy

@@ -1,0 +1,3 @@
+skyshield_add_test(disturbance_predictor_test
+  SOURCES disturbance_predictor_core_test.cc
+  DEPS disturbance_predictor_core)
