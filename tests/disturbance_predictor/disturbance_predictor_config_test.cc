@@ -1,0 +1,52 @@
+// The scenario → DisturbancePredictorConfig mapping, on the shipped canyon scenario in both modes.
+#include "disturbance_predictor_config.h"
+
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "config/scenario_loader.h"
+
+namespace skyshield::disturbance_predictor {
+namespace {
+
+constexpr const char* kCanyon = "deploy/scenarios/canyon.textproto";
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(BuildDisturbancePredictorConfig, MapsTheScenarioInLearnedMode) {
+  const config::Scenario scenario = config::LoadScenarioFile(kCanyon);
+  ASSERT_EQ(scenario.mode, config::ShieldMode::kLearned);
+  const DisturbancePredictorConfig c = BuildDisturbancePredictorConfig(scenario);
+  EXPECT_EQ(c.quadrotor.mass_kg, scenario.quadrotor.mass_kg);
+  EXPECT_EQ(c.dt_s, scenario.control_period_s);
+  EXPECT_EQ(c.dlu.horizon, scenario.shield.horizon_steps);
+  EXPECT_EQ(c.dlu.learned_dimensions, scenario.dlu.learned_dimensions);
+  EXPECT_EQ(c.dlu.k_sigma, scenario.dlu.k_sigma);
+  EXPECT_EQ(c.dlu.min_training_samples, scenario.dlu.min_training_samples);
+  EXPECT_EQ(c.dlu.worst_case_lower, scenario.dlu.worst_case_lower);
+  EXPECT_EQ(c.dlu.worst_case_upper, scenario.dlu.worst_case_upper);
+  EXPECT_FALSE(c.dlu.restrictive);
+  EXPECT_EQ(c.drone_id, DisturbancePredictorConfig{}.drone_id);
+  EXPECT_NO_THROW(DisturbancePredictorCore core(c));
+}
+
+TEST(BuildDisturbancePredictorConfig, ARestrictiveScenarioGivesARestrictiveDlu) {
+  std::string text = ReadFile(kCanyon);
+  const std::string learned = "\nmode: SHIELD_MODE_LEARNED";
+  const size_t at = text.find(learned);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, learned.size(), "\nmode: SHIELD_MODE_RESTRICTIVE");
+  const config::Scenario scenario = config::ParseScenario(text, kCanyon);
+  ASSERT_EQ(scenario.mode, config::ShieldMode::kRestrictive);
+  EXPECT_TRUE(BuildDisturbancePredictorConfig(scenario).dlu.restrictive);
+}
+
+}  // namespace
+}  // namespace skyshield::disturbance_predictor
