@@ -18,7 +18,12 @@ DroneGatewayNode::DroneGatewayNode(const dds::Participant::Options& participant,
       truth_writer_(participant_, dds::kTruthTopic),
       health_(participant_, "drone_gateway", core_.drone_id()),
       goal_reader_(participant_, dds::kGoalTopic,
-                   [this](msg::Goal&& m) { loop_.Post([this, s = dds::Decode(m)] { core_.OnGoal(s); }); }),
+                   [this](msg::Goal&& m) {
+                     loop_.Post([this, s = dds::Decode(m)] {
+                       core_.OnGoal(s);
+                       StopIfFinished();
+                     });
+                   }),
       command_reader_(participant_, dds::kCommandTopic, [this](msg::Command&& m) {
         loop_.Post([this, s = dds::Decode(m)] {
           core_.OnCommand(s, Clock::now());
@@ -62,24 +67,24 @@ void DroneGatewayNode::PublishState() {
   core_.MarkPublished(Clock::now());
 }
 
+void DroneGatewayNode::StopIfFinished() {
+  if (!core_.finished() || loop_.stopped()) return;
+  spdlog::info("flight finished at step {}: {}", core_.step(), core_.finish_reason());
+  loop_.Stop();
+}
+
 void DroneGatewayNode::StepLockstep() {
   if (core_.finished() || !core_.ReadyToAdvance(Clock::now())) return;
   core_.Advance(Clock::now());
   PublishState();
-  if (core_.finished()) {
-    spdlog::info("flight finished: {}", core_.finish_reason());
-    loop_.Stop();
-  }
+  StopIfFinished();
 }
 
 void DroneGatewayNode::StepRealTime() {
   if (core_.finished()) return;
   core_.Advance(Clock::now());
   PublishState();
-  if (core_.finished()) {
-    spdlog::info("flight finished: {}", core_.finish_reason());
-    loop_.Stop();
-  }
+  StopIfFinished();
 }
 
 void DroneGatewayNode::PublishHealth() {

@@ -33,6 +33,7 @@ class DroneGatewayNode {
   void PublishState();
   void StepLockstep();
   void StepRealTime();
+  void StopIfFinished();
   void PublishHealth();
 
   util::EventLoop loop_;
