@@ -6,3 +6,7 @@ skyshield_add_test(disturbance_predictor_test
 skyshield_add_test(disturbance_predictor_config_test
   SOURCES disturbance_predictor_config_test.cc
   DEPS disturbance_predictor_config)
+
+skyshield_add_benchmark(disturbance_predictor_benchmark
+  SOURCES disturbance_predictor_benchmark.cc
+  DEPS disturbance_predictor_core)

@@ -6,3 +6,7 @@ skyshield_add_test(policy_test
 skyshield_add_test(policy_config_test
   SOURCES policy_config_test.cc
   DEPS policy_config)
+
+skyshield_add_benchmark(policy_benchmark
+  SOURCES policy_benchmark.cc
+  DEPS policy_core)
