@@ -1,0 +1,5 @@
+skyshield_add_test(recording_test
+  SOURCES
+    recording_format_test.cc
+    recording_reader_writer_test.cc
+  DEPS skyshield::recording)
