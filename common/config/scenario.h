@@ -59,7 +59,8 @@ struct Scenario {
   /// Horizon = shield.horizon_steps, envelope = worst_case_envelope, restrictive = (mode ==
   /// kRestrictive).
   learning::DluConfig dlu;
-  /// Action centre u_hover and half range from U (GaussianMlpConfig::ForInputBox), seeds from `seeds`.
+  /// Action centre u_hover and half range from U (GaussianMlpConfig::ForInputBox), seeds from
+  /// `seeds`.
   learning::LearningControllerConfig policy;
   /// Drone, world, field and sensors of the simulation (quadrotor and control period as above).
   sim::SimConfig sim;

@@ -1,5 +1,8 @@
 #include "config/scenario_loader.h"
 
+#include <google/protobuf/io/tokenizer.h>
+#include <google/protobuf/text_format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -9,17 +12,14 @@
 #include <string>
 #include <vector>
 
-#include <google/protobuf/io/tokenizer.h>
-#include <google/protobuf/text_format.h>
-
 #include "util/input_error.h"
 #include "util/json_fields.h"
 
 namespace skyshield::config {
 namespace {
 
-using util::InputError;
 using util::IndexPath;
+using util::InputError;
 using util::JoinPath;
 
 constexpr double kPi = 3.14159265358979323846;
@@ -70,8 +70,8 @@ long long IntIn(long long v, long long lo, long long hi, const std::string& path
 template <typename Repeated>
 void RequireSize(const Repeated& r, int size, const std::string& path) {
   if (r.size() != size) {
-    throw InputError(path, "expected " + std::to_string(size) + " values, got " +
-                               std::to_string(r.size()));
+    throw InputError(
+        path, "expected " + std::to_string(size) + " values, got " + std::to_string(r.size()));
   }
 }
 
@@ -137,21 +137,28 @@ dynamics::QuadrotorParams ReadQuadrotor(const proto::Drone& d) {
   const std::string path = "drone";
   dynamics::QuadrotorParams q;
   if (d.has_mass_kg()) q.mass_kg = InClosed(d.mass_kg(), 1e-4, 1e3, JoinPath(path, "mass_kg"));
-  if (d.has_gravity_mps2()) q.gravity_mps2 = Positive(d.gravity_mps2(), JoinPath(path, "gravity_mps2"));
-  if (d.has_thrust_min_n()) q.thrust_min_n = NonNegative(d.thrust_min_n(), JoinPath(path, "thrust_min_n"));
-  if (d.has_thrust_max_n()) q.thrust_max_n = Positive(d.thrust_max_n(), JoinPath(path, "thrust_max_n"));
-  if (d.has_max_tilt_rad()) q.max_tilt_rad = Finite(d.max_tilt_rad(), JoinPath(path, "max_tilt_rad"));
+  if (d.has_gravity_mps2())
+    q.gravity_mps2 = Positive(d.gravity_mps2(), JoinPath(path, "gravity_mps2"));
+  if (d.has_thrust_min_n())
+    q.thrust_min_n = NonNegative(d.thrust_min_n(), JoinPath(path, "thrust_min_n"));
+  if (d.has_thrust_max_n())
+    q.thrust_max_n = Positive(d.thrust_max_n(), JoinPath(path, "thrust_max_n"));
+  if (d.has_max_tilt_rad())
+    q.max_tilt_rad = Finite(d.max_tilt_rad(), JoinPath(path, "max_tilt_rad"));
   if (!(q.max_tilt_rad > 0.0 && q.max_tilt_rad < kPi / 2.0)) {
-    throw InputError(JoinPath(path, "max_tilt_rad"), "must be in (0, pi/2), got " + Num(q.max_tilt_rad));
+    throw InputError(JoinPath(path, "max_tilt_rad"),
+                     "must be in (0, pi/2), got " + Num(q.max_tilt_rad));
   }
   const double hover_n = q.HoverThrustN();
   if (q.thrust_max_n <= hover_n) {
-    throw InputError(JoinPath(path, "thrust_max_n"),
-                     "must exceed the hover thrust m g = " + Num(hover_n) + " N, got " + Num(q.thrust_max_n));
+    throw InputError(
+        JoinPath(path, "thrust_max_n"),
+        "must exceed the hover thrust m g = " + Num(hover_n) + " N, got " + Num(q.thrust_max_n));
   }
   if (q.thrust_min_n >= hover_n) {
-    throw InputError(JoinPath(path, "thrust_min_n"),
-                     "must be below the hover thrust m g = " + Num(hover_n) + " N, got " + Num(q.thrust_min_n));
+    throw InputError(
+        JoinPath(path, "thrust_min_n"),
+        "must be below the hover thrust m g = " + Num(hover_n) + " N, got " + Num(q.thrust_min_n));
   }
   LibraryCheck(path, [&] { q.Validate(); });
   return q;
@@ -177,7 +184,8 @@ control::LqrWeights ReadLqr(const proto::Control& c, const dynamics::QuadrotorPa
 void ReadShield(const proto::Shield& s, shield::ShieldParams* out) {
   const std::string path = "shield";
   if (s.has_horizon_steps()) {
-    out->horizon_steps = static_cast<int>(IntIn(s.horizon_steps(), 1, 200, JoinPath(path, "horizon_steps")));
+    out->horizon_steps =
+        static_cast<int>(IntIn(s.horizon_steps(), 1, 200, JoinPath(path, "horizon_steps")));
   }
   if (s.target_half_widths_size() > 0) {
     const std::string p = JoinPath(path, "target_half_widths");
@@ -186,11 +194,12 @@ void ReadShield(const proto::Shield& s, shield::ShieldParams* out) {
   }
 }
 
-// Strict convexity of a polygon given in either orientation (as zonotope::ConvexPrism demands), with
-// a message naming the first offending vertex.
+// Strict convexity of a polygon given in either orientation (as zonotope::ConvexPrism demands),
+// with a message naming the first offending vertex.
 void CheckConvexPolygon(const std::vector<Eigen::Vector2d>& v, const std::string& path) {
   const int n = static_cast<int>(v.size());
-  if (n < 3) throw InputError(path, "a polygon needs at least 3 vertices, got " + std::to_string(n));
+  if (n < 3)
+    throw InputError(path, "a polygon needs at least 3 vertices, got " + std::to_string(n));
   int sign = 0;
   double turning = 0.0;
   for (int i = 0; i < n; ++i) {
@@ -202,11 +211,13 @@ void CheckConvexPolygon(const std::vector<Eigen::Vector2d>& v, const std::string
     }
     const double cross = e1.x() * e2.y() - e1.y() * e2.x();
     if (std::abs(cross) <= 1e-12 * e1.norm() * e2.norm()) {
-      throw InputError(path, "not convex: collinear edges at vertex " + std::to_string((i + 1) % n));
+      throw InputError(path,
+                       "not convex: collinear edges at vertex " + std::to_string((i + 1) % n));
     }
     const int s = cross > 0.0 ? 1 : -1;
     if (sign != 0 && s != sign) {
-      throw InputError(path, "not convex (turns both ways at vertex " + std::to_string((i + 1) % n) + ")");
+      throw InputError(
+          path, "not convex (turns both ways at vertex " + std::to_string((i + 1) % n) + ")");
     }
     sign = s;
     turning += std::atan2(cross, e1.dot(e2));
@@ -219,13 +230,15 @@ void CheckConvexPolygon(const std::vector<Eigen::Vector2d>& v, const std::string
 
 sim::World ReadWorld(const proto::World& w) {
   const std::string path = "world";
-  const double floor_z = w.has_floor_z_m() ? Finite(w.floor_z_m(), JoinPath(path, "floor_z_m")) : 0.0;
+  const double floor_z =
+      w.has_floor_z_m() ? Finite(w.floor_z_m(), JoinPath(path, "floor_z_m")) : 0.0;
   std::vector<sim::WallPiece> walls;
   std::set<std::string> names;
   for (int i = 0; i < w.walls_size(); ++i) {
     const proto::Wall& wall = w.walls(i);
     const std::string wp = IndexPath(JoinPath(path, "walls"), i);
-    if (wall.name().empty()) throw InputError(JoinPath(wp, "name"), "missing: every wall piece needs a name");
+    if (wall.name().empty())
+      throw InputError(JoinPath(wp, "name"), "missing: every wall piece needs a name");
     if (!names.insert(wall.name()).second) {
       throw InputError(JoinPath(wp, "name"), "duplicate wall name '" + wall.name() + "'");
     }
@@ -237,11 +250,14 @@ sim::World ReadWorld(const proto::World& w) {
                            Finite(wall.polygon_xy(k).y(), JoinPath(vp, "y")));
     }
     CheckConvexPolygon(polygon, pp);
-    const double z_min = wall.has_z_min_m() ? Finite(wall.z_min_m(), JoinPath(wp, "z_min_m")) : floor_z;
-    if (!wall.has_z_max_m()) throw InputError(JoinPath(wp, "z_max_m"), "missing: the wall's top height");
+    const double z_min =
+        wall.has_z_min_m() ? Finite(wall.z_min_m(), JoinPath(wp, "z_min_m")) : floor_z;
+    if (!wall.has_z_max_m())
+      throw InputError(JoinPath(wp, "z_max_m"), "missing: the wall's top height");
     const double z_max = Finite(wall.z_max_m(), JoinPath(wp, "z_max_m"));
     if (z_max <= z_min) {
-      throw InputError(JoinPath(wp, "z_max_m"), "must be > z_min_m = " + Num(z_min) + ", got " + Num(z_max));
+      throw InputError(JoinPath(wp, "z_max_m"),
+                       "must be > z_min_m = " + Num(z_min) + ", got " + Num(z_max));
     }
     try {
       walls.push_back({wall.name(), wall.group(), zonotope::ConvexPrism(polygon, z_min, z_max)});
@@ -267,9 +283,12 @@ sim::World ReadWorld(const proto::World& w) {
   if (w.has_canyon()) {
     const auto& c = w.canyon();
     const std::string cp = JoinPath(path, "canyon");
-    if (c.has_entrance_y_m()) r.entrance_y_m = Finite(c.entrance_y_m(), JoinPath(cp, "entrance_y_m"));
-    if (c.has_narrow_y_min_m()) r.narrow_y_min_m = Finite(c.narrow_y_min_m(), JoinPath(cp, "narrow_y_min_m"));
-    if (c.has_narrow_y_max_m()) r.narrow_y_max_m = Finite(c.narrow_y_max_m(), JoinPath(cp, "narrow_y_max_m"));
+    if (c.has_entrance_y_m())
+      r.entrance_y_m = Finite(c.entrance_y_m(), JoinPath(cp, "entrance_y_m"));
+    if (c.has_narrow_y_min_m())
+      r.narrow_y_min_m = Finite(c.narrow_y_min_m(), JoinPath(cp, "narrow_y_min_m"));
+    if (c.has_narrow_y_max_m())
+      r.narrow_y_max_m = Finite(c.narrow_y_max_m(), JoinPath(cp, "narrow_y_max_m"));
     if (c.has_exit_y_m()) r.exit_y_m = Finite(c.exit_y_m(), JoinPath(cp, "exit_y_m"));
   }
   LibraryCheck(JoinPath(path, "canyon"), [&] { r.Validate(); });
@@ -279,13 +298,24 @@ sim::World ReadWorld(const proto::World& w) {
 sim::DisturbanceFieldConfig ReadField(const proto::DisturbanceField& f) {
   const std::string path = "field";
   sim::DisturbanceFieldConfig c;
-  if (f.has_wall_decay_length_m()) c.wall_decay_length_m = Positive(f.wall_decay_length_m(), JoinPath(path, "wall_decay_length_m"));
-  if (f.has_wall_mean_accel_mps2()) c.wall_mean_accel_mps2 = Finite(f.wall_mean_accel_mps2(), JoinPath(path, "wall_mean_accel_mps2"));
-  if (f.has_calm_turbulence_std_mps2()) c.calm_turbulence_std_mps2 = NonNegativeVec3(f.calm_turbulence_std_mps2(), JoinPath(path, "calm_turbulence_std_mps2"));
-  if (f.has_wall_turbulence_std_mps2()) c.wall_turbulence_std_mps2 = NonNegativeVec3(f.wall_turbulence_std_mps2(), JoinPath(path, "wall_turbulence_std_mps2"));
-  if (f.has_turbulence_correlation_time_s()) c.turbulence_correlation_time_s = Positive(f.turbulence_correlation_time_s(), JoinPath(path, "turbulence_correlation_time_s"));
+  if (f.has_wall_decay_length_m())
+    c.wall_decay_length_m =
+        Positive(f.wall_decay_length_m(), JoinPath(path, "wall_decay_length_m"));
+  if (f.has_wall_mean_accel_mps2())
+    c.wall_mean_accel_mps2 =
+        Finite(f.wall_mean_accel_mps2(), JoinPath(path, "wall_mean_accel_mps2"));
+  if (f.has_calm_turbulence_std_mps2())
+    c.calm_turbulence_std_mps2 =
+        NonNegativeVec3(f.calm_turbulence_std_mps2(), JoinPath(path, "calm_turbulence_std_mps2"));
+  if (f.has_wall_turbulence_std_mps2())
+    c.wall_turbulence_std_mps2 =
+        NonNegativeVec3(f.wall_turbulence_std_mps2(), JoinPath(path, "wall_turbulence_std_mps2"));
+  if (f.has_turbulence_correlation_time_s())
+    c.turbulence_correlation_time_s = Positive(f.turbulence_correlation_time_s(),
+                                               JoinPath(path, "turbulence_correlation_time_s"));
   if (f.has_ground_effect()) c.ground_effect = f.ground_effect();
-  if (f.has_rotor_radius_m()) c.rotor_radius_m = Positive(f.rotor_radius_m(), JoinPath(path, "rotor_radius_m"));
+  if (f.has_rotor_radius_m())
+    c.rotor_radius_m = Positive(f.rotor_radius_m(), JoinPath(path, "rotor_radius_m"));
   LibraryCheck(path, [&] { c.Validate(); });
   return c;
 }
@@ -294,25 +324,35 @@ void ReadSimulation(const proto::Simulation& s, sim::SimConfig* c, double* max_d
   const std::string path = "simulation";
   sim::DroneSimConfig& d = c->drone;
   if (s.has_substeps_per_period()) {
-    d.substeps_per_period = static_cast<int>(IntIn(s.substeps_per_period(), 1, 100000, JoinPath(path, "substeps_per_period")));
+    d.substeps_per_period = static_cast<int>(
+        IntIn(s.substeps_per_period(), 1, 100000, JoinPath(path, "substeps_per_period")));
   }
   if (c->SubstepS() > kMaxSubstepS * (1.0 + 1e-12)) {
     throw InputError(JoinPath(path, "substeps_per_period"),
-                     "the RK4 rate " + Num(1.0 / c->SubstepS()) + " Hz is below 500 Hz (control period " +
-                         Num(c->control_period_s) + " s / " + std::to_string(d.substeps_per_period) + " substeps)");
+                     "the RK4 rate " + Num(1.0 / c->SubstepS()) +
+                         " Hz is below 500 Hz (control period " + Num(c->control_period_s) +
+                         " s / " + std::to_string(d.substeps_per_period) + " substeps)");
   }
   if (s.has_mocap_period_substeps()) {
-    d.mocap_period_substeps = static_cast<int>(IntIn(s.mocap_period_substeps(), 1, 100000, JoinPath(path, "mocap_period_substeps")));
+    d.mocap_period_substeps = static_cast<int>(
+        IntIn(s.mocap_period_substeps(), 1, 100000, JoinPath(path, "mocap_period_substeps")));
   }
   if (d.substeps_per_period % d.mocap_period_substeps != 0) {
     throw InputError(JoinPath(path, "mocap_period_substeps"),
-                     "must divide substeps_per_period = " + std::to_string(d.substeps_per_period) + ", got " +
-                         std::to_string(d.mocap_period_substeps));
+                     "must divide substeps_per_period = " + std::to_string(d.substeps_per_period) +
+                         ", got " + std::to_string(d.mocap_period_substeps));
   }
-  if (s.has_mocap_noise_std_m()) d.mocap_noise_std_m = InClosed(s.mocap_noise_std_m(), 0.0, 0.1, JoinPath(path, "mocap_noise_std_m"));
-  if (s.has_velocity_filter_accel_std_mps2()) d.velocity_filter_accel_std_mps2 = Positive(s.velocity_filter_accel_std_mps2(), JoinPath(path, "velocity_filter_accel_std_mps2"));
-  if (s.has_max_touchdown_speed_mps()) d.max_touchdown_speed_mps = Positive(s.max_touchdown_speed_mps(), JoinPath(path, "max_touchdown_speed_mps"));
-  if (s.has_max_duration_s()) *max_duration_s = InClosed(s.max_duration_s(), 1e-3, 1e7, JoinPath(path, "max_duration_s"));
+  if (s.has_mocap_noise_std_m())
+    d.mocap_noise_std_m =
+        InClosed(s.mocap_noise_std_m(), 0.0, 0.1, JoinPath(path, "mocap_noise_std_m"));
+  if (s.has_velocity_filter_accel_std_mps2())
+    d.velocity_filter_accel_std_mps2 = Positive(s.velocity_filter_accel_std_mps2(),
+                                                JoinPath(path, "velocity_filter_accel_std_mps2"));
+  if (s.has_max_touchdown_speed_mps())
+    d.max_touchdown_speed_mps =
+        Positive(s.max_touchdown_speed_mps(), JoinPath(path, "max_touchdown_speed_mps"));
+  if (s.has_max_duration_s())
+    *max_duration_s = InClosed(s.max_duration_s(), 1e-3, 1e7, JoinPath(path, "max_duration_s"));
 }
 
 mission::FlightPlanConfig ReadFlightPlan(const proto::FlightPlan& f, double rest_z_m) {
@@ -323,31 +363,46 @@ mission::FlightPlanConfig ReadFlightPlan(const proto::FlightPlan& f, double rest
     c.start_xy_m = Eigen::Vector2d(Finite(f.start_xy_m().x(), JoinPath(path, "start_xy_m.x")),
                                    Finite(f.start_xy_m().y(), JoinPath(path, "start_xy_m.y")));
   }
-  if (f.has_flight_altitude_m()) c.flight_altitude_m = Positive(f.flight_altitude_m(), JoinPath(path, "flight_altitude_m"));
-  if (f.has_vertical_speed_mps()) c.vertical_speed_mps = Positive(f.vertical_speed_mps(), JoinPath(path, "vertical_speed_mps"));
-  if (f.has_coarse_step_m()) c.coarse_step_m = Positive(f.coarse_step_m(), JoinPath(path, "coarse_step_m"));
-  if (f.has_coarse_until_y_m()) c.coarse_until_y_m = Finite(f.coarse_until_y_m(), JoinPath(path, "coarse_until_y_m"));
+  if (f.has_flight_altitude_m())
+    c.flight_altitude_m = Positive(f.flight_altitude_m(), JoinPath(path, "flight_altitude_m"));
+  if (f.has_vertical_speed_mps())
+    c.vertical_speed_mps = Positive(f.vertical_speed_mps(), JoinPath(path, "vertical_speed_mps"));
+  if (f.has_coarse_step_m())
+    c.coarse_step_m = Positive(f.coarse_step_m(), JoinPath(path, "coarse_step_m"));
+  if (f.has_coarse_until_y_m())
+    c.coarse_until_y_m = Finite(f.coarse_until_y_m(), JoinPath(path, "coarse_until_y_m"));
   if (f.has_fine_step_m()) c.fine_step_m = Positive(f.fine_step_m(), JoinPath(path, "fine_step_m"));
   if (f.has_end_y_m()) c.end_y_m = Finite(f.end_y_m(), JoinPath(path, "end_y_m"));
-  if (f.has_landing_altitude_m()) c.landing_altitude_m = Finite(f.landing_altitude_m(), JoinPath(path, "landing_altitude_m"));
-  if (f.has_position_tolerance_m()) c.position_tolerance_m = Positive(f.position_tolerance_m(), JoinPath(path, "position_tolerance_m"));
-  if (f.has_velocity_tolerance_mps()) c.velocity_tolerance_mps = Positive(f.velocity_tolerance_mps(), JoinPath(path, "velocity_tolerance_mps"));
-  if (f.has_stable_steps()) c.stable_steps = static_cast<int>(IntIn(f.stable_steps(), 1, 1000000, JoinPath(path, "stable_steps")));
-  if (f.has_min_goal_dwell_s()) c.min_goal_dwell_s = NonNegative(f.min_goal_dwell_s(), JoinPath(path, "min_goal_dwell_s"));
-  if (f.has_goal_timeout_s()) c.goal_timeout_s = Positive(f.goal_timeout_s(), JoinPath(path, "goal_timeout_s"));
+  if (f.has_landing_altitude_m())
+    c.landing_altitude_m = Finite(f.landing_altitude_m(), JoinPath(path, "landing_altitude_m"));
+  if (f.has_position_tolerance_m())
+    c.position_tolerance_m =
+        Positive(f.position_tolerance_m(), JoinPath(path, "position_tolerance_m"));
+  if (f.has_velocity_tolerance_mps())
+    c.velocity_tolerance_mps =
+        Positive(f.velocity_tolerance_mps(), JoinPath(path, "velocity_tolerance_mps"));
+  if (f.has_stable_steps())
+    c.stable_steps =
+        static_cast<int>(IntIn(f.stable_steps(), 1, 1000000, JoinPath(path, "stable_steps")));
+  if (f.has_min_goal_dwell_s())
+    c.min_goal_dwell_s = NonNegative(f.min_goal_dwell_s(), JoinPath(path, "min_goal_dwell_s"));
+  if (f.has_goal_timeout_s())
+    c.goal_timeout_s = Positive(f.goal_timeout_s(), JoinPath(path, "goal_timeout_s"));
 
   if (c.coarse_until_y_m < c.start_xy_m.y()) {
-    throw InputError(JoinPath(path, "coarse_until_y_m"),
-                     "must be >= start_xy_m.y = " + Num(c.start_xy_m.y()) + ", got " + Num(c.coarse_until_y_m));
+    throw InputError(
+        JoinPath(path, "coarse_until_y_m"),
+        "must be >= start_xy_m.y = " + Num(c.start_xy_m.y()) + ", got " + Num(c.coarse_until_y_m));
   }
   if (c.end_y_m <= c.coarse_until_y_m) {
-    throw InputError(JoinPath(path, "end_y_m"),
-                     "must be > coarse_until_y_m = " + Num(c.coarse_until_y_m) + ", got " + Num(c.end_y_m));
+    throw InputError(
+        JoinPath(path, "end_y_m"),
+        "must be > coarse_until_y_m = " + Num(c.coarse_until_y_m) + ", got " + Num(c.end_y_m));
   }
   if (c.landing_altitude_m < rest_z_m - 1e-9) {
     throw InputError(JoinPath(path, "landing_altitude_m"),
-                     "must be >= the rest height floor + footprint z = " + Num(rest_z_m) + " m, got " +
-                         Num(c.landing_altitude_m));
+                     "must be >= the rest height floor + footprint z = " + Num(rest_z_m) +
+                         " m, got " + Num(c.landing_altitude_m));
   }
   if (c.landing_altitude_m >= c.flight_altitude_m) {
     throw InputError(JoinPath(path, "landing_altitude_m"),
@@ -356,7 +411,8 @@ mission::FlightPlanConfig ReadFlightPlan(const proto::FlightPlan& f, double rest
   }
   if (c.goal_timeout_s <= c.min_goal_dwell_s) {
     throw InputError(JoinPath(path, "goal_timeout_s"),
-                     "must be > min_goal_dwell_s = " + Num(c.min_goal_dwell_s) + ", got " + Num(c.goal_timeout_s));
+                     "must be > min_goal_dwell_s = " + Num(c.min_goal_dwell_s) + ", got " +
+                         Num(c.goal_timeout_s));
   }
   LibraryCheck(path, [&] { c.Validate(); });
   return c;
@@ -372,22 +428,26 @@ learning::DluConfig ReadDlu(const proto::Dlu& d, int horizon_steps) {
     std::set<int> seen;
     for (int i = 0; i < d.learned_dimensions_size(); ++i) {
       const int dim = static_cast<int>(IntIn(d.learned_dimensions(i), 0, 5, IndexPath(p, i)));
-      if (!seen.insert(dim).second) throw InputError(IndexPath(p, i), "duplicate dimension " + std::to_string(dim));
+      if (!seen.insert(dim).second)
+        throw InputError(IndexPath(p, i), "duplicate dimension " + std::to_string(dim));
       c.learned_dimensions.push_back(dim);
     }
   }
   if (d.has_k_sigma()) c.k_sigma = Positive(d.k_sigma(), JoinPath(path, "k_sigma"));
   if (d.has_min_training_samples()) {
-    c.min_training_samples = static_cast<int>(IntIn(d.min_training_samples(), 1, 100000000, JoinPath(path, "min_training_samples")));
+    c.min_training_samples = static_cast<int>(
+        IntIn(d.min_training_samples(), 1, 100000000, JoinPath(path, "min_training_samples")));
   }
-  if (d.has_max_abs_value()) c.max_abs_value = Positive(d.max_abs_value(), JoinPath(path, "max_abs_value"));
+  if (d.has_max_abs_value())
+    c.max_abs_value = Positive(d.max_abs_value(), JoinPath(path, "max_abs_value"));
   if (d.has_log_capacity()) {
-    c.log_capacity = static_cast<int>(IntIn(d.log_capacity(), 1, 10000000, JoinPath(path, "log_capacity")));
+    c.log_capacity =
+        static_cast<int>(IntIn(d.log_capacity(), 1, 10000000, JoinPath(path, "log_capacity")));
   }
   if (c.log_capacity < 2 * horizon_steps + 1) {
-    throw InputError(JoinPath(path, "log_capacity"),
-                     "must be >= 2 * shield.horizon_steps + 1 = " + std::to_string(2 * horizon_steps + 1) +
-                         ", got " + std::to_string(c.log_capacity));
+    throw InputError(JoinPath(path, "log_capacity"), "must be >= 2 * shield.horizon_steps + 1 = " +
+                                                         std::to_string(2 * horizon_steps + 1) +
+                                                         ", got " + std::to_string(c.log_capacity));
   }
   if (d.has_center_targets()) c.center_targets = d.center_targets();
   if (d.has_sgd()) {
@@ -406,30 +466,38 @@ learning::DluConfig ReadDlu(const proto::Dlu& d, int horizon_steps) {
     if (k.has_target_coverage()) {
       o.target_coverage = Finite(k.target_coverage(), JoinPath(kp, "target_coverage"));
       if (!(o.target_coverage > 0.0 && o.target_coverage < 1.0)) {
-        throw InputError(JoinPath(kp, "target_coverage"), "must be in (0, 1), got " + Num(o.target_coverage));
+        throw InputError(JoinPath(kp, "target_coverage"),
+                         "must be in (0, 1), got " + Num(o.target_coverage));
       }
     }
-    if (k.has_window()) o.window = static_cast<int>(IntIn(k.window(), 1, 10000000, JoinPath(kp, "window")));
-    if (k.has_min_samples()) o.min_samples = static_cast<int>(IntIn(k.min_samples(), 1, 10000000, JoinPath(kp, "min_samples")));
+    if (k.has_window())
+      o.window = static_cast<int>(IntIn(k.window(), 1, 10000000, JoinPath(kp, "window")));
+    if (k.has_min_samples())
+      o.min_samples =
+          static_cast<int>(IntIn(k.min_samples(), 1, 10000000, JoinPath(kp, "min_samples")));
     if (o.min_samples > o.window) {
       throw InputError(JoinPath(kp, "min_samples"),
-                       "must be <= window = " + std::to_string(o.window) + ", got " + std::to_string(o.min_samples));
+                       "must be <= window = " + std::to_string(o.window) + ", got " +
+                           std::to_string(o.min_samples));
     }
     if (k.has_k_min()) o.k_min = Positive(k.k_min(), JoinPath(kp, "k_min"));
     if (k.has_k_max()) o.k_max = Positive(k.k_max(), JoinPath(kp, "k_max"));
     if (o.k_max < o.k_min) {
-      throw InputError(JoinPath(kp, "k_max"), "must be >= k_min = " + Num(o.k_min) + ", got " + Num(o.k_max));
+      throw InputError(JoinPath(kp, "k_max"),
+                       "must be >= k_min = " + Num(o.k_min) + ", got " + Num(o.k_max));
     }
   }
   return c;
 }
 
-learning::LearningControllerConfig ReadPolicy(const proto::Policy& p, const dynamics::QuadrotorParams& q,
+learning::LearningControllerConfig ReadPolicy(const proto::Policy& p,
+                                              const dynamics::QuadrotorParams& q,
                                               const ScenarioSeeds& seeds) {
   const std::string path = "policy";
   learning::LearningControllerConfig c;
   LibraryCheck(path, [&] {
-    c.policy = learning::GaussianMlpConfig::ForInputBox(q.HoverInput(), q.InputLower(), q.InputUpper());
+    c.policy =
+        learning::GaussianMlpConfig::ForInputBox(q.HoverInput(), q.InputLower(), q.InputUpper());
   });
   c.policy.init_seed = seeds.policy_init;
   c.sampling_seed = seeds.policy_sampling;
@@ -438,14 +506,18 @@ learning::LearningControllerConfig ReadPolicy(const proto::Policy& p, const dyna
     IntIn(p.hidden_sizes_size(), 1, 16, hp + " (count)");
     c.policy.hidden_sizes.clear();
     for (int i = 0; i < p.hidden_sizes_size(); ++i) {
-      c.policy.hidden_sizes.push_back(static_cast<int>(IntIn(p.hidden_sizes(i), 1, 4096, IndexPath(hp, i))));
+      c.policy.hidden_sizes.push_back(
+          static_cast<int>(IntIn(p.hidden_sizes(i), 1, 4096, IndexPath(hp, i))));
     }
   }
-  if (p.has_log_std_min()) c.policy.log_std_min = Finite(p.log_std_min(), JoinPath(path, "log_std_min"));
-  if (p.has_log_std_max()) c.policy.log_std_max = Finite(p.log_std_max(), JoinPath(path, "log_std_max"));
+  if (p.has_log_std_min())
+    c.policy.log_std_min = Finite(p.log_std_min(), JoinPath(path, "log_std_min"));
+  if (p.has_log_std_max())
+    c.policy.log_std_max = Finite(p.log_std_max(), JoinPath(path, "log_std_max"));
   if (c.policy.log_std_max < c.policy.log_std_min) {
     throw InputError(JoinPath(path, "log_std_max"),
-                     "must be >= log_std_min = " + Num(c.policy.log_std_min) + ", got " + Num(c.policy.log_std_max));
+                     "must be >= log_std_min = " + Num(c.policy.log_std_min) + ", got " +
+                         Num(c.policy.log_std_max));
   }
   if (p.initial_log_std_size() > 0) {
     const std::string ip = JoinPath(path, "initial_log_std");
@@ -458,7 +530,8 @@ learning::LearningControllerConfig ReadPolicy(const proto::Policy& p, const dyna
   if (p.has_adam()) {
     const auto& a = p.adam();
     const std::string ap = JoinPath(path, "adam");
-    if (a.has_learning_rate()) c.adam.learning_rate = Positive(a.learning_rate(), JoinPath(ap, "learning_rate"));
+    if (a.has_learning_rate())
+      c.adam.learning_rate = Positive(a.learning_rate(), JoinPath(ap, "learning_rate"));
     if (a.has_beta1()) c.adam.beta1 = Finite(a.beta1(), JoinPath(ap, "beta1"));
     if (a.has_beta2()) c.adam.beta2 = Finite(a.beta2(), JoinPath(ap, "beta2"));
     if (a.has_epsilon()) c.adam.epsilon = Positive(a.epsilon(), JoinPath(ap, "epsilon"));
@@ -496,7 +569,8 @@ void ReadEnvelope(const proto::Scenario& s, bool require_envelope, Scenario* out
     return;
   }
   if (!s.has_worst_case_envelope()) {
-    throw InputError(path, "missing: derive it with `skyshield fly --scenario FILE --calibrate-envelope N`");
+    throw InputError(
+        path, "missing: derive it with `skyshield fly --scenario FILE --calibrate-envelope N`");
   }
   const proto::WorstCaseEnvelope& e = s.worst_case_envelope();
   out->worst_case_envelope.lower = FiniteVector(e.lower(), 6, JoinPath(path, "lower"));
@@ -504,12 +578,15 @@ void ReadEnvelope(const proto::Scenario& s, bool require_envelope, Scenario* out
   for (int i = 0; i < 6; ++i) {
     if (out->worst_case_envelope.upper(i) < out->worst_case_envelope.lower(i)) {
       throw InputError(IndexPath(JoinPath(path, "upper"), i),
-                       "must be >= lower[" + std::to_string(i) + "] = " + Num(out->worst_case_envelope.lower(i)) +
-                           ", got " + Num(out->worst_case_envelope.upper(i)));
+                       "must be >= lower[" + std::to_string(i) +
+                           "] = " + Num(out->worst_case_envelope.lower(i)) + ", got " +
+                           Num(out->worst_case_envelope.upper(i)));
     }
   }
-  if (e.has_margin()) out->envelope_provenance.margin = InClosed(e.margin(), 1.0, 100.0, JoinPath(path, "margin"));
-  out->envelope_provenance.calibration_seeds.assign(e.calibration_seeds().begin(), e.calibration_seeds().end());
+  if (e.has_margin())
+    out->envelope_provenance.margin = InClosed(e.margin(), 1.0, 100.0, JoinPath(path, "margin"));
+  out->envelope_provenance.calibration_seeds.assign(e.calibration_seeds().begin(),
+                                                    e.calibration_seeds().end());
   out->envelope_provenance.text = e.provenance();
 }
 
@@ -537,7 +614,8 @@ learning::DluConfig Scenario::DluConfigFor(ShieldMode m) const {
 
 ScenarioSyntaxError::ScenarioSyntaxError(const std::string& source, int line, int column,
                                          const std::string& message)
-    : std::runtime_error(source + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + message),
+    : std::runtime_error(source + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
+                         message),
       line_(line),
       column_(column) {}
 
@@ -562,7 +640,8 @@ Scenario ScenarioFromProto(const proto::Scenario& s, bool require_envelope) {
   out.name = s.name();
   out.description = s.description();
   out.mode = ReadMode(s.mode(), "mode");
-  if (!s.has_world()) throw InputError("world", "missing: the scenario needs a world (walls may be empty)");
+  if (!s.has_world())
+    throw InputError("world", "missing: the scenario needs a world (walls may be empty)");
 
   out.quadrotor = ReadQuadrotor(s.drone());
   if (s.control().has_period_s()) {
@@ -578,8 +657,8 @@ Scenario ScenarioFromProto(const proto::Scenario& s, bool require_envelope) {
         PositiveVec3(s.drone().footprint_half_extents_m(), "drone.footprint_half_extents_m");
   }
   if (s.drone().has_attitude_time_constant_s()) {
-    out.sim.drone.attitude_time_constant_s =
-        InClosed(s.drone().attitude_time_constant_s(), 1e-4, 10.0, "drone.attitude_time_constant_s");
+    out.sim.drone.attitude_time_constant_s = InClosed(s.drone().attitude_time_constant_s(), 1e-4,
+                                                      10.0, "drone.attitude_time_constant_s");
   }
   out.sim.world = ReadWorld(s.world());
   out.sim.field = ReadField(s.field());
@@ -611,12 +690,14 @@ Scenario ScenarioFromProto(const proto::Scenario& s, bool require_envelope) {
 
   const double rest_z = out.sim.world.floor_z_m() + out.sim.drone.footprint_half_extents_m.z();
   out.flight_plan = ReadFlightPlan(s.flight_plan(), rest_z);
-  const Eigen::Vector3d start(out.flight_plan.start_xy_m.x(), out.flight_plan.start_xy_m.y(), rest_z);
+  const Eigen::Vector3d start(out.flight_plan.start_xy_m.x(), out.flight_plan.start_xy_m.y(),
+                              rest_z);
   const sim::FootprintClearance clearance =
       out.sim.world.Clearance(start, out.sim.drone.footprint_half_extents_m);
   if (clearance.wall_clearance_m <= 0.0) {
-    throw InputError("flight_plan.start_xy_m", "the drone's footprint at the start touches wall '" +
-                                                   out.sim.world.walls()[clearance.nearest_wall].name + "'");
+    throw InputError("flight_plan.start_xy_m",
+                     "the drone's footprint at the start touches wall '" +
+                         out.sim.world.walls()[clearance.nearest_wall].name + "'");
   }
 
   if (s.has_experiment()) {
@@ -640,7 +721,8 @@ Scenario ScenarioFromProto(const proto::Scenario& s, bool require_envelope) {
   return out;
 }
 
-Scenario ParseScenario(const std::string& text, const std::string& source_name, bool require_envelope) {
+Scenario ParseScenario(const std::string& text, const std::string& source_name,
+                       bool require_envelope) {
   return ScenarioFromProto(ParseScenarioText(text, source_name), require_envelope);
 }
 
@@ -653,7 +735,8 @@ Scenario LoadScenarioFile(const std::string& path, bool require_envelope) {
   return ParseScenario(text.str(), path, require_envelope);
 }
 
-std::string FormatEnvelopeTextproto(const sim::EnvelopeCalibration& c, const std::string& scenario_path) {
+std::string FormatEnvelopeTextproto(const sim::EnvelopeCalibration& c,
+                                    const std::string& scenario_path) {
   std::ostringstream out;
   const auto list = [](const dynamics::State& v) {
     std::string s = "[";
@@ -673,7 +756,8 @@ std::string FormatEnvelopeTextproto(const sim::EnvelopeCalibration& c, const std
   out << "  calibration_seeds: " << seeds << "\n";
   out << "  provenance: \"+/- margin * max |w_t| of the measured per-step disturbance over "
       << c.samples << " airborne steps of " << c.seeds.size() << " LQR flights"
-      << (c.failed_flights > 0 ? " (" + std::to_string(c.failed_flights) + " did not complete)" : "")
+      << (c.failed_flights > 0 ? " (" + std::to_string(c.failed_flights) + " did not complete)"
+                               : "")
       << "\"\n";
   out << "}\n";
   return out.str();

@@ -8,13 +8,14 @@
 #include "sim/closed_loop_flight.h"
 
 // Reading a scenario: text format → proto (syntax, unknown fields: line and column) → validated
-// Scenario (ranges, sizes, non-finite numbers, geometry: the field's path). Both errors are bad input
-// (exit code 2 in the CLI).
+// Scenario (ranges, sizes, non-finite numbers, geometry: the field's path). Both errors are bad
+// input (exit code 2 in the CLI).
 
 namespace skyshield::config {
 
-/// A text-format error: `<source>:<line>:<column>: <parser message>` (lines and columns from 1), e.g.
-/// `canyon.textproto:12:5: Message type "skyshield.config.proto.World" has no field named "wals".`
+/// A text-format error: `<source>:<line>:<column>: <parser message>` (lines and columns from 1),
+/// e.g. `canyon.textproto:12:5: Message type "skyshield.config.proto.World" has no field named
+/// "wals".`
 class ScenarioSyntaxError : public std::runtime_error {
  public:
   ScenarioSyntaxError(const std::string& source, int line, int column, const std::string& message);
@@ -32,13 +33,13 @@ class ScenarioSyntaxError : public std::runtime_error {
 proto::Scenario ParseScenarioText(const std::string& text, const std::string& source_name);
 
 /// Validates every field and builds the Scenario. Each problem is reported with the field's path in
-/// the text format, e.g. `field 'world.walls[2].polygon_xy': not convex (turns both ways at vertex 3)`.
-/// Checks: required fields present (name, mode, world, worst_case_envelope); every number finite;
-/// ranges (the libraries' preconditions, each on its own field); repeated fields of the documented
-/// size; wall polygons with >= 3 vertices, strictly convex, non-degenerate, z_min < z_max, unique
-/// names; cross-field consistency (hover possible inside U, initial log-std inside its clamp,
-/// log_capacity >= 2N + 1, RK4 rate >= 500 Hz, landing altitude at or above the rest height, the
-/// start footprint clear of every wall).
+/// the text format, e.g. `field 'world.walls[2].polygon_xy': not convex (turns both ways at vertex
+/// 3)`. Checks: required fields present (name, mode, world, worst_case_envelope); every number
+/// finite; ranges (the libraries' preconditions, each on its own field); repeated fields of the
+/// documented size; wall polygons with >= 3 vertices, strictly convex, non-degenerate, z_min <
+/// z_max, unique names; cross-field consistency (hover possible inside U, initial log-std inside
+/// its clamp, log_capacity >= 2N + 1, RK4 rate >= 500 Hz, landing altitude at or above the rest
+/// height, the start footprint clear of every wall).
 /// @param require_envelope false only to calibrate the envelope itself (`skyshield fly
 ///        --calibrate-envelope`): a missing worst_case_envelope then leaves
 ///        Scenario::has_worst_case_envelope false (a present one is still validated).

@@ -6,6 +6,13 @@
 #include <string>
 
 namespace skyshield::mission {
+namespace {
+
+// Times are sums of control periods: a dwell of 10 s after 500 steps of 0.02 s may come out as
+// 9.999999999999998 s. Differences within this count as equal.
+constexpr double kTimeTolS = 1e-9;
+
+}  // namespace
 
 const char* FlightPhaseName(FlightPhase phase) {
   switch (phase) {
@@ -42,7 +49,8 @@ dynamics::State FlightPlan::GoalAt(double time_s, bool* ramp_done) const {
   }
   // A vertical ramp: take-off (index 0) from the first measured altitude up, landing (n + 1) down.
   const bool takeoff = index == 0;
-  const Eigen::Vector2d xy = takeoff ? config_.start_xy_m : Eigen::Vector2d(waypoints_.back().head<2>());
+  const Eigen::Vector2d xy =
+      takeoff ? config_.start_xy_m : Eigen::Vector2d(waypoints_.back().head<2>());
   const double target_z = takeoff ? config_.flight_altitude_m : config_.landing_altitude_m;
   const double distance = target_z - ramp_from_z_m_;
   // Smoothstep z = z₀ + Δ (3s² − 2s³), s = t/T, peak speed 1.5 |Δ|/T = vertical_speed_mps.
@@ -94,10 +102,9 @@ PlanStep FlightPlan::Update(double time_s, const dynamics::State& measured) {
 
   bool ramp_done = true;
   current_.goal = GoalAt(time_s, &ramp_done);
-  const bool within = (measured.head<3>() - current_.goal.head<3>()).norm() <
-                          config_.position_tolerance_m &&
-                      (measured.tail<3>() - current_.goal.tail<3>()).norm() <
-                          config_.velocity_tolerance_mps;
+  const bool within =
+      (measured.head<3>() - current_.goal.head<3>()).norm() < config_.position_tolerance_m &&
+      (measured.tail<3>() - current_.goal.tail<3>()).norm() < config_.velocity_tolerance_mps;
   stable_count_ = ramp_done && within ? stable_count_ + 1 : 0;
 
   const int last_index = plan_length() - 1;
@@ -106,7 +113,7 @@ PlanStep FlightPlan::Update(double time_s, const dynamics::State& measured) {
     current_.phase = FlightPhase::kFinished;
     return current_;
   }
-  if (stabilized && time_s - issued_time_s_ >= config_.min_goal_dwell_s) {
+  if (stabilized && time_s - issued_time_s_ >= config_.min_goal_dwell_s - kTimeTolS) {
     Issue(current_.plan_index + 1, time_s);
     current_.goal = GoalAt(time_s, &ramp_done);
     return current_;

@@ -1,14 +1,14 @@
 #pragma once
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "dynamics/quadrotor_params.h"
 #include "mission/flight_plan_config.h"
 
 // The flight plan of paper §V-B as a state machine fed with the measured state once per control
-// step (DESIGN §6). Used by the in-process flight (sim/closed_loop_flight.h) and the mission service.
+// step (DESIGN §6). Used by the in-process flight (sim/closed_loop_flight.h) and the mission
+// service.
 
 namespace skyshield::mission {
 
@@ -34,18 +34,19 @@ struct PlanStep {
   bool goal_changed = false;
 };
 
-/// Paper §V-B: "the goal updates are given every 10 seconds with the additional restriction that the
-/// drone has to first stabilize well enough around the desired state before the next goal position
-/// is sent … the position and velocity errors [must] be less than 0.075 m and 0.1 m/s respectively
-/// for the last 25 time steps".
+/// Paper §V-B: "the goal updates are given every 10 seconds with the additional restriction that
+/// the drone has to first stabilize well enough around the desired state before the next goal
+/// position is sent … the position and velocity errors [must] be less than 0.075 m and 0.1 m/s
+/// respectively for the last 25 time steps".
 ///
 /// Rule, evaluated on each Update(t, x̂) with the measured state x̂ at time t against the current
 /// goal g(t):
 ///   stable ← stable + 1 if ‖p̂ − p_g‖₂ < tol_p and ‖v̂ − v_g‖₂ < tol_v, else 0;
 ///   the goal advances iff its ramp (if any) has ended, stable ≥ stable_steps and
-///   t − t_issued ≥ min_goal_dwell_s; the new goal is returned for this very step, with t_issued ← t
-///   and stable ← 0. The landing goal, once stable for stable_steps steps, finishes the plan (no dwell:
-///   no new goal is sent). A goal still not advanced at t − t_issued > goal_timeout_s times out.
+///   t − t_issued ≥ min_goal_dwell_s (within 1e-9 s); the new goal is returned for this very step,
+///   with t_issued ← t and stable ← 0. The landing goal, once stable for stable_steps steps,
+///   finishes the plan (no dwell: no new goal is sent). A goal still not advanced at t − t_issued >
+///   goal_timeout_s times out.
 /// Take-off ramps from the altitude measured at the first Update, landing from the flight altitude,
 /// along a smoothstep z(s) = z₀ + Δ (3s² − 2s³), s = (t − t_issued)/T ∈ [0, 1], whose speed
 /// v_z = 6Δ s(1 − s)/T starts and ends at 0 and peaks at vertical_speed_mps (T = 1.5 |Δ| /

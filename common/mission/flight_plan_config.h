@@ -1,8 +1,7 @@
 #pragma once
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 // Configuration of the paper's flight plan through the canyon (paper §V-B, DESIGN §6).
 
@@ -12,8 +11,8 @@ namespace skyshield::mission {
 /// goal along +y by coarse_step_m (0.10 m) until coarse_until_y_m (the canyon entrance, 1 m), then
 /// by fine_step_m (0.05 m) until end_y_m (past the canyon), then land. A new goal is issued only
 /// when the drone has been stabilized around the current one (position error < position_tolerance_m
-/// and velocity error < velocity_tolerance_mps for the last stable_steps steps: the paper's 0.075 m,
-/// 0.1 m/s, 25 steps) and at most one goal per min_goal_dwell_s (the paper's 10 s).
+/// and velocity error < velocity_tolerance_mps for the last stable_steps steps: the paper's 0.075
+/// m, 0.1 m/s, 25 steps) and at most one goal per min_goal_dwell_s (the paper's 10 s).
 ///
 /// Take-off and landing are smooth vertical ramps of the goal (as the Crazyflie's high-level
 /// commander flies them), so that neither asks for a height change the LQR would answer with
@@ -53,7 +52,8 @@ struct FlightPlanConfig {
   /// @throws std::invalid_argument if any number is non-finite.
   /// @throws std::invalid_argument if flight_altitude_m <= 0 or vertical_speed_mps <= 0.
   /// @throws std::invalid_argument if coarse_step_m <= 0 or fine_step_m <= 0.
-  /// @throws std::invalid_argument if coarse_until_y_m < start_xy_m.y() or end_y_m <= coarse_until_y_m.
+  /// @throws std::invalid_argument if coarse_until_y_m < start_xy_m.y() or end_y_m <=
+  /// coarse_until_y_m.
   /// @throws std::invalid_argument if landing_altitude_m is not in [0, flight_altitude_m).
   /// @throws std::invalid_argument if position_tolerance_m <= 0 or velocity_tolerance_mps <= 0.
   /// @throws std::invalid_argument if stable_steps < 1.
@@ -62,9 +62,10 @@ struct FlightPlanConfig {
   void Validate() const;
 
   /// The y of the traverse goals in order: y₀ + k·coarse_step_m while below coarse_until_y_m, then
-  /// coarse_until_y_m itself, then coarse_until_y_m + j·fine_step_m while below end_y_m, then end_y_m
-  /// (a shorter last step where a range is not a whole number of steps; a value within 1e-9 m of a
-  /// range end is that end). For the defaults: 0.1, 0.2, …, 1.0, 1.05, 1.10, …, 1.9 (28 goals).
+  /// coarse_until_y_m itself, then coarse_until_y_m + j·fine_step_m while below end_y_m, then
+  /// end_y_m (a shorter last step where a range is not a whole number of steps; a value within 1e-9
+  /// m of a range end is that end). For the defaults: 0.1, 0.2, …, 1.0, 1.05, 1.10, …, 1.9 (28
+  /// goals).
   /// @throws std::invalid_argument if the config is invalid (Validate).
   std::vector<double> TraverseGoalsY() const;
 };

@@ -17,8 +17,8 @@ struct AlphaBetaGains {
 /// (a piecewise-constant random acceleration of standard deviation σ_a, position measurements of
 /// standard deviation σ_n every T seconds), in terms of the tracking index λ = σ_a T² / σ_n
 /// (Kalata 1984, "The tracking index: a generalized parameter for α-β and α-β-γ target trackers",
-/// IEEE TAES 20(2); Bar-Shalom, Li & Kirubarajan 2001, "Estimation with Applications to Tracking and
-/// Navigation", §6.5):
+/// IEEE TAES 20(2); Bar-Shalom, Li & Kirubarajan 2001, "Estimation with Applications to Tracking
+/// and Navigation", §6.5):
 ///   α = −(λ² + 8λ − (λ + 4) √(λ² + 8λ)) / 8,   β = (λ² + 4λ − λ √(λ² + 8λ)) / 4.
 /// @param process_accel_std_mps2 σ_a > 0; @param measurement_std_m σ_n > 0; @param period_s T > 0.
 /// @throws std::invalid_argument if an argument is not finite and > 0.

@@ -61,7 +61,8 @@ FlightSummary FlyWithLqr(const FlightSetup& setup, std::uint64_t seed,
   return FlyClosedLoop(setup, seed, MakeLqrController(lqr), on_step);
 }
 
-FlightSummary FlyClosedLoop(const FlightSetup& setup, std::uint64_t seed, const Controller& controller,
+FlightSummary FlyClosedLoop(const FlightSetup& setup, std::uint64_t seed,
+                            const Controller& controller,
                             const std::function<void(const FlightStepRecord&)>& on_step) {
   setup.Validate();
   const SimConfig& sc = setup.sim;
@@ -98,8 +99,9 @@ FlightSummary FlyClosedLoop(const FlightSetup& setup, std::uint64_t seed, const 
     record.plan = plan_step;
     record.command = controller(measurement, plan_step);
     if (!record.command.allFinite()) {
-      throw std::invalid_argument("FlyClosedLoop: the controller returned a non-finite command at t = " +
-                                  std::to_string(t));
+      throw std::invalid_argument(
+          "FlyClosedLoop: the controller returned a non-finite command at t = " +
+          std::to_string(t));
     }
     const Measurement next = drone.Step(record.command);
     const Truth& truth = drone.truth();
@@ -149,8 +151,8 @@ FlightSummary FlyClosedLoop(const FlightSetup& setup, std::uint64_t seed, const 
   return summary;
 }
 
-EnvelopeCalibration CalibrateEnvelope(const FlightSetup& setup, const std::vector<std::uint64_t>& seeds,
-                                      double margin) {
+EnvelopeCalibration CalibrateEnvelope(const FlightSetup& setup,
+                                      const std::vector<std::uint64_t>& seeds, double margin) {
   if (seeds.empty()) throw std::invalid_argument("CalibrateEnvelope: no seeds");
   if (!std::isfinite(margin) || margin < 1.0) {
     throw std::invalid_argument("CalibrateEnvelope: margin must be finite and >= 1, got " +

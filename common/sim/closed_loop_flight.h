@@ -1,12 +1,11 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "control/lqr_backup_controller.h"
 #include "dynamics/quadrotor_params.h"
@@ -37,9 +36,9 @@ struct FlightSetup {
 /// The command for one step from the measurement and the plan's goal.
 using Controller = std::function<dynamics::Input(const Measurement&, const mission::PlanStep&)>;
 
-/// The paper's replacement controller alone (§III-A: "a linear quadratic regulator designed according
-/// to the undisturbed version of the linearized dynamics") as a Controller:
-/// u = lqr.Command(x̂, g). The controller is copied into the closure.
+/// The paper's replacement controller alone (§III-A: "a linear quadratic regulator designed
+/// according to the undisturbed version of the linearized dynamics") as a Controller: u =
+/// lqr.Command(x̂, g). The controller is copied into the closure.
 Controller MakeLqrController(const control::LqrBackupController& lqr);
 
 /// One control step, reported after it was applied.
@@ -111,7 +110,8 @@ struct FlightSummary {
 /// @param seed the simulation seed (SimulatedDrone).
 /// @throws std::invalid_argument if setup is invalid (FlightSetup::Validate) or the controller
 ///         returns a non-finite command.
-FlightSummary FlyClosedLoop(const FlightSetup& setup, std::uint64_t seed, const Controller& controller,
+FlightSummary FlyClosedLoop(const FlightSetup& setup, std::uint64_t seed,
+                            const Controller& controller,
                             const std::function<void(const FlightStepRecord&)>& on_step = {});
 
 /// FlyClosedLoop with MakeLqrController on the hover model at the control period.
@@ -135,7 +135,7 @@ struct EnvelopeCalibration {
 /// airborne step (excluding steps with floor contact, where the linear model does not apply) and
 /// returns EnvelopeFromSamples(samples, margin).
 /// @throws std::invalid_argument if seeds is empty, margin < 1, or setup is invalid.
-EnvelopeCalibration CalibrateEnvelope(const FlightSetup& setup, const std::vector<std::uint64_t>& seeds,
-                                      double margin);
+EnvelopeCalibration CalibrateEnvelope(const FlightSetup& setup,
+                                      const std::vector<std::uint64_t>& seeds, double margin);
 
 }  // namespace skyshield::sim

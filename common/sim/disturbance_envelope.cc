@@ -18,14 +18,15 @@ void DisturbanceEnvelope::Validate() const {
   }
   for (int i = 0; i < dynamics::kStateSize; ++i) {
     if (lower(i) > upper(i)) {
-      throw std::invalid_argument("DisturbanceEnvelope: lower[" + std::to_string(i) + "] = " +
-                                  std::to_string(lower(i)) + " exceeds upper = " +
-                                  std::to_string(upper(i)));
+      throw std::invalid_argument("DisturbanceEnvelope: lower[" + std::to_string(i) +
+                                  "] = " + std::to_string(lower(i)) +
+                                  " exceeds upper = " + std::to_string(upper(i)));
     }
   }
 }
 
-DisturbanceEnvelope EnvelopeFromSamples(const std::vector<dynamics::State>& samples, double margin) {
+DisturbanceEnvelope EnvelopeFromSamples(const std::vector<dynamics::State>& samples,
+                                        double margin) {
   if (samples.empty()) {
     throw std::invalid_argument("EnvelopeFromSamples: no samples");
   }
@@ -55,9 +56,9 @@ void EnvelopeCheck::Add(const DisturbanceEnvelope& envelope, const dynamics::Sta
     }
     const double half_width = 0.5 * (envelope.upper(i) - envelope.lower(i));
     const double offset = std::abs(w(i) - 0.5 * (envelope.upper(i) + envelope.lower(i)));
-    const double ratio = half_width > 0.0 ? offset / half_width
-                                          : (offset > 0.0 ? std::numeric_limits<double>::infinity()
-                                                          : 0.0);
+    const double ratio = half_width > 0.0
+                             ? offset / half_width
+                             : (offset > 0.0 ? std::numeric_limits<double>::infinity() : 0.0);
     largest_ratio_[i] = std::max(largest_ratio_[i], ratio);
   }
   if (outside) ++outside_steps_;
@@ -79,8 +80,9 @@ double EnvelopeCheck::OutsideFraction() const {
 std::array<double, 6> EnvelopeCheck::OutsideFractionPerDimension() const {
   std::array<double, 6> f{};
   for (int i = 0; i < dynamics::kStateSize; ++i) {
-    f[i] = steps_ == 0 ? 0.0
-                       : static_cast<double>(outside_per_dimension_[i]) / static_cast<double>(steps_);
+    f[i] = steps_ == 0
+               ? 0.0
+               : static_cast<double>(outside_per_dimension_[i]) / static_cast<double>(steps_);
   }
   return f;
 }

@@ -6,9 +6,9 @@
 
 #include "dynamics/quadrotor_params.h"
 
-// The a-priori worst-case per-step disturbance envelope of the restrictive mode (paper §VI, DESIGN §4
-// and §6): derived from the disturbance w_t measured over calibration flights, with a margin, and
-// checked against the w_t of other flights.
+// The a-priori worst-case per-step disturbance envelope of the restrictive mode (paper §VI, DESIGN
+// §4 and §6): derived from the disturbance w_t measured over calibration flights, with a margin,
+// and checked against the w_t of other flights.
 
 namespace skyshield::sim {
 
@@ -23,9 +23,10 @@ struct DisturbanceEnvelope {
   void Validate() const;
 };
 
-/// The symmetric envelope ±margin · max_t |w_t,i| per dimension i over the samples (DESIGN §6: "derive
-/// it from measured w_t over flights with margin"). Symmetric because a controller flying differently
-/// from the calibration flights (e.g. the learning controller) meets the field from other sides.
+/// The symmetric envelope ±margin · max_t |w_t,i| per dimension i over the samples (DESIGN §6:
+/// "derive it from measured w_t over flights with margin"). Symmetric because a controller flying
+/// differently from the calibration flights (e.g. the learning controller) meets the field from
+/// other sides.
 /// @param samples measured w_t, at least one.
 /// @param margin factor >= 1.
 /// @throws std::invalid_argument if samples is empty or has a non-finite entry, or margin is not
@@ -44,13 +45,15 @@ class EnvelopeCheck {
   std::int64_t steps() const { return steps_; }
   /// Steps with some component outside.
   std::int64_t outside_steps() const { return outside_steps_; }
-  const std::array<std::int64_t, 6>& outside_per_dimension() const { return outside_per_dimension_; }
+  const std::array<std::int64_t, 6>& outside_per_dimension() const {
+    return outside_per_dimension_;
+  }
   /// outside_steps / steps (0 without steps).
   double OutsideFraction() const;
   /// Per dimension, steps outside / steps.
   std::array<double, 6> OutsideFractionPerDimension() const;
-  /// The largest |w_i| / envelope half-width seen per dimension (how close to the edge; > 1 outside),
-  /// measured from the envelope's midpoint.
+  /// The largest |w_i| / envelope half-width seen per dimension (how close to the edge; > 1
+  /// outside), measured from the envelope's midpoint.
   const std::array<double, 6>& largest_ratio() const { return largest_ratio_; }
 
  private:

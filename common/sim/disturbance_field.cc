@@ -46,6 +46,7 @@ FieldSample DisturbanceField::Sample(const Eigen::Vector3d& p) const {
     PointPrismDistance nearest;
     nearest.distance_m = std::numeric_limits<double>::infinity();
     for (int index : group) {
+      if (world_.wall_bounds()[index].DistanceToPoint(p) >= nearest.distance_m) continue;
       const PointPrismDistance d = DistancePointToPrism(p, walls[index].prism);
       if (d.distance_m < nearest.distance_m) nearest = d;
     }
@@ -65,8 +66,9 @@ Eigen::Vector3d DisturbanceField::AccelerationMps2(const Eigen::Vector3d& p) con
 
 void DisturbanceField::AdvanceTurbulence(double h_s) {
   if (!std::isfinite(h_s) || h_s <= 0.0) {
-    throw std::invalid_argument("DisturbanceField::AdvanceTurbulence: h_s must be finite and > 0, got " +
-                                std::to_string(h_s));
+    throw std::invalid_argument(
+        "DisturbanceField::AdvanceTurbulence: h_s must be finite and > 0, got " +
+        std::to_string(h_s));
   }
   const double rho = std::exp(-h_s / config_.turbulence_correlation_time_s);
   const double innovation = std::sqrt(1.0 - rho * rho);
@@ -75,7 +77,8 @@ void DisturbanceField::AdvanceTurbulence(double h_s) {
 
 double DisturbanceField::GroundEffectThrustFactor(double height_m) const {
   if (!std::isfinite(height_m)) {
-    throw std::invalid_argument("DisturbanceField::GroundEffectThrustFactor: height_m must be finite");
+    throw std::invalid_argument(
+        "DisturbanceField::GroundEffectThrustFactor: height_m must be finite");
   }
   if (!config_.ground_effect) return 1.0;
   const double h = std::max(height_m, config_.rotor_radius_m);

@@ -1,8 +1,7 @@
 #pragma once
 
-#include <cstdint>
-
 #include <Eigen/Core>
+#include <cstdint>
 
 #include "sim/random_source.h"
 #include "sim/world.h"
@@ -18,8 +17,9 @@ namespace skyshield::sim {
 struct DisturbanceFieldConfig {
   /// L: distance over which a wall's influence falls by e, m (> 0).
   double wall_decay_length_m = 0.15;
-  /// a_w: mean acceleration per unit of a wall's influence, along the direction from the wall to the
-  /// drone, m/s² (> 0 pushes away from the wall: reflected downwash; < 0 would pull towards it).
+  /// a_w: mean acceleration per unit of a wall's influence, along the direction from the wall to
+  /// the drone, m/s² (> 0 pushes away from the wall: reflected downwash; < 0 would pull towards
+  /// it).
   double wall_mean_accel_mps2 = 0.5;
   /// σ₀: turbulence standard deviation in calm air, per axis x, y, z, m/s² (>= 0).
   Eigen::Vector3d calm_turbulence_std_mps2 = Eigen::Vector3d(0.1, 0.1, 0.1);
@@ -32,7 +32,8 @@ struct DisturbanceFieldConfig {
   /// Rotor radius R for the ground effect, m (> 0); the Crazyflie's 45 mm propellers.
   double rotor_radius_m = 0.0225;
 
-  /// @throws std::invalid_argument if a value is non-finite, L <= 0, τ_c <= 0, R <= 0, or a standard
+  /// @throws std::invalid_argument if a value is non-finite, L <= 0, τ_c <= 0, R <= 0, or a
+  /// standard
   ///         deviation is negative.
   void Validate() const;
 };
@@ -41,7 +42,8 @@ struct DisturbanceFieldConfig {
 struct FieldSample {
   /// c(p) = Σ_walls exp(−d_w(p)/L), d_w the distance of p to the nearest piece of wall w.
   double confinement = 0.0;
-  /// a_mean(p) = a_w Σ_walls exp(−d_w/L) n_w, n_w the unit direction from wall w's nearest point to p.
+  /// a_mean(p) = a_w Σ_walls exp(−d_w/L) n_w, n_w the unit direction from wall w's nearest point to
+  /// p.
   Eigen::Vector3d mean_accel_mps2 = Eigen::Vector3d::Zero();
   /// σ(p) = σ₀ + σ_w c(p) (per axis).
   Eigen::Vector3d turbulence_std_mps2 = Eigen::Vector3d::Zero();
@@ -69,10 +71,10 @@ class DisturbanceField {
   /// η(t), the unit turbulence state.
   const Eigen::Vector3d& turbulence_state() const { return eta_; }
 
-  /// Cheeseman & Bennett (1955), "The effect of the ground on a helicopter rotor in forward flight",
-  /// ARC R&M 3021: T_IGE / T_OGE = 1 / (1 − (R / 4h)²) at height h of the rotor above the floor,
-  /// with h clamped to >= R (the formula's pole is at h = R/4; the factor is at most 16/15). 1 when
-  /// ground_effect is off.
+  /// Cheeseman & Bennett (1955), "The effect of the ground on a helicopter rotor in forward
+  /// flight", ARC R&M 3021: T_IGE / T_OGE = 1 / (1 − (R / 4h)²) at height h of the rotor above the
+  /// floor, with h clamped to >= R (the formula's pole is at h = R/4; the factor is at most 16/15).
+  /// 1 when ground_effect is off.
   /// @throws std::invalid_argument if height_m is non-finite.
   double GroundEffectThrustFactor(double height_m) const;
 

@@ -45,7 +45,8 @@ double DistanceToRectangle(const Eigen::Vector2d& q, const Eigen::Vector2d& c,
 
 }  // namespace
 
-PointPrismDistance DistancePointToPrism(const Eigen::Vector3d& q, const zonotope::ConvexPrism& prism) {
+PointPrismDistance DistancePointToPrism(const Eigen::Vector3d& q,
+                                        const zonotope::ConvexPrism& prism) {
   if (!q.allFinite()) {
     throw std::invalid_argument("DistancePointToPrism: the query point has a non-finite entry");
   }

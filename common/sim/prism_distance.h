@@ -25,18 +25,19 @@ struct PointPrismDistance {
 /// dist(q, P)² = dist(q_xy, polygon)² + dist(q_z, [z_min, z_max])²; the polygon distance is the
 /// smallest distance to an edge segment when q_xy is outside (edge tests a_k·q > b_k), else 0.
 /// @throws std::invalid_argument if q is non-finite.
-PointPrismDistance DistancePointToPrism(const Eigen::Vector3d& q, const zonotope::ConvexPrism& prism);
+PointPrismDistance DistancePointToPrism(const Eigen::Vector3d& q,
+                                        const zonotope::ConvexPrism& prism);
 
 /// Signed distance between an axis-aligned box B = center ± half_extents and a prism P:
 /// when disjoint, the exact Euclidean distance min ‖b − p‖ (b ∈ B, p ∈ P); when they overlap, minus
 /// the smallest separating-axis penetration (≤ 0), so 0 means touching.
 ///
-/// Algorithm: B and P are both products (rectangle × interval, polygon × interval), so their distance
-/// is √(d_xy² + d_z²) of the planar distance d_xy of rectangle and polygon and the interval gap d_z.
-/// The rectangle and the convex polygon are disjoint iff one of the axes e_x, e_y and the polygon's
-/// edge normals separates them (separating axis theorem, e.g. Gottschalk, Lin & Manocha 1996); then
-/// d_xy is the smallest vertex-to-edge distance between the two (the distance of disjoint convex
-/// polygons is attained at a vertex of one of them).
+/// Algorithm: B and P are both products (rectangle × interval, polygon × interval), so their
+/// distance is √(d_xy² + d_z²) of the planar distance d_xy of rectangle and polygon and the
+/// interval gap d_z. The rectangle and the convex polygon are disjoint iff one of the axes e_x, e_y
+/// and the polygon's edge normals separates them (separating axis theorem, e.g. Gottschalk, Lin &
+/// Manocha 1996); then d_xy is the smallest vertex-to-edge distance between the two (the distance
+/// of disjoint convex polygons is attained at a vertex of one of them).
 /// @param half_extents ≥ 0 per axis.
 /// @throws std::invalid_argument if center or half_extents is non-finite or half_extents < 0.
 double SignedDistanceBoxToPrism(const Eigen::Vector3d& center, const Eigen::Vector3d& half_extents,

@@ -13,9 +13,9 @@ namespace skyshield::sim {
 /// source of randomness does not shift the other.
 std::uint64_t SplitMix64(std::uint64_t seed, std::uint64_t index);
 
-/// Standard normal draws from std::mt19937_64 by the Marsaglia polar method (Marsaglia & Bray 1964).
-/// Unlike std::normal_distribution, whose algorithm the C++ standard leaves to the library, the
-/// sequence is the same on every platform for a given seed (mt19937_64's output is specified).
+/// Standard normal draws from std::mt19937_64 by the Marsaglia polar method (Marsaglia & Bray
+/// 1964). Unlike std::normal_distribution, whose algorithm the C++ standard leaves to the library,
+/// the sequence is the same on every platform for a given seed (mt19937_64's output is specified).
 class GaussianSource {
  public:
   explicit GaussianSource(std::uint64_t seed) : engine_(seed) {}

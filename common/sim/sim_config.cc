@@ -11,8 +11,8 @@ constexpr double kMaxSubstepS = 1.0 / 500.0;
 
 void RequirePositive(double value, const char* name) {
   if (!std::isfinite(value) || value <= 0.0) {
-    throw std::invalid_argument(std::string("SimConfig: ") + name + " must be finite and > 0, got " +
-                                std::to_string(value));
+    throw std::invalid_argument(std::string("SimConfig: ") + name +
+                                " must be finite and > 0, got " + std::to_string(value));
   }
 }
 

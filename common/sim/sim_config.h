@@ -45,8 +45,10 @@ struct SimConfig {
 
   /// @throws std::invalid_argument if quadrotor or field is invalid.
   /// @throws std::invalid_argument if control_period_s is not finite and > 0.
-  /// @throws std::invalid_argument if substeps_per_period < 1 or the substep is longer than 1/500 s.
-  /// @throws std::invalid_argument if mocap_period_substeps < 1 or does not divide substeps_per_period.
+  /// @throws std::invalid_argument if substeps_per_period < 1 or the substep is longer than 1/500
+  /// s.
+  /// @throws std::invalid_argument if mocap_period_substeps < 1 or does not divide
+  /// substeps_per_period.
   /// @throws std::invalid_argument if attitude_time_constant_s, velocity_filter_accel_std_mps2 or
   ///         max_touchdown_speed_mps is not finite and > 0, or mocap_noise_std_m is negative or
   ///         non-finite.

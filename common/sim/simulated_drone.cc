@@ -15,6 +15,9 @@ namespace {
 // the marginally stable finite difference).
 constexpr double kMinFilterNoiseStdM = 1e-4;
 
+// The footprint within this of the floor touches it.
+constexpr double kTouchingM = 1e-9;
+
 AlphaBetaFilter MakeFilter(const SimConfig& c) {
   c.Validate();
   const double period_s = c.SubstepS() * c.drone.mocap_period_substeps;
@@ -54,7 +57,7 @@ SimulatedDrone::SimulatedDrone(const SimConfig& config, const Eigen::Vector3d& s
   truth_.wall_clearance_m = clearance.wall_clearance_m;
   truth_.min_wall_clearance_m = clearance.wall_clearance_m;
   truth_.floor_clearance_m = clearance.floor_clearance_m;
-  truth_.on_ground = clearance.floor_clearance_m <= 1e-12;
+  truth_.on_ground = clearance.floor_clearance_m <= kTouchingM;
   truth_.ground_contact_in_step = truth_.on_ground;
   truth_.confinement = field_.Sample(start_position_m).confinement;
   SampleMocap();
@@ -110,7 +113,6 @@ Measurement SimulatedDrone::Step(const dynamics::Input& command) {
         disturbance_integral += weight * stage_disturbance;
       });
       // The floor holds the drone; a hard contact is a crash.
-      truth_.on_ground = false;
       if (s_(2) < rest_z_m_) {
         if (s_(5) < -config_.drone.max_touchdown_speed_mps) {
           truth_.collided = true;
@@ -118,9 +120,9 @@ Measurement SimulatedDrone::Step(const dynamics::Input& command) {
         }
         s_(2) = rest_z_m_;
         s_.segment<3>(3).setZero();
-        truth_.on_ground = true;
-        truth_.ground_contact_in_step = true;
       }
+      truth_.on_ground = s_(2) <= rest_z_m_ + kTouchingM;
+      truth_.ground_contact_in_step = truth_.ground_contact_in_step || truth_.on_ground;
       const FootprintClearance c = config_.world.Clearance(s_.head<3>(), half);
       step_clearance = std::min(step_clearance, c.wall_clearance_m);
       if (!truth_.collided && c.wall_clearance_m <= 0.0) {
@@ -145,8 +147,8 @@ Measurement SimulatedDrone::Step(const dynamics::Input& command) {
   truth_.attitude_rad = s_.tail<2>();
   truth_.applied_input = u;
   truth_.disturbance_accel_mps2 = disturbance_integral / dt;
-  truth_.model_disturbance = dynamics::DisturbanceFromTransition(model_, x_before, u - q.HoverInput(),
-                                                                 truth_.state);
+  truth_.model_disturbance =
+      dynamics::DisturbanceFromTransition(model_, x_before, u - q.HoverInput(), truth_.state);
   if (std::isfinite(step_clearance)) truth_.wall_clearance_m = step_clearance;
   truth_.min_wall_clearance_m = std::min(truth_.min_wall_clearance_m, truth_.wall_clearance_m);
   truth_.floor_clearance_m = (s_(2) - half.z()) - config_.world.floor_z_m();

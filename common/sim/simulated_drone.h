@@ -1,8 +1,7 @@
 #pragma once
 
-#include <cstdint>
-
 #include <Eigen/Core>
+#include <cstdint>
 
 #include "dynamics/linear_model.h"
 #include "dynamics/quadrotor_params.h"
@@ -53,10 +52,10 @@ struct Truth {
   double min_wall_clearance_m = 0.0;
   /// Height of the footprint's bottom above the floor at the end of the step, m.
   double floor_clearance_m = 0.0;
-  /// Resting on the floor at the end of the step (the floor holds the drone: z clamped, velocity
-  /// zeroed).
+  /// The footprint touches the floor at the end of the step (within 1 nm; the floor holds the
+  /// drone: z clamped at the rest height, velocity zeroed when it would sink).
   bool on_ground = false;
-  /// The floor held the drone during some substep of the last step (the linear model does not
+  /// The footprint touched the floor after some substep of the last step (the linear model does not
   /// describe such a step).
   bool ground_contact_in_step = false;
 };
@@ -71,10 +70,10 @@ struct Truth {
 /// integrated with RK4 (rk4.h) at control_period_s / substeps_per_period, the turbulence advanced
 /// between substeps (DisturbanceField), GE the ground effect. After each substep: the floor holds
 /// the drone (z ≥ floor + h_z; a contact faster than max_touchdown_speed_mps is a crash) and the
-/// footprint box is tested against every wall (clearance ≤ 0 is a collision). A collided drone stays
-/// where it hit, motionless. Every mocap_period_substeps substeps the position is sampled with noise
-/// and fed to the α-β tracker (gains from AlphaBetaGainsFromTrackingIndex with σ_n floored at
-/// 0.1 mm, so that a noise-free setup keeps a well-damped tracker).
+/// footprint box is tested against every wall (clearance ≤ 0 is a collision). A collided drone
+/// stays where it hit, motionless. Every mocap_period_substeps substeps the position is sampled
+/// with noise and fed to the α-β tracker (gains from AlphaBetaGainsFromTrackingIndex with σ_n
+/// floored at 0.1 mm, so that a noise-free setup keeps a well-damped tracker).
 ///
 /// Deterministic per seed: the turbulence and the measurement noise draw from two streams seeded
 /// with SplitMix64(seed, 0) and SplitMix64(seed, 1).
@@ -105,7 +104,8 @@ class SimulatedDrone {
  private:
   using Vector8 = Eigen::Matrix<double, 8, 1>;
 
-  Vector8 Derivative(const Vector8& s, const dynamics::Input& u, Eigen::Vector3d* disturbance) const;
+  Vector8 Derivative(const Vector8& s, const dynamics::Input& u,
+                     Eigen::Vector3d* disturbance) const;
   void SampleMocap();
 
   SimConfig config_;

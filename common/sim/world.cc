@@ -42,16 +42,38 @@ void CanyonRegions::Validate() const {
   }
 }
 
+double WallBounds::DistanceToPoint(const Eigen::Vector3d& q) const {
+  return (lower - q).cwiseMax(q - upper).cwiseMax(0.0).norm();
+}
+
+double WallBounds::DistanceToBox(const Eigen::Vector3d& center,
+                                 const Eigen::Vector3d& half_extents) const {
+  return (lower - (center + half_extents))
+      .cwiseMax((center - half_extents) - upper)
+      .cwiseMax(0.0)
+      .norm();
+}
+
 World::World(double floor_z_m, std::vector<WallPiece> walls, CanyonRegions regions)
     : floor_z_m_(floor_z_m), walls_(std::move(walls)), regions_(regions) {
   if (!std::isfinite(floor_z_m_)) {
-    throw std::invalid_argument("World: floor_z_m must be finite, got " + std::to_string(floor_z_m_));
+    throw std::invalid_argument("World: floor_z_m must be finite, got " +
+                                std::to_string(floor_z_m_));
   }
   regions_.Validate();
   std::set<std::string> names;
   std::map<std::string, size_t> group_of;
   for (size_t i = 0; i < walls_.size(); ++i) {
     const WallPiece& w = walls_[i];
+    WallBounds b;
+    b.lower = Eigen::Vector3d(w.prism.vertices().front().x(), w.prism.vertices().front().y(),
+                              w.prism.z_min_m());
+    b.upper = Eigen::Vector3d(b.lower.x(), b.lower.y(), w.prism.z_max_m());
+    for (const auto& v : w.prism.vertices()) {
+      b.lower.head<2>() = b.lower.head<2>().cwiseMin(v);
+      b.upper.head<2>() = b.upper.head<2>().cwiseMax(v);
+    }
+    bounds_.push_back(b);
     if (!w.name.empty() && !names.insert(w.name).second) {
       throw std::invalid_argument("World: two wall pieces are named '" + w.name + "'");
     }
@@ -78,18 +100,19 @@ std::vector<zonotope::ConvexPrism> World::Obstacles() const {
 
 FootprintClearance World::Clearance(const Eigen::Vector3d& center,
                                     const Eigen::Vector3d& half_extents) const {
+  if (!center.allFinite() || !half_extents.allFinite() || (half_extents.array() < 0.0).any()) {
+    throw std::invalid_argument("World::Clearance: the footprint box is non-finite or negative");
+  }
   FootprintClearance c;
   c.wall_clearance_m = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < walls_.size(); ++i) {
+    const double bound = bounds_[i].DistanceToBox(center, half_extents);
+    if (bound > 0.0 && bound >= c.wall_clearance_m) continue;
     const double d = SignedDistanceBoxToPrism(center, half_extents, walls_[i].prism);
     if (d < c.wall_clearance_m) {
       c.wall_clearance_m = d;
       c.nearest_wall = static_cast<int>(i);
     }
-  }
-  if (walls_.empty() && (!center.allFinite() || !half_extents.allFinite() ||
-                         (half_extents.array() < 0.0).any())) {
-    throw std::invalid_argument("World::Clearance: the footprint box is non-finite or negative");
   }
   c.floor_clearance_m = (center.z() - half_extents.z()) - floor_z_m_;
   c.clearance_m = std::min(c.wall_clearance_m, c.floor_clearance_m);

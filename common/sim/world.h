@@ -1,9 +1,8 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "zonotope/convex_prism.h"
 
@@ -47,6 +46,17 @@ struct CanyonRegions {
   void Validate() const;
 };
 
+/// The axis-aligned bounding box of a wall piece (for cheap lower bounds on distances).
+struct WallBounds {
+  Eigen::Vector3d lower = Eigen::Vector3d::Zero();
+  Eigen::Vector3d upper = Eigen::Vector3d::Zero();
+
+  /// Distance from q to the box (0 inside): a lower bound on the distance to the piece.
+  double DistanceToPoint(const Eigen::Vector3d& q) const;
+  /// Distance between the box and center ± half_extents: a lower bound on their distance.
+  double DistanceToBox(const Eigen::Vector3d& center, const Eigen::Vector3d& half_extents) const;
+};
+
 /// Clearance of the drone's footprint box to the world.
 struct FootprintClearance {
   /// min(wall_clearance_m, floor_clearance_m).
@@ -75,10 +85,14 @@ class World {
   /// Indices into walls() of each physical wall (pieces sharing a group), in order of first
   /// appearance; a piece with an empty group is a group of its own.
   const std::vector<std::vector<int>>& wall_groups() const { return groups_; }
+  /// Bounding boxes of the pieces, in wall order.
+  const std::vector<WallBounds>& wall_bounds() const { return bounds_; }
   /// The prisms, in wall order (the obstacles Obs of paper eq. 14 for the shield).
   std::vector<zonotope::ConvexPrism> Obstacles() const;
 
-  /// Clearance of the axis-aligned box center ± half_extents (the drone's footprint).
+  /// Clearance of the axis-aligned box center ± half_extents (the drone's footprint). Pieces whose
+  /// bounding box is already farther than the nearest piece so far are skipped (the bound is a
+  /// lower bound, so the answer is the same).
   /// @throws std::invalid_argument if center or half_extents is non-finite or half_extents < 0.
   FootprintClearance Clearance(const Eigen::Vector3d& center,
                                const Eigen::Vector3d& half_extents) const;
@@ -86,6 +100,7 @@ class World {
  private:
   double floor_z_m_;
   std::vector<WallPiece> walls_;
+  std::vector<WallBounds> bounds_;
   CanyonRegions regions_;
   std::vector<std::vector<int>> groups_;
 };

@@ -4,9 +4,8 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <vector>
-
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "config/scenario_loader.h"
 #include "exit_codes.h"
@@ -27,7 +26,9 @@ const char* const kFlyTraceHeader =
 namespace {
 
 // A finite number, or null (JSON has no infinity).
-nlohmann::json FiniteOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+nlohmann::json FiniteOrNull(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
 
 template <typename Vector>
 nlohmann::json Array(const Vector& v) {
@@ -59,7 +60,8 @@ nlohmann::json SummaryJson(const config::Scenario& scenario, const FlyCommandOpt
   nlohmann::json ratio = nlohmann::json::array();
   for (int i = 0; i < 3; ++i) {
     const double open = s.open_space.measured_w_velocity_rms(i);
-    ratio.push_back(FiniteOrNull(open > 0.0 ? s.narrow_part.measured_w_velocity_rms(i) / open : NAN));
+    ratio.push_back(
+        FiniteOrNull(open > 0.0 ? s.narrow_part.measured_w_velocity_rms(i) / open : NAN));
   }
   const sim::EnvelopeCheck& e = s.envelope_check;
   nlohmann::json per_dimension = nlohmann::json::array();
@@ -74,7 +76,8 @@ nlohmann::json SummaryJson(const config::Scenario& scenario, const FlyCommandOpt
           {"completed", s.completed},
           {"collided", s.collided},
           {"collision", CollisionName(s.collision)},
-          {"collision_wall", s.collision_wall.empty() ? nlohmann::json() : nlohmann::json(s.collision_wall)},
+          {"collision_wall",
+           s.collision_wall.empty() ? nlohmann::json() : nlohmann::json(s.collision_wall)},
           {"timed_out", s.timed_out},
           {"min_clearance_m", FiniteOrNull(s.min_clearance_m)},
           {"duration_s", s.duration_s},
@@ -96,7 +99,8 @@ nlohmann::json SummaryJson(const config::Scenario& scenario, const FlyCommandOpt
 }
 
 void WriteTraceRow(std::ostream& out, const sim::FlightStepRecord& r) {
-  out << r.time_s << ',' << r.step << ',' << r.plan.plan_index << ',' << mission::FlightPhaseName(r.plan.phase);
+  out << r.time_s << ',' << r.step << ',' << r.plan.plan_index << ','
+      << mission::FlightPhaseName(r.plan.phase);
   const auto put = [&out](const auto& v) {
     for (Eigen::Index i = 0; i < v.size(); ++i) out << ',' << v(i);
   };
@@ -107,7 +111,8 @@ void WriteTraceRow(std::ostream& out, const sim::FlightStepRecord& r) {
   put(r.disturbance_accel_mps2);
   put(r.true_w);
   put(r.measured_w);
-  out << ',' << r.wall_clearance_m << ',' << r.confinement << ',' << (r.ground_contact ? 1 : 0) << '\n';
+  out << ',' << r.wall_clearance_m << ',' << r.confinement << ',' << (r.ground_contact ? 1 : 0)
+      << '\n';
 }
 
 }  // namespace
@@ -123,8 +128,9 @@ int RunFlyCommand(const FlyCommandOptions& options, std::ostream& out, std::ostr
   }
   config::Scenario scenario;
   try {
-    scenario = config::LoadScenarioFile(options.scenario_path,
-                                        /*require_envelope=*/options.calibrate_envelope_flights == 0);
+    scenario =
+        config::LoadScenarioFile(options.scenario_path,
+                                 /*require_envelope=*/options.calibrate_envelope_flights == 0);
   } catch (const config::ScenarioSyntaxError& e) {
     err << "skyshield fly: " << e.what() << '\n';
     return kExitBadInput;
@@ -160,9 +166,10 @@ int RunFlyCommand(const FlyCommandOptions& options, std::ostream& out, std::ostr
     trace << kFlyTraceHeader << '\n';
   }
   const std::uint64_t seed = options.seed.value_or(scenario.seeds.simulation);
-  const sim::FlightSummary summary = sim::FlyWithLqr(setup, seed, [&](const sim::FlightStepRecord& r) {
-    if (trace.is_open()) WriteTraceRow(trace, r);
-  });
+  const sim::FlightSummary summary =
+      sim::FlyWithLqr(setup, seed, [&](const sim::FlightStepRecord& r) {
+        if (trace.is_open()) WriteTraceRow(trace, r);
+      });
   out << SummaryJson(scenario, options, seed, summary).dump() << '\n';
   if (trace.is_open()) {
     trace.flush();
@@ -178,7 +185,8 @@ void AddFlyCommand(CLI::App& app) {
   auto options = std::make_shared<FlyCommandOptions>();
   CLI::App* fly = app.add_subcommand(
       "fly", "Fly the simulated drone through a scenario in-process and print a JSON summary");
-  fly->add_option("-s,--scenario", options->scenario_path, "scenario file (text format)")->required();
+  fly->add_option("-s,--scenario", options->scenario_path, "scenario file (text format)")
+      ->required();
   fly->add_option("--controller", options->controller, "controller: lqr")
       ->check(CLI::IsMember({"lqr"}))
       ->capture_default_str();
@@ -189,9 +197,8 @@ void AddFlyCommand(CLI::App& app) {
                   "derive the worst-case envelope from N LQR flights (seeds --seed ... , default "
                   "1000 ...) and print the worst_case_envelope block")
       ->check(CLI::PositiveNumber);
-  fly->callback([options]() {
-    throw CLI::RuntimeError(RunFlyCommand(*options, std::cout, std::cerr));
-  });
+  fly->callback(
+      [options]() { throw CLI::RuntimeError(RunFlyCommand(*options, std::cout, std::cerr)); });
 }
 
 }  // namespace skyshield::cli

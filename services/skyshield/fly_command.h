@@ -1,11 +1,10 @@
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <iosfwd>
 #include <optional>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 namespace skyshield::cli {
 
@@ -34,7 +33,8 @@ extern const char* const kFlyTraceHeader;
 int RunFlyCommand(const FlyCommandOptions& options, std::ostream& out, std::ostream& err);
 
 /// `skyshield fly --scenario FILE [--controller lqr] [--seed S] [--trace FILE.csv]
-///                [--calibrate-envelope N]`. The callback throws CLI::RuntimeError carrying the exit
+///                [--calibrate-envelope N]`. The callback throws CLI::RuntimeError carrying the
+///                exit
 /// code.
 void AddFlyCommand(CLI::App& app);
 

@@ -1,0 +1,292 @@
+#include "config/scenario_loader.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "util/input_error.h"
+
+namespace skyshield::config {
+namespace {
+
+const std::string kScenarios = std::string(SKYSHIELD_SOURCE_DIR) + "/deploy/scenarios/";
+
+// A minimal valid scenario: everything else takes its default.
+const char* const kMinimal = R"text(
+name: "minimal"
+mode: SHIELD_MODE_LEARNED
+world {
+  walls {
+    name: "block"
+    polygon_xy { x: 1 y: 1 } polygon_xy { x: 2 y: 1 } polygon_xy { x: 2 y: 2 } polygon_xy { x: 1 y: 2 }
+    z_max_m: 1
+  }
+}
+worst_case_envelope {
+  lower: [-0.003, -0.003, -0.003, -0.05, -0.05, -0.05]
+  upper: [0.003, 0.003, 0.003, 0.05, 0.05, 0.05]
+}
+)text";
+
+// kMinimal with `from` replaced by `to` (which must occur).
+std::string Edit(const std::string& from, const std::string& to) {
+  std::string text = kMinimal;
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+// kMinimal with `extra` appended at the top level.
+std::string With(const std::string& extra) { return std::string(kMinimal) + extra + "\n"; }
+
+// Expects util::InputError naming exactly `field`, with `problem` in the message.
+void ExpectFieldError(const std::string& text, const std::string& field,
+                      const std::string& problem) {
+  try {
+    ParseScenario(text, "test.textproto");
+    ADD_FAILURE() << "no error; expected one at " << field;
+  } catch (const util::InputError& e) {
+    EXPECT_EQ(e.field(), field) << e.what();
+    EXPECT_NE(std::string(e.what()).find(problem), std::string::npos) << e.what();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "wrong error type: " << e.what();
+  }
+}
+
+void ExpectSyntaxError(const std::string& text, int line, const std::string& problem) {
+  try {
+    ParseScenario(text, "test.textproto");
+    ADD_FAILURE() << "no error; expected a syntax error at line " << line;
+  } catch (const ScenarioSyntaxError& e) {
+    EXPECT_EQ(e.line(), line) << e.what();
+    EXPECT_GT(e.column(), 0) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind("test.textproto:" + std::to_string(line) + ":", 0), 0u)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find(problem), std::string::npos) << e.what();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "wrong error type: " << e.what();
+  }
+}
+
+TEST(ScenarioLoaderTest, ShippedScenariosLoadAndAreConsistent) {
+  for (const char* file : {"canyon.textproto", "canyon_small.textproto"}) {
+    const Scenario s = LoadScenarioFile(kScenarios + file);
+    EXPECT_EQ(s.mode, ShieldMode::kLearned) << file;
+    // One set of walls for the simulation and the shield.
+    ASSERT_EQ(s.sim.world.walls().size(), 6u);
+    EXPECT_EQ(s.shield.obstacles.size(), 6u);
+    EXPECT_EQ(s.sim.world.wall_groups().size(), 2u);
+    EXPECT_EQ(s.shield.footprint_half_extents_m, s.sim.drone.footprint_half_extents_m);
+    EXPECT_EQ(s.shield.deviation_input_box.lower(), s.quadrotor.DeviationInputLower());
+    EXPECT_EQ(s.shield.deviation_input_box.upper(), s.quadrotor.DeviationInputUpper());
+    EXPECT_EQ(s.shield.horizon_steps, 10);
+    EXPECT_EQ(s.dlu.horizon, s.shield.horizon_steps);
+    EXPECT_EQ(s.dlu.worst_case_lower, s.worst_case_envelope.lower);
+    EXPECT_EQ(s.dlu.worst_case_upper, s.worst_case_envelope.upper);
+    EXPECT_FALSE(s.dlu.restrictive);
+    EXPECT_TRUE(s.DluConfigFor(ShieldMode::kRestrictive).restrictive);
+    EXPECT_EQ(s.policy.policy.action_center, s.quadrotor.HoverInput());
+    EXPECT_EQ(s.policy.policy.init_seed, s.seeds.policy_init);
+    EXPECT_EQ(s.policy.sampling_seed, s.seeds.policy_sampling);
+    EXPECT_EQ(s.sim.quadrotor.mass_kg, s.quadrotor.mass_kg);
+    EXPECT_EQ(s.sim.control_period_s, 0.02);
+    EXPECT_EQ(s.experiment.modes.size(), 2u);
+    EXPECT_TRUE(s.has_worst_case_envelope);
+    EXPECT_GE(s.envelope_provenance.calibration_seeds.size(), 10u);
+    EXPECT_NO_THROW(s.MakeFlightSetup().Validate());
+  }
+  const Scenario full = LoadScenarioFile(kScenarios + "canyon.textproto");
+  EXPECT_EQ(full.flight_plan.TraverseGoalsY().size(), 28u);  // the paper's plan
+  EXPECT_EQ(full.flight_plan.min_goal_dwell_s, 10.0);
+  EXPECT_EQ(full.experiment.flights_per_mode, 5);
+}
+
+TEST(ScenarioLoaderTest, AbsentFieldsTakeTheLibraryDefaults) {
+  const Scenario s = ParseScenario(kMinimal, "minimal");
+  EXPECT_EQ(s.name, "minimal");
+  EXPECT_EQ(s.quadrotor.mass_kg, dynamics::QuadrotorParams{}.mass_kg);
+  EXPECT_EQ(s.lqr.q_diag, control::LqrWeights::Default(s.quadrotor).q_diag);
+  EXPECT_EQ(s.dlu.k_sigma, learning::DluConfig{}.k_sigma);
+  EXPECT_EQ(s.policy.policy.hidden_sizes, (std::vector<int>{64, 64}));
+  EXPECT_EQ(s.sim.drone.substeps_per_period, 10);
+  EXPECT_EQ(s.flight_plan.landing_altitude_m, 0.03);  // the rest height: floor + footprint z
+  EXPECT_EQ(s.envelope_provenance.margin, 1.25);
+  EXPECT_EQ(s.seeds.simulation, 1u);
+  EXPECT_EQ(
+      ParseScenario(Edit("SHIELD_MODE_LEARNED", "SHIELD_MODE_RESTRICTIVE"), "m").dlu.restrictive,
+      true);
+}
+
+TEST(ScenarioLoaderTest, FileThatCannotBeReadNamesThePath) {
+  try {
+    LoadScenarioFile(kScenarios + "does_not_exist.textproto");
+    ADD_FAILURE();
+  } catch (const util::InputError& e) {
+    EXPECT_EQ(e.field(), kScenarios + "does_not_exist.textproto");
+  }
+}
+
+TEST(ScenarioLoaderTest, CalibrationMayLoadWithoutAnEnvelope) {
+  const std::string text =
+      std::string(kMinimal).substr(0, std::string(kMinimal).find("worst_case_envelope"));
+  ExpectFieldError(text, "worst_case_envelope", "missing");
+  const Scenario s = ParseScenario(text, "t", /*require_envelope=*/false);
+  EXPECT_FALSE(s.has_worst_case_envelope);
+  EXPECT_FALSE(s.MakeFlightSetup().envelope.has_value());
+}
+
+// ---- Each kind of bad input gives its own error.
+// -------------------------------------------------
+
+TEST(ScenarioSyntaxTest, UnknownFieldNamesLineColumnAndField) {
+  ExpectSyntaxError(Edit("  walls {\n", "  wals {\n"), 5, "no field named \"wals\"");
+  ExpectSyntaxError(With("drone { mass: 0.03 }"), 15, "no field named \"mass\"");
+}
+
+TEST(ScenarioSyntaxTest, MalformedText) {
+  ExpectSyntaxError(Edit("name: \"minimal\"", "name \"minimal\""), 2, "Expected \":\"");
+  ExpectSyntaxError(Edit("    z_max_m: 1\n  }\n", "    z_max_m: 1\n"), 10,
+                    "worst_case_envelope");  // unbalanced
+  ExpectSyntaxError(With("world { }"), 15, "specified multiple times");
+  ExpectSyntaxError(With("drone { mass_kg: \"heavy\" }"), 15, "double");  // wrong type
+  // protobuf's parser reports an unknown enum value at the token after it (here line 4, column 1).
+  ExpectSyntaxError(Edit("SHIELD_MODE_LEARNED", "SHIELD_MODE_CAUTIOUS"), 4,
+                    "Unknown enumeration value of \"SHIELD_MODE_CAUTIOUS\" for field \"mode\"");
+  ExpectSyntaxError(With("shield { horizon_steps: 1.5 }"), 15, "integer");
+}
+
+TEST(ScenarioValidationTest, MissingRequiredFields) {
+  ExpectFieldError(Edit("name: \"minimal\"", ""), "name", "missing");
+  ExpectFieldError(Edit("mode: SHIELD_MODE_LEARNED", ""), "mode", "missing");
+  ExpectFieldError(Edit("mode: SHIELD_MODE_LEARNED", "mode: SHIELD_MODE_UNSPECIFIED"), "mode",
+                   "missing");
+  ExpectFieldError(Edit("    z_max_m: 1\n", ""), "world.walls[0].z_max_m", "missing");
+  ExpectFieldError(Edit("    name: \"block\"\n", ""), "world.walls[0].name", "missing");
+  std::string no_world = kMinimal;
+  no_world.erase(no_world.find("world {"),
+                 no_world.find("worst_case_envelope") - no_world.find("world {"));
+  ExpectFieldError(no_world, "world", "missing");
+}
+
+TEST(ScenarioValidationTest, NonFiniteNumbers) {
+  ExpectFieldError(With("drone { mass_kg: nan }"), "drone.mass_kg", "finite");
+  ExpectFieldError(Edit("polygon_xy { x: 2 y: 1 }", "polygon_xy { x: inf y: 1 }"),
+                   "world.walls[0].polygon_xy[1].x", "finite");
+  ExpectFieldError(Edit("upper: [0.003, 0.003, 0.003, 0.05", "upper: [0.003, 0.003, 0.003, -inf"),
+                   "worst_case_envelope.upper[3]", "finite");
+}
+
+TEST(ScenarioValidationTest, OutOfRangeValues) {
+  ExpectFieldError(With("shield { horizon_steps: 0 }"), "shield.horizon_steps", "[1, 200]");
+  ExpectFieldError(With("drone { max_tilt_rad: 2 }"), "drone.max_tilt_rad", "(0, pi/2)");
+  ExpectFieldError(With("drone { thrust_max_n: 0.3 }"), "drone.thrust_max_n", "hover thrust");
+  ExpectFieldError(With("drone { footprint_half_extents_m { x: 0.05 y: 0 z: 0.03 } }"),
+                   "drone.footprint_half_extents_m.y", "> 0");
+  ExpectFieldError(With("field { wall_decay_length_m: 0 }"), "field.wall_decay_length_m", "> 0");
+  ExpectFieldError(With("field { calm_turbulence_std_mps2 { x: 0.1 y: -0.1 z: 0 } }"),
+                   "field.calm_turbulence_std_mps2.y", ">= 0");
+  ExpectFieldError(With("control { period_s: 0 }"), "control.period_s", "[0.0001, 1]");
+  ExpectFieldError(With("dlu { k_sigma: -3 }"), "dlu.k_sigma", "> 0");
+  ExpectFieldError(With("dlu { learned_dimensions: [3, 6] }"), "dlu.learned_dimensions[1]",
+                   "[0, 5]");
+  ExpectFieldError(With("dlu { calibration { target_coverage: 1.0 } }"),
+                   "dlu.calibration.target_coverage", "(0, 1)");
+  ExpectFieldError(With("policy { adam { beta1: 1.0 } }"), "policy.adam.beta1", "[0, 1)");
+  ExpectFieldError(With("experiment { flights_per_mode: 0 }"), "experiment.flights_per_mode",
+                   "[1, 1000]");
+  ExpectFieldError(With("simulation { mocap_noise_std_m: -0.001 }"), "simulation.mocap_noise_std_m",
+                   "[0, 0.1]");
+  ExpectFieldError(With("flight_plan { stable_steps: 0 }"), "flight_plan.stable_steps",
+                   "[1, 1000000]");
+  ExpectFieldError(Edit("worst_case_envelope {", "worst_case_envelope {\n  margin: 0.5"),
+                   "worst_case_envelope.margin", "[1, 100]");
+}
+
+TEST(ScenarioValidationTest, WrongSizes) {
+  ExpectFieldError(With("shield { target_half_widths: [0.1, 0.1] }"), "shield.target_half_widths",
+                   "expected 6 values, got 2");
+  ExpectFieldError(
+      Edit("lower: [-0.003, -0.003, -0.003, -0.05, -0.05, -0.05]", "lower: [-0.003, -0.05]"),
+      "worst_case_envelope.lower", "expected 6 values, got 2");
+  ExpectFieldError(With("control { lqr { q_diag: [1, 2, 3] } }"), "control.lqr.q_diag",
+                   "expected 6 values");
+  ExpectFieldError(With("policy { initial_log_std: [-3] }"), "policy.initial_log_std",
+                   "expected 3 values");
+}
+
+TEST(ScenarioValidationTest, GeometryThatIsNotConvexOrDegenerate) {
+  // A dent: (1.5, 1.5) pushed inwards between (2, 2) and (1, 2).
+  ExpectFieldError(
+      Edit("polygon_xy { x: 1 y: 2 }", "polygon_xy { x: 1.5 y: 1.5 } polygon_xy { x: 1 y: 2 }"),
+      "world.walls[0].polygon_xy", "not convex (turns both ways");
+  ExpectFieldError(
+      Edit("polygon_xy { x: 2 y: 1 }", "polygon_xy { x: 1.5 y: 1 } polygon_xy { x: 2 y: 1 }"),
+      "world.walls[0].polygon_xy", "collinear");
+  ExpectFieldError(
+      Edit("polygon_xy { x: 2 y: 1 }", "polygon_xy { x: 1 y: 1 } polygon_xy { x: 2 y: 1 }"),
+      "world.walls[0].polygon_xy", "coincide");
+  EXPECT_NO_THROW(
+      ParseScenario(Edit(" polygon_xy { x: 1 y: 2 }", ""), "triangle"));  // a triangle is fine
+  ExpectFieldError(Edit("polygon_xy { x: 1 y: 1 } polygon_xy { x: 2 y: 1 } polygon_xy { x: 2 y: 2 "
+                        "} polygon_xy { x: 1 y: 2 }",
+                        "polygon_xy { x: 1 y: 1 } polygon_xy { x: 2 y: 1 }"),
+                   "world.walls[0].polygon_xy", "at least 3 vertices");
+  // A pentagram: every turn the same way, but it winds twice.
+  std::string star;
+  for (int k = 0; k < 5; ++k) {
+    const double a = 2.0 * M_PI * (2 * k) / 5.0;
+    star += "polygon_xy { x: " + std::to_string(5 + std::cos(a)) +
+            " y: " + std::to_string(5 + std::sin(a)) + " } ";
+  }
+  ExpectFieldError(Edit("polygon_xy { x: 1 y: 1 } polygon_xy { x: 2 y: 1 } polygon_xy { x: 2 y: 2 "
+                        "} polygon_xy { x: 1 y: 2 }",
+                        star),
+                   "world.walls[0].polygon_xy", "self-intersecting");
+  ExpectFieldError(Edit("z_max_m: 1", "z_min_m: 1 z_max_m: 1"), "world.walls[0].z_max_m",
+                   "> z_min_m");
+}
+
+TEST(ScenarioValidationTest, DuplicatesAndInconsistentValues) {
+  ExpectFieldError(
+      Edit("world {",
+           "world {\n  walls { name: \"block\" polygon_xy { x: 5 y: 5 } polygon_xy { x: 6 y: 5 } "
+           "polygon_xy { x: 6 y: 6 } z_max_m: 1 }"),
+      "world.walls[1].name", "duplicate");
+  ExpectFieldError(Edit("upper: [0.003, 0.003, 0.003, 0.05", "upper: [0.003, 0.003, 0.003, -0.06"),
+                   "worst_case_envelope.upper[3]", ">= lower[3]");
+  ExpectFieldError(With("simulation { substeps_per_period: 5 }"), "simulation.substeps_per_period",
+                   "below 500 Hz");
+  ExpectFieldError(With("simulation { mocap_period_substeps: 3 }"),
+                   "simulation.mocap_period_substeps", "divide");
+  ExpectFieldError(With("dlu { log_capacity: 15 }"), "dlu.log_capacity",
+                   ">= 2 * shield.horizon_steps + 1 = 21");
+  ExpectFieldError(With("dlu { learned_dimensions: [3, 3] }"), "dlu.learned_dimensions[1]",
+                   "duplicate");
+  ExpectFieldError(With("dlu { calibration { window: 10 min_samples: 20 } }"),
+                   "dlu.calibration.min_samples", "<= window");
+  ExpectFieldError(With("policy { initial_log_std: [-3, -3, 5] }"), "policy.initial_log_std[2]",
+                   "[-7, 1]");
+  ExpectFieldError(With("policy { log_std_min: 0 log_std_max: -1 }"), "policy.log_std_max",
+                   ">= log_std_min");
+  ExpectFieldError(With("flight_plan { landing_altitude_m: 0.01 }"),
+                   "flight_plan.landing_altitude_m", "rest height");
+  ExpectFieldError(With("flight_plan { end_y_m: 0.5 }"), "flight_plan.end_y_m",
+                   "> coarse_until_y_m");
+  ExpectFieldError(With("flight_plan { min_goal_dwell_s: 30 goal_timeout_s: 20 }"),
+                   "flight_plan.goal_timeout_s", "> min_goal_dwell_s");
+  ExpectFieldError(With("flight_plan { start_xy_m { x: 1.5 y: 1.5 } coarse_until_y_m: 1.5 }"),
+                   "flight_plan.start_xy_m", "touches wall 'block'");
+  ExpectFieldError(With("experiment { modes: [SHIELD_MODE_LEARNED, SHIELD_MODE_LEARNED] }"),
+                   "experiment.modes[1]", "duplicate");
+  ExpectFieldError(
+      Edit("world {", "world {\n  canyon { narrow_y_min_m: 1.65 narrow_y_max_m: 1.6 }"),
+      "world.canyon", "narrow_y_min_m");
+  ExpectFieldError(Edit("world {", "world {\n  evaluation_region { y_min_m: 1.7 y_max_m: 1.2 }"),
+                   "world.evaluation_region.y_max_m", "> y_min_m");
+}
+
+}  // namespace
+}  // namespace skyshield::config
