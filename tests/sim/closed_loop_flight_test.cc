@@ -112,8 +112,9 @@ TEST(ClosedLoopFlightTest, HeldOutFlightsStayInsideTheScenariosWorstCaseEnvelope
   }
 }
 
-TEST(ClosedLoopFlightTest, CalibrationRegeneratesTheStoredEnvelope) {
-  const config::Scenario s = Load("canyon_small.textproto");
+// Re-running the calibration recorded in a scenario file gives the file's envelope (README
+// "Worst-case envelope" says how to regenerate it).
+void ExpectCalibrationRegenerates(const config::Scenario& s) {
   const EnvelopeCalibration c = CalibrateEnvelope(
       s.MakeFlightSetup(), s.envelope_provenance.calibration_seeds, s.envelope_provenance.margin);
   EXPECT_EQ(c.failed_flights, 0);
@@ -129,6 +130,14 @@ TEST(ClosedLoopFlightTest, CalibrationRegeneratesTheStoredEnvelope) {
   EXPECT_EQ(c.envelope.upper, -c.envelope.lower);
   EXPECT_LT((c.envelope.upper - c.margin * c.largest_abs_w).norm(), 1e-15);
   EXPECT_GT(c.samples, 1000);
+}
+
+TEST(ClosedLoopFlightTest, CalibrationRegeneratesTheStoredEnvelopes) {
+  for (const char* name : {"canyon.textproto", "canyon_small.textproto"}) {
+    SCOPED_TRACE(name);
+    ExpectCalibrationRegenerates(Load(name));
+  }
+  const config::Scenario s = Load("canyon_small.textproto");
   EXPECT_THROW(CalibrateEnvelope(s.MakeFlightSetup(), {}, 1.25), std::invalid_argument);
   EXPECT_THROW(CalibrateEnvelope(s.MakeFlightSetup(), {1}, 0.5), std::invalid_argument);
 }
