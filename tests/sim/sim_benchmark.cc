@@ -1,5 +1,5 @@
-// Speed of the simulated drone (DESIGN §6): simulated seconds per wall-clock second, for one drone
-// in-process; the target is >= 1000× real time. Run:
+// Speed of the simulated drone (DESIGN §6): simulated seconds per wall-clock second (UseRealTime),
+// for one drone in-process; the target is >= 1000× real time. Run:
 //   build/tests/sim/sim_benchmark --benchmark_min_time=2
 #include <benchmark/benchmark.h>
 
@@ -31,7 +31,7 @@ void BM_SimulatedDroneStepInTheNarrowPart(benchmark::State& state) {
   state.counters["sim_s_per_wall_s"] = benchmark::Counter(
       s.control_period_s * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_SimulatedDroneStepInTheNarrowPart);
+BENCHMARK(BM_SimulatedDroneStepInTheNarrowPart)->UseRealTime();
 
 // A whole LQR flight through a scenario (plan, controller, drone, statistics and envelope check).
 void BM_FlyWithLqr(benchmark::State& state, const char* file) {
@@ -47,8 +47,11 @@ void BM_FlyWithLqr(benchmark::State& state, const char* file) {
   state.counters["sim_s_per_wall_s"] = benchmark::Counter(simulated_s, benchmark::Counter::kIsRate);
 }
 BENCHMARK_CAPTURE(BM_FlyWithLqr, canyon_small, "canyon_small.textproto")
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FlyWithLqr, canyon, "canyon.textproto")->Unit(benchmark::kMillisecond);
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_FlyWithLqr, canyon, "canyon.textproto")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // The field's deterministic part at one point (done at each of the 4 RK4 stages of every substep).
 void BM_FieldSample(benchmark::State& state) {
