@@ -6,3 +6,15 @@ target_link_libraries(skyshield_cli PUBLIC skyshield::shield skyshield::control 
 
 add_executable(skyshield main.cc verify_command.cc dlu_command.cc up_command.cc)
 target_link_libraries(skyshield PRIVATE skyshield_cli skyshield::learning CLI11::CLI11)
+
+# Recording, replay and top: the DDS-free parts (replay against the verifier core, top's aggregation and
+# rendering, record's stop rule), testable alone …
+add_library(skyshield_tools STATIC recording_replay.cc recording_samples.cc recording_stop_rule.cc top_model.cc top_view.cc)
+target_include_directories(skyshield_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(skyshield_tools PUBLIC safety_verifier_core skyshield::config skyshield::loop skyshield::util
+                                             nlohmann_json::nlohmann_json)
+# … and the parts that meet DDS: the recording codec and the three commands.
+add_library(skyshield_tools_dds STATIC recording_codec.cc record_command.cc replay_command.cc top_command.cc)
+target_link_libraries(skyshield_tools_dds PUBLIC skyshield_tools skyshield::recording skyshield::dds CLI11::CLI11)
+target_compile_definitions(skyshield_tools_dds PRIVATE SKYSHIELD_VERSION="${PROJECT_VERSION}")
+target_link_libraries(skyshield PRIVATE skyshield_tools_dds)

@@ -4,6 +4,9 @@
 
 #include "dlu_command.h"
 #include "exit_codes.h"
+#include "record_command.h"
+#include "replay_command.h"
+#include "top_command.h"
 #include "up_command.h"
 #include "verify_command.h"
 
@@ -12,6 +15,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   skyshield::cli::AddVerifyCommand(app);
   skyshield::cli::AddDluCommand(app);
+  skyshield::cli::AddRecordCommand(app);
+  skyshield::cli::AddReplayCommand(app);
+  skyshield::cli::AddTopCommand(app);
   skyshield::cli::AddUpCommand(app);
   try {
     app.parse(argc, argv);

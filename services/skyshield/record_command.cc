@@ -1,0 +1,273 @@
+#include "record_command.h"
+
+#include <chrono>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+
+#include <fastcdr/config.h>
+#include <fastrtps/config.h>
+
+#include "config/scenario_loader.h"
+#include "dds/codec.h"
+#include "dds/health_publisher.h"
+#include "dds/msg/skyshieldPubSubTypes.h"
+#include "dds/participant.h"
+#include "dds/qos_profiles.h"
+#include "dds/typed_endpoints.h"
+#include "exit_codes.h"
+#include "recording/recording_format.h"
+#include "recording/recording_writer.h"
+#include "recording_codec.h"
+#include "recording_stop_rule.h"
+#include "util/input_error.h"
+#include "util/signal_stop.h"
+
+#ifndef SKYSHIELD_VERSION
+#define SKYSHIELD_VERSION "unknown"
+#endif
+
+namespace skyshield::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The writer and the stop rule, shared by the readers' threads and the loop.
+class RecordingSink {
+ public:
+  RecordingSink(recording::RecordingWriter& writer, RecordingStopRule& rule, util::EventLoop& loop)
+      : writer_(writer), rule_(rule), loop_(loop) {}
+
+  template <typename PubSubType>
+  void OnMessage(const std::string& topic, const typename PubSubType::type& message) {
+    const int64_t received_ns = dds::NowNs();
+    const Clock::time_point now = Clock::now();
+    recording::proto::RecordedSample sample;
+    try {
+      sample = RecordMessage<PubSubType>(topic, message, received_ns);
+    } catch (const std::exception& e) {
+      Fail(e.what());
+      return;
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!failure_.empty()) return;
+    try {
+      writer_.Append(std::move(sample));
+    } catch (const std::exception& e) {
+      failure_ = e.what();
+      loop_.Stop();
+      return;
+    }
+    if constexpr (std::is_same_v<PubSubType, msg::GoalPubSubType>) rule_.OnGoal(dds::Decode(message), now);
+    if constexpr (std::is_same_v<PubSubType, msg::HealthPubSubType>) rule_.OnHealth(dds::Decode(message), now);
+  }
+
+  // Loop timer: flushes, and stops the loop when the rule says so.
+  void Tick() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    try {
+      writer_.Flush();
+    } catch (const std::exception& e) {
+      if (failure_.empty()) failure_ = e.what();
+    }
+    if (!failure_.empty()) {
+      loop_.Stop();
+      return;
+    }
+    if (auto reason = rule_.StopReason(Clock::now())) {
+      stop_reason_ = *reason;
+      loop_.Stop();
+    }
+  }
+
+  void Fail(const std::string& what) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (failure_.empty()) failure_ = what;
+    loop_.Stop();
+  }
+
+  std::string failure() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return failure_;
+  }
+  std::string stop_reason() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return stop_reason_.empty() ? std::string("signal") : stop_reason_;
+  }
+
+ private:
+  std::mutex mutex_;
+  recording::RecordingWriter& writer_;
+  RecordingStopRule& rule_;
+  util::EventLoop& loop_;
+  std::string failure_;
+  std::string stop_reason_;
+};
+
+// The eight readers; goal and world durable so that their last sample before the recorder joined arrives.
+struct RecordingReaders {
+  template <typename PubSubType>
+  static std::unique_ptr<dds::TypedReader<PubSubType>> Make(dds::Participant& participant, RecordingSink& sink, const char* topic,
+                                                            const std::string& profile) {
+    return std::make_unique<dds::TypedReader<PubSubType>>(
+        participant, topic, [&sink, topic](typename PubSubType::type&& m) { sink.OnMessage<PubSubType>(topic, m); }, profile);
+  }
+
+  RecordingReaders(dds::Participant& p, RecordingSink& sink)
+      : state(Make<msg::StatePubSubType>(p, sink, dds::kStateTopic, dds::kRecordReaderProfile)),
+        goal(Make<msg::GoalPubSubType>(p, sink, dds::kGoalTopic, dds::kRecordDurableReaderProfile)),
+        proposal(Make<msg::ActionProposalPubSubType>(p, sink, dds::kProposalTopic, dds::kRecordReaderProfile)),
+        bounds(Make<msg::DisturbanceBoundsPubSubType>(p, sink, dds::kBoundsTopic, dds::kRecordReaderProfile)),
+        command(Make<msg::CommandPubSubType>(p, sink, dds::kCommandTopic, dds::kRecordReaderProfile)),
+        world(Make<msg::WorldPubSubType>(p, sink, dds::kWorldTopic, dds::kRecordDurableReaderProfile)),
+        truth(Make<msg::TruthPubSubType>(p, sink, dds::kTruthTopic, dds::kRecordReaderProfile)),
+        // health is BEST_EFFORT: a RELIABLE record reader would never match its writers.
+        health(Make<msg::HealthPubSubType>(p, sink, dds::kHealthTopic, dds::ReaderProfile(dds::kHealthTopic))) {}
+
+  uint64_t malformed() const {
+    return state->malformed() + goal->malformed() + proposal->malformed() + bounds->malformed() + command->malformed() +
+           world->malformed() + truth->malformed() + health->malformed();
+  }
+
+  std::unique_ptr<dds::TypedReader<msg::StatePubSubType>> state;
+  std::unique_ptr<dds::TypedReader<msg::GoalPubSubType>> goal;
+  std::unique_ptr<dds::TypedReader<msg::ActionProposalPubSubType>> proposal;
+  std::unique_ptr<dds::TypedReader<msg::DisturbanceBoundsPubSubType>> bounds;
+  std::unique_ptr<dds::TypedReader<msg::CommandPubSubType>> command;
+  std::unique_ptr<dds::TypedReader<msg::WorldPubSubType>> world;
+  std::unique_ptr<dds::TypedReader<msg::TruthPubSubType>> truth;
+  std::unique_ptr<dds::TypedReader<msg::HealthPubSubType>> health;
+};
+
+std::string ReadTextFile(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw util::InputError("--scenario", "cannot read '" + path + "'");
+  std::ostringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+int RunRecordCommand(const RecordOptions& options, std::ostream& out, std::ostream& err, std::shared_ptr<util::EventLoop> loop) {
+  recording::proto::RecordingHeader header;
+  std::string qos_path;
+  std::unique_ptr<recording::RecordingWriter> writer;
+  std::unique_ptr<RecordingStopRule> rule;
+  const Clock::time_point start = Clock::now();
+  try {
+    if (options.duration_s && !(*options.duration_s > 0.0)) {
+      throw std::invalid_argument("--duration-s must be positive, got " + std::to_string(*options.duration_s));
+    }
+    const std::string text = ReadTextFile(options.scenario_path);
+    const config::Scenario scenario = config::ParseScenario(text, options.scenario_path);
+    qos_path = dds::ResolveQosFile(options.qos);
+    header.set_scenario_name(scenario.name);
+    header.set_scenario_path(options.scenario_path);
+    header.set_scenario_text(text);
+    header.set_mode(options.mode ? recording::ShieldModeFromName(*options.mode)
+                                 : (scenario.mode == config::ShieldMode::kRestrictive ? recording::proto::SHIELD_MODE_RESTRICTIVE
+                                                                                      : recording::proto::SHIELD_MODE_LEARNED));
+    header.set_seed(options.seed ? *options.seed : scenario.seeds.simulation);
+    header.set_drone_id(options.drone_id);
+    header.set_domain_id(options.domain_id);
+    header.set_software_version(SKYSHIELD_VERSION);
+    header.set_fastdds_version("Fast DDS " FASTRTPS_VERSION_STR ", Fast CDR " FASTCDR_VERSION_STR);
+    header.set_start_time_ns(dds::NowNs());
+    header.set_qos(options.qos);
+    RecordingStopRule::Options rule_options;
+    rule_options.drone_id = options.drone_id;
+    rule_options.until_complete = options.until_complete;
+    if (options.duration_s) {
+      rule_options.duration = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(*options.duration_s));
+    }
+    rule = std::make_unique<RecordingStopRule>(rule_options, start);
+    writer = std::make_unique<recording::RecordingWriter>(options.out_path, header);
+  } catch (const config::ScenarioSyntaxError& e) {
+    err << "skyshield record: " << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const util::InputError& e) {
+    err << "skyshield record: " << options.scenario_path << ": " << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    err << "skyshield record: " << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const recording::RecordingError& e) {
+    err << "skyshield record: " << e.what() << '\n';
+    return kExitBadInput;
+  }
+
+  RecordingSink sink(*writer, *rule, *loop);
+  uint64_t malformed = 0;
+  try {
+    dds::Participant participant(dds::Participant::Options{options.domain_id, qos_path, "skyshield.record." + options.drone_id});
+    {
+      RecordingReaders readers(participant, sink);
+      loop->Every(std::chrono::milliseconds(20), [&sink] { sink.Tick(); });
+      loop->Run();
+      malformed = readers.malformed();
+    }  // readers gone: no callback runs past here
+  } catch (const std::exception& e) {
+    err << "skyshield record: " << e.what() << '\n';
+    return kExitFailure;
+  }
+  const std::string failure = sink.failure();
+  try {
+    writer->Close();
+  } catch (const recording::RecordingError& e) {
+    err << "skyshield record: " << e.what() << '\n';
+    return kExitFailure;
+  }
+  const double elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
+  std::ostringstream summary;
+  summary << "record: " << options.out_path << ": " << writer->samples() << " samples in " << std::fixed << std::setprecision(1)
+          << elapsed_s << " s (";
+  const auto& per_topic = writer->samples_per_topic();
+  const char* topics[] = {dds::kStateTopic,   dds::kGoalTopic,  dds::kProposalTopic, dds::kBoundsTopic,
+                          dds::kCommandTopic, dds::kWorldTopic, dds::kTruthTopic,    dds::kHealthTopic};
+  bool first = true;
+  for (const char* topic : topics) {
+    const auto it = per_topic.find(topic);
+    summary << (first ? "" : ", ") << topic << ' ' << (it == per_topic.end() ? 0 : it->second);
+    first = false;
+  }
+  summary << ")";
+  if (malformed > 0) summary << ", " << malformed << " malformed payloads dropped";
+  summary << "; stopped: " << (failure.empty() ? sink.stop_reason() : "error");
+  out << summary.str() << std::endl;
+  if (!failure.empty()) {
+    err << "skyshield record: " << failure << '\n';
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+
+void AddRecordCommand(CLI::App& app) {
+  auto options = std::make_shared<RecordOptions>();
+  CLI::App* cmd = app.add_subcommand("record", "Record every topic of a domain into a recording file (for skyshield replay)");
+  cmd->add_option("--scenario", options->scenario_path, "scenario file of the run (stored in the recording)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out", options->out_path, "recording file to write")->required();
+  cmd->add_option("--domain", options->domain_id, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 232));
+  cmd->add_option("--drone-id", options->drone_id, "the run's drone (header; stop conditions)")
+      ->capture_default_str()
+      ->check([](const std::string& id) { return id.empty() || id.size() > 64 ? std::string("1 to 64 characters") : std::string(); });
+  cmd->add_option("--qos", options->qos, "QoS: default, udp_only, discovery_client or an XML file")->capture_default_str();
+  cmd->add_option("--duration-s", options->duration_s, "stop after this many seconds")->check(CLI::PositiveNumber);
+  cmd->add_flag("--until-complete", options->until_complete,
+                "stop 1 s after a goal with plan_complete, or when the gateway reports its flight finished");
+  cmd->add_option("--mode", options->mode, "shield mode of the run (default: the scenario's)")
+      ->check(CLI::IsMember({"learned", "restrictive"}));
+  cmd->add_option("--seed", options->seed, "simulation seed of the run (default: the scenario's)");
+  cmd->callback([options]() {
+    // Before any DDS thread exists, so that only the waiting thread sees the signals.
+    auto loop = std::make_shared<util::EventLoop>();
+    util::StopOnTerminationSignals([loop](int) { loop->Stop(); });
+    throw CLI::RuntimeError(RunRecordCommand(*options, std::cout, std::cerr, loop));
+  });
+}
+
+}  // namespace skyshield::cli

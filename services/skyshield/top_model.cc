@@ -1,0 +1,124 @@
+#include "top_model.h"
+
+#include <stdexcept>
+
+#include "util/latency_stats.h"
+
+namespace skyshield::cli {
+namespace {
+
+void Count(TopCommandStats& stats, const loop::CommandSample& command) {
+  ++stats.commands;
+  if (command.safe) {
+    ++stats.safe;
+  } else {
+    ++stats.replaced;
+  }
+  ++stats.by_source[loop::ToString(command.source)];
+  ++stats.by_reason[command.reason];
+}
+
+void Count(TopBoundsStats& stats, const loop::BoundsSample& bounds) {
+  ++stats.bounds;
+  ++stats.by_kind[loop::ToString(bounds.kind)];
+}
+
+}  // namespace
+
+const std::vector<std::string>& TopTopics() {
+  static const std::vector<std::string> topics = {"state", "goal", "action_proposal", "disturbance_bounds",
+                                                  "command", "world", "truth", "health"};
+  return topics;
+}
+
+double TopCommandStats::safe_share() const { return commands == 0 ? 0.0 : static_cast<double>(safe) / static_cast<double>(commands); }
+double TopCommandStats::replaced_share() const {
+  return commands == 0 ? 0.0 : static_cast<double>(replaced) / static_cast<double>(commands);
+}
+
+double TopBoundsStats::share(const std::string& kind) const {
+  const auto it = by_kind.find(kind);
+  return bounds == 0 || it == by_kind.end() ? 0.0 : static_cast<double>(it->second) / static_cast<double>(bounds);
+}
+
+TopModel::TopModel(int64_t start_ns) : interval_start_ns_(start_ns) {}
+
+void TopModel::Add(const LoopSample& sample, int64_t receive_time_ns) {
+  DroneAccumulator& drone = drones_[DroneOf(sample)];
+  TopicAccumulator& topic = drone.topics[TopicOf(sample)];
+  ++topic.interval;
+  ++topic.total;
+  if (!std::holds_alternative<loop::WorldSample>(sample)) {
+    topic.latency_ms.push_back(static_cast<double>(receive_time_ns - StampOf(sample)) * 1e-6);
+  }
+  if (const auto* state = std::get_if<loop::StateSample>(&sample)) {
+    drone.last_state_seq = state->seq;
+    if (state->applied_source == loop::CommandSource::kFailsafe) {
+      ++drone.failsafe_interval;
+      ++drone.failsafe_total;
+    }
+  } else if (const auto* command = std::get_if<loop::CommandSample>(&sample)) {
+    Count(drone.commands_interval, *command);
+    Count(drone.commands_total, *command);
+  } else if (const auto* bounds = std::get_if<loop::BoundsSample>(&sample)) {
+    Count(drone.bounds_interval, *bounds);
+    Count(drone.bounds_total, *bounds);
+  } else if (const auto* health = std::get_if<HealthSample>(&sample)) {
+    TopServiceHealth& latest = drone.health[health->report.service];
+    latest.report = health->report;
+    latest.stamp_ns = health->stamp_ns;
+    latest.receive_time_ns = receive_time_ns;
+  }
+}
+
+TopSnapshot TopModel::TakeSnapshot(int64_t now_ns) {
+  if (now_ns <= interval_start_ns_) {
+    throw std::invalid_argument("TopModel::TakeSnapshot: time " + std::to_string(now_ns) + " ns is not after the interval start " +
+                                std::to_string(interval_start_ns_) + " ns");
+  }
+  TopSnapshot snapshot;
+  snapshot.time_ns = now_ns;
+  snapshot.interval_s = static_cast<double>(now_ns - interval_start_ns_) * 1e-9;
+  for (auto& [id, drone] : drones_) {
+    TopDroneView view;
+    view.drone_id = id;
+    for (const std::string& name : TopTopics()) {
+      TopTopicStats stats;
+      stats.topic = name;
+      const auto it = drone.topics.find(name);
+      if (it != drone.topics.end()) {
+        TopicAccumulator& acc = it->second;
+        stats.interval_samples = acc.interval;
+        stats.total_samples = acc.total;
+        stats.rate_hz = static_cast<double>(acc.interval) / snapshot.interval_s;
+        if (!acc.latency_ms.empty()) {
+          stats.latency_ms_p50 = util::NearestRankPercentile(acc.latency_ms, 50.0);
+          stats.latency_ms_p99 = util::NearestRankPercentile(acc.latency_ms, 99.0);
+        }
+        acc.interval = 0;
+        acc.latency_ms.clear();
+      }
+      view.topics.push_back(std::move(stats));
+    }
+    view.commands_interval = drone.commands_interval;
+    view.commands_total = drone.commands_total;
+    view.bounds_interval = drone.bounds_interval;
+    view.bounds_total = drone.bounds_total;
+    view.failsafe_steps_interval = drone.failsafe_interval;
+    view.failsafe_steps_total = drone.failsafe_total;
+    view.last_state_seq = drone.last_state_seq;
+    for (auto& [service, health] : drone.health) {
+      TopServiceHealth h = health;
+      h.age_s = static_cast<double>(now_ns - health.receive_time_ns) * 1e-9;
+      view.health.push_back(std::move(h));
+    }
+    drone.commands_interval = {};
+    drone.bounds_interval = {};
+    drone.failsafe_interval = 0;
+    snapshot.drones.push_back(std::move(view));
+  }
+  interval_start_ns_ = now_ns;
+  return snapshot;
+}
+
+}  // namespace skyshield::cli

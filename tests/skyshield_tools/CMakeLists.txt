@@ -1,0 +1,14 @@
+# The operator tools on recordings and live samples (services/skyshield: record, replay, top): recording codec,
+# top's aggregation and rendering, record's stop rule, replay agreement on a synthetic run. Real-DDS runs of
+# the full loop are in tests/integration.
+skyshield_add_test(skyshield_tools_test
+  SOURCES
+    recording_codec_test.cc
+    recording_replay_test.cc
+    recording_stop_rule_test.cc
+    record_command_test.cc
+    synthetic_run.cc
+    top_model_test.cc
+    top_view_test.cc
+  DEPS skyshield_tools_dds)
+target_compile_definitions(skyshield_tools_test PRIVATE SKYSHIELD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
