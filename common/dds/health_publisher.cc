@@ -11,6 +11,7 @@ void HealthPublisher::Publish(loop::HealthReport report) {
   report.service = service_;
   report.drone_id = drone_id_;
   report.seq = seq_++;
+  if (!ready_) report.status = loop::HealthStatus::kStarting;
   writer_.Write(Encode(report));
 }
 

@@ -15,10 +15,16 @@ class HealthPublisher {
  public:
   /// @throws std::runtime_error if the writer cannot be created.
   HealthPublisher(Participant& participant, std::string service, std::string drone_id);
-  /// Stamps, numbers and publishes the report (service and drone_id are filled in).
+  /// Stamps, numbers and publishes the report (service and drone_id are filled in). Until MarkReady(), the
+  /// status goes out as STARTING whatever the report says: peers (the lockstep gateway) wait for a service's
+  /// first non-STARTING report before the first step.
   void Publish(loop::HealthReport report);
+  /// The service's endpoints have matched their peers.
+  void MarkReady() { ready_ = true; }
+  bool ready() const { return ready_; }
 
  private:
+  bool ready_ = false;
   std::string service_;
   std::string drone_id_;
   uint64_t seq_ = 0;

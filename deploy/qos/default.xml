@@ -16,6 +16,7 @@
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="state_reader">
       <qos>
@@ -34,6 +35,7 @@
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="goal_reader">
       <qos>
@@ -51,6 +53,7 @@
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="action_proposal_reader">
       <qos>
@@ -68,6 +71,7 @@
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="disturbance_bounds_reader">
       <qos>
@@ -85,6 +89,7 @@
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="command_reader">
       <qos>
@@ -102,6 +107,7 @@
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="world_reader">
       <qos>
@@ -119,6 +125,7 @@
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="truth_reader">
       <qos>
@@ -136,6 +143,7 @@
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="health_reader">
       <qos>
@@ -153,6 +161,7 @@
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>200</depth></historyQos></topic>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="record_reader">
       <qos>
@@ -170,6 +179,7 @@
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>200</depth></historyQos></topic>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="record_durable_reader">
       <qos>

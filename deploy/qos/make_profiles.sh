@@ -26,6 +26,9 @@ topic_profiles() {
       [ "$role" = writer ] && echo "        <publishMode><kind>SYNCHRONOUS</kind></publishMode>"
       echo "      </qos>"
       echo "      <topic><historyQos><kind>KEEP_LAST</kind><depth>${depth}</depth></historyQos></topic>"
+      # Heartbeats every 100 ms (Fast DDS default: 3 s), so that a sample lost while endpoints were still
+      # discovering each other is repaired within a few control periods, not seconds.
+      [ "$role" = writer ] && echo "      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>"
       echo "    </$tag>"
     done
   done <<'TABLE'

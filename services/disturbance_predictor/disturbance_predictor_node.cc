@@ -7,6 +7,7 @@
 
 #include "dds/codec.h"
 #include "dds/qos_profiles.h"
+#include "dds/startup_readiness.h"
 
 namespace skyshield::disturbance_predictor {
 namespace {
@@ -30,6 +31,8 @@ DisturbancePredictorNode::DisturbancePredictorNode(const dds::Participant::Optio
       state_reader_(participant_, dds::kStateTopic,
                     [this](msg::State&& m) { loop_.Post([this, s = dds::Decode(m)] { OnState(s); }); }) {
   loop_.Every(std::chrono::seconds(1), [this] { PublishHealth(); });
+  dds::AnnounceReadiness(
+      loop_, health_, [this] { return bounds_writer_.matched_readers() >= 1 && state_reader_.matched_writers() >= 1; }, [this] { PublishHealth(); });
 }
 
 int DisturbancePredictorNode::Run() {

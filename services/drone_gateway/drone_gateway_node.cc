@@ -1,5 +1,7 @@
 #include "drone_gateway_node.h"
 
+#include <thread>
+
 #include <spdlog/spdlog.h>
 
 #include "dds/codec.h"
@@ -29,6 +31,12 @@ DroneGatewayNode::DroneGatewayNode(const dds::Participant::Options& participant,
           core_.OnCommand(s, Clock::now());
           if (lockstep_) StepLockstep();
         });
+      }),
+      health_reader_(participant_, dds::kHealthTopic, [this](msg::Health&& m) {
+        const loop::HealthReport report = dds::Decode(m);
+        if (report.drone_id != core_.drone_id() || report.status == loop::HealthStatus::kStarting) return;
+        std::lock_guard<std::mutex> lock(ready_mutex_);
+        ready_services_.insert(report.service);
       }) {
   if (lockstep_) {
     loop_.Every(std::chrono::milliseconds(1), [this] { StepLockstep(); });
@@ -42,6 +50,10 @@ DroneGatewayNode::DroneGatewayNode(const dds::Participant::Options& participant,
 int DroneGatewayNode::Run() {
   spdlog::info("drone gateway ({} backend, {}) on domain {}", core_.backend().name(), lockstep_ ? "lockstep" : "real time",
                participant_.domain_id());
+  if (!WaitForServices()) {
+    spdlog::warn("not every service reported ready within {} ms; flying anyway (the fail-safe covers missing commands)",
+                 options_.match_timeout.count());
+  }
   if (!state_writer_.WaitForReaders(options_.wait_for_state_readers, options_.match_timeout)) {
     spdlog::warn("only {} of {} state readers matched after {} ms; flying anyway (the fail-safe covers missing commands)",
                  state_writer_.matched_readers(), options_.wait_for_state_readers, options_.match_timeout.count());
@@ -54,6 +66,20 @@ int DroneGatewayNode::Run() {
                core_.rejections().total(), core_.loop_latency_us().Percentile(50), core_.loop_latency_us().Percentile(99));
   PublishHealth();
   return 0;
+}
+
+bool DroneGatewayNode::WaitForServices() {
+  const auto deadline = std::chrono::steady_clock::now() + options_.match_timeout;
+  while (std::chrono::steady_clock::now() < deadline && !loop_.stopped()) {
+    {
+      std::lock_guard<std::mutex> lock(ready_mutex_);
+      bool all = true;
+      for (const std::string& service : options_.wait_for_services) all = all && ready_services_.count(service) != 0;
+      if (all) return true;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return false;
 }
 
 void DroneGatewayNode::PublishState() {

@@ -1,6 +1,10 @@
 #pragma once
 
 #include <chrono>
+#include <mutex>
+#include <set>
+#include <string>
+#include <vector>
 
 #include "dds/health_publisher.h"
 #include "dds/msg/skyshieldPubSubTypes.h"
@@ -14,6 +18,9 @@ namespace skyshield::drone_gateway {
 struct DroneGatewayNodeOptions {
   /// Before state(0): wait until this many readers of `state` have matched (the four services), or the timeout.
   int wait_for_state_readers = 4;
+  /// Before state(0): wait until each of these services has reported on `health` that its endpoints matched
+  /// (status past STARTING), so that no first sample is lost to discovery and a lockstep run is reproducible.
+  std::vector<std::string> wait_for_services = {"mission", "disturbance_predictor", "policy", "safety_verifier"};
   std::chrono::milliseconds match_timeout{15000};
 };
 
@@ -35,6 +42,7 @@ class DroneGatewayNode {
   void StepRealTime();
   void StopIfFinished();
   void PublishHealth();
+  bool WaitForServices();
 
   util::EventLoop loop_;
   DroneGatewayCore core_;
@@ -47,6 +55,9 @@ class DroneGatewayNode {
   dds::HealthPublisher health_;
   dds::TypedReader<msg::GoalPubSubType> goal_reader_;
   dds::TypedReader<msg::CommandPubSubType> command_reader_;
+  std::mutex ready_mutex_;
+  std::set<std::string> ready_services_;
+  dds::TypedReader<msg::HealthPubSubType> health_reader_;
 };
 
 }  // namespace skyshield::drone_gateway

@@ -18,11 +18,14 @@ int Main(int argc, char** argv) {
   int64_t seed = -1;
   int wait_readers = 4;
   int command_timeout_ms = 500;
+  std::vector<std::string> wait_for = drone_gateway::DroneGatewayNodeOptions{}.wait_for_services;
   app.add_option("--backend", backend, "drone backend")->check(CLI::IsMember({"sim"}))->capture_default_str();
   app.add_option("--seed", seed, "simulation seed (default: the scenario's)")->check(CLI::Range(int64_t{0}, INT64_MAX));
   app.add_option("--wait-readers", wait_readers, "state readers to wait for before state(0)")->check(CLI::Range(0, 64))->capture_default_str();
   app.add_option("--command-timeout-ms", command_timeout_ms, "lockstep: wait for command(k) before the fail-safe acts")
       ->check(CLI::Range(1, 60000))->capture_default_str();
+  app.add_option("--wait-for", wait_for, "services whose readiness (health) state(0) waits for; 'none' for none")
+      ->delimiter(',')->capture_default_str();
   return dds::RunServiceMain("drone_gateway", app, options, argc, argv, [&](auto set_stop) {
     const config::Scenario scenario = config::LoadScenarioFile(options.scenario_path);
     drone_gateway::DroneGatewayConfig config;
@@ -39,6 +42,7 @@ int Main(int argc, char** argv) {
     auto sim = std::make_unique<drone_gateway::SimBackend>(scenario.sim, start, sim_seed);
     drone_gateway::DroneGatewayNodeOptions node_options;
     node_options.wait_for_state_readers = wait_readers;
+    node_options.wait_for_services = wait_for.size() == 1 && wait_for[0] == "none" ? std::vector<std::string>{} : wait_for;
     drone_gateway::DroneGatewayNode node(dds::ParticipantOptionsFor("drone_gateway", options), config, std::move(sim),
                                          node_options);
     set_stop([&node] { node.Stop(); });

@@ -4,6 +4,7 @@
 
 #include "dds/codec.h"
 #include "dds/qos_profiles.h"
+#include "dds/startup_readiness.h"
 
 namespace skyshield::mission_service {
 
@@ -24,6 +25,8 @@ MissionNode::MissionNode(const dds::Participant::Options& participant, MissionCo
         });
       }) {
   loop_.Every(std::chrono::seconds(1), [this] { PublishHealth(); });
+  dds::AnnounceReadiness(
+      loop_, health_, [this] { return goal_writer_.matched_readers() >= 1 && world_writer_.matched_readers() >= 1 && state_reader_.matched_writers() >= 1; }, [this] { PublishHealth(); });
 }
 
 int MissionNode::Run() {

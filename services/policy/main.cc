@@ -25,6 +25,9 @@ int Main(int argc, char** argv) {
   std::string resume_path;
   int64_t checkpoint_every = PolicyConfig{}.checkpoint_every_trained_steps;
   int64_t goal_wait_ms = PolicyConfig{}.lockstep_goal_wait.count();
+  int64_t seed = -1;
+  app.add_option("--seed", seed, "seeds of this flight: network init S, action sampling S + 1 (default: the scenario's)")
+      ->check(CLI::Range(int64_t{0}, INT64_MAX - 1));
   app.add_option("--checkpoint", checkpoint_path, "write checkpoints to this file (periodically and at stop)");
   app.add_option("--checkpoint-every", checkpoint_every, "trained steps between checkpoints")
       ->capture_default_str()
@@ -48,6 +51,10 @@ int Main(int argc, char** argv) {
     service_config.checkpoint_path = checkpoint_path;
     service_config.checkpoint_every_trained_steps = checkpoint_every;
     service_config.resume_path = resume_path;
+    if (seed >= 0) {
+      service_config.learner.policy.init_seed = static_cast<uint64_t>(seed);
+      service_config.learner.sampling_seed = static_cast<uint64_t>(seed) + 1;
+    }
 
     std::unique_ptr<PolicyNode> node;
     try {

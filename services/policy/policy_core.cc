@@ -85,9 +85,17 @@ Clock::time_point PolicyCore::NextDeadline() const { return pending_ ? pending_d
 
 std::optional<loop::ProposalSample> PolicyCore::Poll(Clock::time_point now) {
   if (!pending_) return std::nullopt;
-  const bool final_goal = config_.mode == TimingMode::kRealTime || GoalFinal(pending_->seq);
-  if (!final_goal && now < pending_deadline_) return std::nullopt;
+  const bool lockstep = config_.mode == TimingMode::kLockstep;
+  const bool final_goal = !lockstep || GoalFinal(pending_->seq);
+  // Lockstep: the verdict on the previous proposal must be learned from before the next proposal, or the
+  // arrival order of command(k−1) and state(k) (different writers) would decide the weights used at k.
+  // state(k) says who flew step k−1: after a fail-safe step no verdict on proposal(k−1) will come.
+  const bool previous_answered = !lockstep || pending_->seq == 0 || outstanding_.count(pending_->seq - 1) == 0 ||
+                                 pending_->applied_source == loop::CommandSource::kFailsafe ||
+                                 pending_->applied_source == loop::CommandSource::kNone;
+  if ((!final_goal || !previous_answered) && now < pending_deadline_) return std::nullopt;
   if (!final_goal) ++counters_.goal_timeouts;
+  if (!previous_answered) ++counters_.command_timeouts;
   loop::StateSample state = std::move(*pending_);
   pending_.reset();
   pending_deadline_ = Clock::time_point::max();

@@ -54,6 +54,7 @@ struct PolicyCounters {
   uint64_t trained = 0;              ///< training steps taken in this run (command source POLICY)
   uint64_t skipped = 0;              ///< training steps skipped in this run (BACKUP or FAILSAFE)
   uint64_t goal_timeouts = 0;        ///< lockstep waits for a final goal that expired
+  uint64_t command_timeouts = 0;  ///< lockstep: proposed before the verdict on the previous proposal arrived
   uint64_t without_goal = 0;         ///< proposals made with no goal yet (error taken to the hover at x)
   uint64_t superseded_states = 0;    ///< state(k) replaced by a newer state before its proposal was made
   uint64_t unanswered_proposals = 0; ///< proposals dropped without a command (verifier silent)

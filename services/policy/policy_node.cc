@@ -4,6 +4,7 @@
 
 #include "dds/codec.h"
 #include "dds/qos_profiles.h"
+#include "dds/startup_readiness.h"
 #include "learning/policy_checkpoint.h"
 
 namespace skyshield::policy {
@@ -29,6 +30,10 @@ PolicyNode::PolicyNode(const dds::Participant::Options& participant, PolicyConfi
       }) {
   loop_.Every(std::chrono::milliseconds(1), [this] { TryPropose(); });
   loop_.Every(std::chrono::seconds(1), [this] { PublishHealth(); });
+  dds::AnnounceReadiness(
+      loop_, health_, [this] { return proposal_writer_.matched_readers() >= 1 && goal_reader_.matched_writers() >= 1 &&
+                                          command_reader_.matched_writers() >= 1 && state_reader_.matched_writers() >= 1 &&
+                                          core_.has_goal(); }, [this] { PublishHealth(); });
 }
 
 int PolicyNode::Run() {

@@ -82,6 +82,7 @@ class SafetyVerifierCore {
   const loop::RejectionCounter& rejections() const { return rejections_; }
   const util::LatencyStats& verify_time_us() const { return verify_time_us_; }
   bool has_world() const { return shield_ != nullptr; }
+  bool has_goal() const { return !goals_.empty(); }
   const std::string& drone_id() const { return config_.drone_id; }
 
  private:

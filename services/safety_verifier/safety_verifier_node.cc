@@ -4,6 +4,7 @@
 
 #include "dds/codec.h"
 #include "dds/qos_profiles.h"
+#include "dds/startup_readiness.h"
 
 namespace skyshield::safety_verifier {
 
@@ -30,6 +31,11 @@ SafetyVerifierNode::SafetyVerifierNode(const dds::Participant::Options& particip
       }) {
   loop_.Every(std::chrono::milliseconds(1), [this] { TryDecide(); });
   loop_.Every(std::chrono::seconds(1), [this] { PublishHealth(); });
+  dds::AnnounceReadiness(
+      loop_, health_, [this] { return command_writer_.matched_readers() >= 1 && state_reader_.matched_writers() >= 1 &&
+                                          goal_reader_.matched_writers() >= 1 && proposal_reader_.matched_writers() >= 1 &&
+                                          bounds_reader_.matched_writers() >= 1 && world_reader_.matched_writers() >= 1 &&
+                                          core_.has_world() && core_.has_goal(); }, [this] { PublishHealth(); });
 }
 
 int SafetyVerifierNode::Run() {

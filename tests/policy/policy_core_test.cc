@@ -245,11 +245,36 @@ TEST_F(PolicyTest, APolicyCommandThatIsNotTheProposalIsNotLearnedFrom) {
 
 TEST_F(PolicyTest, ProposalsNeverAnsweredAreCountedWhenALaterOneIs) {
   ProposeAt(core_, 0, 0.1, t0_);
-  ProposeAt(core_, 1, 0.1, t0_ + 1s);
-  const loop::ProposalSample p2 = ProposeAt(core_, 2, 0.1, t0_ + 2s);
-  core_.OnCommand(Command(p2, loop::CommandSource::kBackup));
-  EXPECT_EQ(core_.counters().unanswered_proposals, 2u);
+  for (uint64_t k = 1; k <= 2; ++k) {
+    const auto t = t0_ + std::chrono::seconds(k);
+    core_.OnGoal(Goal(k, 0.1));
+    core_.OnState(State(k), t);
+    EXPECT_FALSE(core_.Poll(t).has_value()) << "lockstep waits for the verdict on proposal " << k - 1;
+    ASSERT_TRUE(core_.Poll(t + 150ms).has_value());  // … until the wait expires
+  }
+  EXPECT_EQ(core_.counters().command_timeouts, 2u);
+  // Answering the newest proposal leaves the two older ones unanswered for good.
+  core_.OnGoal(Goal(3, 0.1));
+  core_.OnState(State(3), t0_ + 10s);
+  const auto p3 = core_.Poll(t0_ + 11s);
+  ASSERT_TRUE(p3.has_value());
+  core_.OnCommand(Command(*p3, loop::CommandSource::kBackup));
+  EXPECT_EQ(core_.counters().unanswered_proposals, 3u);
   EXPECT_EQ(core_.counters().skipped, 1u);
+}
+
+TEST_F(PolicyTest, LockstepProposesOnlyAfterLearningFromThePreviousVerdict) {
+  // command(0) and state(1) come from different writers: whichever arrives first, proposal(1) is made with
+  // the weights after training on step 0.
+  const loop::ProposalSample p0 = ProposeAt(core_, 0, 0.1, t0_);
+  core_.OnGoal(Goal(1, 0.1));
+  core_.OnState(State(1), t0_ + 1ms);
+  EXPECT_FALSE(core_.Poll(t0_ + 2ms).has_value());
+  core_.OnCommand(Command(p0, loop::CommandSource::kPolicy));
+  const auto p1 = core_.Poll(t0_ + 3ms);
+  ASSERT_TRUE(p1.has_value());
+  EXPECT_EQ(p1->policy_version, 1u);  // trained once before proposing
+  EXPECT_EQ(core_.counters().command_timeouts, 0u);
 }
 
 TEST_F(PolicyTest, RejectsBadStatesAndGoals) {

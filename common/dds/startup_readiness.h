@@ -1,0 +1,23 @@
+#pragma once
+
+#include <chrono>
+#include <functional>
+
+#include "dds/health_publisher.h"
+#include "util/event_loop.h"
+
+namespace skyshield::dds {
+
+/// Checks every 20 ms whether a service's endpoints have matched their peers (`ready`); the first time they
+/// have, marks the health publisher ready and publishes a report at once (`publish`), so that a lockstep
+/// gateway waiting for every service can start without losing the first samples to discovery.
+inline void AnnounceReadiness(util::EventLoop& loop, HealthPublisher& health, std::function<bool()> ready,
+                              std::function<void()> publish) {
+  loop.Every(std::chrono::milliseconds(20), [&health, ready = std::move(ready), publish = std::move(publish)] {
+    if (health.ready() || !ready()) return;
+    health.MarkReady();
+    publish();
+  });
+}
+
+}  // namespace skyshield::dds

@@ -1,0 +1,20 @@
+# Real processes, real DDS on loopback, one domain per test (DomainLease).
+skyshield_add_test(closed_loop_integration_test
+  SOURCES closed_loop_test.cc
+  DEPS skyshield_cli skyshield::dds
+  LABEL integration
+  TIMEOUT 600)
+target_include_directories(closed_loop_integration_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(closed_loop_integration_test PRIVATE
+  SKYSHIELD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKYSHIELD_SERVICES_DIR="${PROJECT_BINARY_DIR}/services")
+add_dependencies(closed_loop_integration_test drone_gateway safety_verifier policy disturbance_predictor mission skyshield)
+
+skyshield_add_test(rogue_participant_integration_test
+  SOURCES rogue_participant_test.cc
+  DEPS skyshield_cli skyshield::dds
+  LABEL integration
+  TIMEOUT 600)
+target_include_directories(rogue_participant_integration_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(rogue_participant_integration_test PRIVATE
+  SKYSHIELD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKYSHIELD_SERVICES_DIR="${PROJECT_BINARY_DIR}/services")
+add_dependencies(rogue_participant_integration_test drone_gateway safety_verifier policy disturbance_predictor mission skyshield)

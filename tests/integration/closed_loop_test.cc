@@ -1,0 +1,162 @@
+// The distributed system end to end: real service processes, real DDS on loopback, a unique domain per test
+// (DomainLease). Flies deploy/scenarios/canyon_small.textproto in lockstep.
+#include <chrono>
+#include <random>
+#include <thread>
+
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <gtest/gtest.h>
+
+#include "dds/qos_profiles.h"
+#include "domain_lease.h"
+#include "local_stack.h"
+#include "loop_observer.h"
+#include "rogue_publisher.h"
+
+namespace skyshield::testing {
+namespace {
+
+using namespace std::chrono_literals;
+
+const std::string kScenario = std::string(SKYSHIELD_SOURCE_DIR) + "/deploy/scenarios/canyon_small.textproto";
+
+cli::LocalStackOptions StackOptions(int domain, const std::string& test_name) {
+  cli::LocalStackOptions options;
+  options.scenario_path = kScenario;
+  options.domain_id = domain;
+  options.bin_dir = SKYSHIELD_SERVICES_DIR;
+  options.log_dir = ::testing::TempDir() + "/skyshield-" + test_name + "-" + std::to_string(domain);
+  options.seed = 7;
+  return options;
+}
+
+struct FlightRecord {
+  std::vector<loop::CommandSample> commands;
+  std::vector<loop::StateSample> states;
+  std::vector<loop::TruthSample> truths;
+  bool finished = false;
+};
+
+FlightRecord FlyOnce(const std::string& test_name) {
+  DomainLease domain;
+  LoopObserver observer(domain.id(), dds::QosFilePath(dds::QosFile::kDefault));
+  cli::LocalStackOptions options = StackOptions(domain.id(), test_name);
+  options.extra_args["drone_gateway"] = {"--wait-readers", "5"};  // the four services and this observer
+  cli::LocalStack stack(options);
+  stack.Start();
+  const auto exits = stack.WaitForFlight(120s);
+  FlightRecord record;
+  record.finished = !exits.empty() && exits.front().name == "drone_gateway" && exits.front().status == 0;
+  stack.Stop();
+  std::this_thread::sleep_for(200ms);
+  record.commands = observer.Snapshot(observer.command_samples);
+  record.states = observer.Snapshot(observer.state_samples);
+  record.truths = observer.Snapshot(observer.truth_samples);
+  return record;
+}
+
+TEST(ClosedLoop, LockstepFlightIsReproducibleForTheSameSeed) {
+  const FlightRecord first = FlyOnce("repro_a");
+  const FlightRecord second = FlyOnce("repro_b");
+  ASSERT_TRUE(first.finished);
+  ASSERT_TRUE(second.finished);
+  ASSERT_GT(first.commands.size(), 500u);
+  size_t policy_steps = 0;
+  for (size_t i = 0; i < std::min(first.commands.size(), second.commands.size()); ++i) {
+    const auto& a = first.commands[i];
+    const auto& b = second.commands[i];
+    ASSERT_EQ(a.state_seq, b.state_seq) << i;
+    // Stop at the first divergence: everything after it differs too.
+    ASSERT_EQ(a.source, b.source) << "step " << a.state_seq << " reasons " << a.reason << " / " << b.reason;
+    ASSERT_EQ(a.safe, b.safe) << "step " << a.state_seq;
+    ASSERT_EQ(a.reason, b.reason) << "step " << a.state_seq;
+    ASSERT_EQ(a.u, b.u) << "step " << a.state_seq << " reason " << a.reason << " / " << b.reason << " sources " << int(a.source) << "/" << int(b.source) << " proposal " << a.proposal_received << "/" << b.proposal_received << " kinds " << int(a.bounds_kind) << "/" << int(b.bounds_kind);  // bit for bit
+    ASSERT_EQ(a.bounds_kind, b.bounds_kind) << "step " << a.state_seq;
+    policy_steps += a.source == loop::CommandSource::kPolicy;
+  }
+  ASSERT_EQ(first.commands.size(), second.commands.size());
+  ASSERT_FALSE(first.truths.empty());
+  EXPECT_EQ(first.truths.back().true_position_m, second.truths.back().true_position_m);
+  for (const auto& truth : first.truths) ASSERT_FALSE(truth.collided) << "step " << truth.state_seq;
+  // The shield passed some of the policy's actions and replaced others.
+  EXPECT_GT(policy_steps, 0u);
+  EXPECT_LT(policy_steps, first.commands.size());
+}
+
+TEST(ClosedLoop, KillingTheVerifierTriggersTheGatewayFailsafeAndARestartResumesShieldedFlight) {
+  DomainLease domain;
+  LoopObserver observer(domain.id(), dds::QosFilePath(dds::QosFile::kDefault));
+  cli::LocalStackOptions options = StackOptions(domain.id(), "kill_verifier");
+  // One control period: in lockstep the fail-safe flies a step whose command is 20 ms late.
+  options.extra_args["drone_gateway"] = {"--wait-readers", "5", "--command-timeout-ms", "20"};
+  cli::LocalStack stack(options);
+  stack.Start();
+  ASSERT_TRUE(observer.WaitFor([&] { return !observer.state_samples.empty() && observer.state_samples.back().seq >= 150; }, 60s));
+  ASSERT_TRUE(stack.supervisor().Kill("safety_verifier"));
+  const uint64_t last_command = observer.Snapshot(observer.command_samples).back().state_seq;
+  ASSERT_TRUE(observer.WaitFor(
+      [&] {
+        for (const auto& s : observer.state_samples)
+          if (s.applied_source == loop::CommandSource::kFailsafe) return true;
+        return false;
+      },
+      30s));
+  uint64_t first_failsafe = 0;
+  for (const auto& s : observer.Snapshot(observer.state_samples)) {
+    if (s.applied_source == loop::CommandSource::kFailsafe) {
+      first_failsafe = s.seq;  // state(k+1) reports the input applied during step k
+      break;
+    }
+  }
+  // The step after the last command is already flown by the fail-safe: within two control periods.
+  EXPECT_LE(first_failsafe, last_command + 2);
+  const uint64_t seq_at_restart = observer.LastStateSeq() + 20;
+  ASSERT_TRUE(observer.WaitFor([&] { return observer.state_samples.back().seq >= seq_at_restart; }, 30s));
+  stack.StartService("safety_verifier");
+  ASSERT_TRUE(observer.WaitFor(
+      [&] {
+        const auto& s = observer.state_samples.back();
+        return s.seq > seq_at_restart && s.applied_source != loop::CommandSource::kFailsafe;
+      },
+      60s))
+      << "no shielded command after the restart";
+  const auto exits = stack.Stop();
+  for (const auto& truth : observer.Snapshot(observer.truth_samples)) ASSERT_FALSE(truth.collided) << truth.state_seq;
+}
+
+TEST(ClosedLoop, KillingThePredictorSwitchesTheVerifierToWorstCaseBounds) {
+  DomainLease domain;
+  LoopObserver observer(domain.id(), dds::QosFilePath(dds::QosFile::kDefault));
+  cli::LocalStackOptions options = StackOptions(domain.id(), "kill_predictor");
+  options.extra_args["drone_gateway"] = {"--wait-readers", "5"};
+  cli::LocalStack stack(options);
+  stack.Start();
+  ASSERT_TRUE(observer.WaitFor(
+      [&] { return !observer.command_samples.empty() && observer.command_samples.back().bounds_kind == loop::BoundsKind::kLearned; },
+      60s))
+      << "bounds never became learned";
+  ASSERT_TRUE(stack.supervisor().Kill("disturbance_predictor"));
+  const uint64_t last_bounds = observer.Snapshot(observer.bounds_samples).back().state_seq;
+  ASSERT_TRUE(observer.WaitFor(
+      [&] { return !observer.command_samples.empty() && observer.command_samples.back().state_seq > last_bounds + 20; }, 60s));
+  const auto commands = observer.Snapshot(observer.command_samples);
+  uint64_t first_worst_case = 0;
+  for (const auto& c : commands) {
+    if (c.state_seq > last_bounds && c.bounds_kind == loop::BoundsKind::kWorstCase) {
+      first_worst_case = c.state_seq;
+      break;
+    }
+  }
+  ASSERT_GT(first_worst_case, last_bounds);
+  // Bounds serve until they are older than the staleness limit (5 steps), then the worst case takes over.
+  EXPECT_LE(first_worst_case, last_bounds + 6);
+  for (const auto& c : commands) {
+    if (c.state_seq >= first_worst_case) {
+      EXPECT_EQ(c.bounds_kind, loop::BoundsKind::kWorstCase) << c.state_seq;
+    }
+  }
+  stack.Stop();
+}
+
+}  // namespace
+}  // namespace skyshield::testing
