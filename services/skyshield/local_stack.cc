@@ -23,7 +23,10 @@ std::string ServiceExecutable(const std::string& name, const std::string& bin_di
   if (const char* env = std::getenv("SKYSHIELD_BIN_DIR"); env != nullptr && *env != '\0') {
     return (std::filesystem::path(env) / name).string();
   }
-  if (!bin_dir.empty()) return (std::filesystem::path(bin_dir) / name).string();
+  if (!bin_dir.empty()) {
+    const std::filesystem::path tree = std::filesystem::path(bin_dir) / name / name;
+    return std::filesystem::exists(tree) ? tree.string() : (std::filesystem::path(bin_dir) / name).string();
+  }
   const std::filesystem::path self = SelfDirectory();
   // Build tree: <build>/services/skyshield/skyshield and <build>/services/<name>/<name>.
   const std::filesystem::path sibling = self.parent_path() / name / name;
@@ -56,6 +59,9 @@ std::vector<std::string> LocalStack::ServiceArgs(const std::string& name) const 
     args.push_back("--seed");
     args.push_back(std::to_string(*options_.seed));
   }
+  if (const auto it = options_.extra_args.find(name); it != options_.extra_args.end()) {
+    args.insert(args.end(), it->second.begin(), it->second.end());
+  }
   return args;
 }
 
@@ -73,7 +79,6 @@ void LocalStack::Start() {
     util::ProcessSupervisor::Spec spec;
     spec.name = "record";
     spec.executable = ServiceExecutable("skyshield", options_.bin_dir);
-    if (!std::filesystem::exists(spec.executable)) spec.executable = (SelfDirectory() / "skyshield").string();
     spec.args = {"record", "--scenario", options_.scenario_path, "--out", options_.record_path, "--domain",
                  std::to_string(options_.domain_id), "--drone-id", options_.drone_id, "--qos", options_.qos,
                  "--mode", options_.mode, "--until-complete"};

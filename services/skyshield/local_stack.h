@@ -1,6 +1,7 @@
 #pragma once
 
 #include <chrono>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,10 +25,13 @@ struct LocalStackOptions {
   std::string record_path;        ///< if set, `skyshield record` runs beside the services into this file
   std::string bin_dir;            ///< where the service executables are; empty: next to this executable
   std::vector<std::string> services = {"mission", "disturbance_predictor", "policy", "safety_verifier", "drone_gateway"};
+  /// Extra arguments per service name (e.g. {"drone_gateway", {"--command-timeout-ms", "20"}}).
+  std::map<std::string, std::vector<std::string>> extra_args;
 };
 
-/// Path of a service executable: $SKYSHIELD_BIN_DIR/<name>, else <bin_dir>/<name>, else the build tree's
-/// services/<name>/<name> next to this executable's services/skyshield/.
+/// Path of a service executable: $SKYSHIELD_BIN_DIR/<name>; else, with bin_dir, <bin_dir>/<name>/<name> (a
+/// build tree's services/) or <bin_dir>/<name> (an install); else the build tree's services/<name>/<name>
+/// beside this executable's services/skyshield/, or <name> beside this executable.
 std::string ServiceExecutable(const std::string& name, const std::string& bin_dir);
 
 class LocalStack {
