@@ -52,7 +52,8 @@ std::vector<std::string> DifferingFields(const loop::CommandSample& recorded, co
 safety_verifier::SafetyVerifierConfig SafetyVerifierConfigFromScenario(const config::Scenario& scenario,
                                                                        const std::string& drone_id,
                                                                        std::chrono::milliseconds input_wait,
-                                                                       uint64_t bounds_staleness_steps) {
+                                                                       uint64_t bounds_staleness_steps,
+                                                                       safety_verifier::TimingMode mode) {
   safety_verifier::SafetyVerifierConfig config;
   config.drone_id = drone_id;
   config.quadrotor = scenario.quadrotor;
@@ -60,7 +61,7 @@ safety_verifier::SafetyVerifierConfig SafetyVerifierConfigFromScenario(const con
   config.shield = scenario.shield;
   config.lqr = scenario.lqr;
   config.worst_case = zonotope::Box(scenario.worst_case_envelope.lower, scenario.worst_case_envelope.upper);
-  config.mode = safety_verifier::TimingMode::kLockstep;
+  config.mode = mode;
   config.lockstep_wait = input_wait;
   config.bounds_staleness_steps = bounds_staleness_steps;
   return config;
@@ -73,7 +74,11 @@ ReplayResult ReplaySafetyVerifier(const safety_verifier::SafetyVerifierConfig& c
   }
   safety_verifier::SafetyVerifierCore core(config);
   const std::string& drone = config.drone_id;
-  const int64_t wait_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(config.lockstep_wait).count();
+  // How long after state(k) the verifier still takes inputs into account for step k.
+  const int64_t wait_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                              config.mode == safety_verifier::TimingMode::kLockstep ? config.lockstep_wait
+                                                                                     : config.realtime_decision_delay)
+                              .count();
 
   // The drone's states and commands by step (first occurrence), its other inputs in receive order.
   std::map<uint64_t, const TimedSample*> states;

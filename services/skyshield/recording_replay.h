@@ -19,12 +19,13 @@
 namespace skyshield::cli {
 
 /// The safety verifier's configuration for a scenario, as services/safety_verifier/main.cc builds it:
-/// quadrotor, control period, shield, LQR weights, worst case from scenario.worst_case_envelope; lockstep.
-/// @param input_wait the verifier's --input-wait-ms; @param bounds_staleness_steps its --bounds-staleness-steps.
-safety_verifier::SafetyVerifierConfig SafetyVerifierConfigFromScenario(const config::Scenario& scenario,
-                                                                       const std::string& drone_id,
-                                                                       std::chrono::milliseconds input_wait = std::chrono::milliseconds(250),
-                                                                       uint64_t bounds_staleness_steps = 5);
+/// quadrotor, control period, shield, LQR weights, worst case from scenario.worst_case_envelope.
+/// @param input_wait the verifier's --input-wait-ms; @param bounds_staleness_steps its --bounds-staleness-steps;
+/// @param mode lockstep (its default) or real time.
+safety_verifier::SafetyVerifierConfig SafetyVerifierConfigFromScenario(
+    const config::Scenario& scenario, const std::string& drone_id,
+    std::chrono::milliseconds input_wait = std::chrono::milliseconds(250), uint64_t bounds_staleness_steps = 5,
+    safety_verifier::TimingMode mode = safety_verifier::TimingMode::kLockstep);
 
 struct ReplayOptions {
   /// |recorded − replayed| allowed per command value (thrust N, roll rad, pitch rad).
@@ -57,17 +58,20 @@ struct ReplayResult {
   bool all_agree() const { return compared > 0 && disagree == 0; }
 };
 
-/// Replays the safety verifier (lockstep) over the samples of `config.drone_id` in `samples` (file order,
-/// receive times from the recorder) and compares each decided command(k) with the recorded command(k).
+/// Replays the safety verifier over the samples of `config.drone_id` in `samples` (file order, receive times
+/// from the recorder) and compares each decided command(k) with the recorded command(k).
 ///
-/// Step order, for each recorded state(k) by increasing k:
-/// 1. inputs received before state(k) and not fed yet (world, goals, proposals and bounds of earlier steps);
-/// 2. OnState(k); then the goals with seq ≤ k, proposal(k), bounds(k) and any world received within the
-///    verifier's wait after state(k) (receive time ≤ that of state(k) + config.lockstep_wait), in receive
-///    order, polling after each as the node does;
+/// Step order, for each recorded state(k) by increasing k, with the verifier's wait w = config.lockstep_wait
+/// (lockstep) or config.realtime_decision_delay (real time):
+/// 1. the inputs received before state(k) whose step has come (goal.seq, state_seq ≤ k; the world always)
+///    and that were not fed yet, in receive order;
+/// 2. OnState(k); then the inputs of steps ≤ k received within w after state(k) (receive time ≤ that of
+///    state(k) + w), in receive order, polling after each as the node does;
 /// 3. if that decided nothing, Poll far past the deadline: the verifier decides without the missing inputs.
-/// Inputs received later than the wait are fed after the decision (they count as late_inputs): the live
-/// verifier had decided without them too. Health, truth and other drones' samples are ignored.
+/// Inputs received later than w are fed after the decision (they count as late_inputs if their step was
+/// replayed): the live verifier had decided without them too. Health, truth and other drones' samples are
+/// ignored. The recorder's receive times stand in for the verifier's: lockstep runs replay exactly unless an
+/// input arrived within a few ms of the end of w; real-time runs (w of a few ms) replay approximately.
 ///
 /// Compared per step: safe, source, reason, the three command values (to options.tolerance), verdict_step,
 /// bounds_kind, proposal_received.

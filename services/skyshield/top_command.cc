@@ -102,19 +102,26 @@ int RunTopCommand(const TopOptions& options, std::ostream& out, std::ostream& er
   try {
     dds::Participant participant(dds::Participant::Options{options.domain_id, qos_path, "skyshield.top"});
     TopReaders readers(participant, *loop, model, options.drone_id);
+    bool done = false;
     loop->Every(std::chrono::milliseconds(10), [&] {
       const Clock::time_point now = Clock::now();
       if (now >= end) {
         print();
+        done = true;
         loop->Stop();
       } else if (now >= next_snapshot) {
         print();
         next_snapshot += interval;
         if (next_snapshot <= now) next_snapshot = now + interval;  // after a stall, no burst of redraws
-        if (options.once) loop->Stop();
+        if (options.once) {
+          done = true;
+          loop->Stop();
+        }
       }
     });
     loop->Run();
+    // Stopped from outside (a signal) mid-interval: show what that interval saw.
+    if (!done) print();
   } catch (const std::exception& e) {
     err << "skyshield top: " << e.what() << '\n';
     return kExitFailure;

@@ -23,7 +23,8 @@ struct TopOptions {
 
 /// Subscribes the eight topics (record reader profiles, so that no sample is lost to a shallow history;
 /// health with its own BEST_EFFORT profile) and prints a TopModel snapshot rendered by RenderTopSnapshot every
-/// interval, until `loop` is stopped, the duration passed, or after one snapshot with `once`.
+/// interval, until the duration passed, after one snapshot with `once`, or until `loop` is stopped from outside
+/// (a signal), which prints the snapshot of the interval so far.
 /// Exit codes: 0 done; 1 a DDS failure; 2 bad options (interval, duration, QoS), one line on `err`.
 int RunTopCommand(const TopOptions& options, std::ostream& out, std::ostream& err, std::shared_ptr<util::EventLoop> loop);
 

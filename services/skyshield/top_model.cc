@@ -2,8 +2,6 @@
 
 #include <stdexcept>
 
-#include "util/latency_stats.h"
-
 namespace skyshield::cli {
 namespace {
 
@@ -49,7 +47,7 @@ void TopModel::Add(const LoopSample& sample, int64_t receive_time_ns) {
   ++topic.interval;
   ++topic.total;
   if (!std::holds_alternative<loop::WorldSample>(sample)) {
-    topic.latency_ms.push_back(static_cast<double>(receive_time_ns - StampOf(sample)) * 1e-6);
+    topic.latency_ms.Add(static_cast<double>(receive_time_ns - StampOf(sample)) * 1e-6);
   }
   if (const auto* state = std::get_if<loop::StateSample>(&sample)) {
     drone.last_state_seq = state->seq;
@@ -91,12 +89,12 @@ TopSnapshot TopModel::TakeSnapshot(int64_t now_ns) {
         stats.interval_samples = acc.interval;
         stats.total_samples = acc.total;
         stats.rate_hz = static_cast<double>(acc.interval) / snapshot.interval_s;
-        if (!acc.latency_ms.empty()) {
-          stats.latency_ms_p50 = util::NearestRankPercentile(acc.latency_ms, 50.0);
-          stats.latency_ms_p99 = util::NearestRankPercentile(acc.latency_ms, 99.0);
+        if (acc.latency_ms.count() > 0) {
+          stats.latency_ms_p50 = acc.latency_ms.Percentile(50.0);
+          stats.latency_ms_p99 = acc.latency_ms.Percentile(99.0);
         }
         acc.interval = 0;
-        acc.latency_ms.clear();
+        acc.latency_ms = util::LatencyStats(kLatencyCapacity);
       }
       view.topics.push_back(std::move(stats));
     }

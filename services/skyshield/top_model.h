@@ -8,6 +8,7 @@
 
 #include "loop/loop_messages.h"
 #include "recording_samples.h"
+#include "util/latency_stats.h"
 
 // `skyshield top`: what the bus carries per drone, aggregated over fixed intervals (like `ros2 topic hz`).
 // DDS-free: samples come in with their receive time, snapshots go out to top_view.h for rendering.
@@ -24,7 +25,8 @@ struct TopTopicStats {
   /// interval_samples / interval length, Hz.
   double rate_hz = 0.0;
   /// Latency = receive time − the publisher's stamp_ns over the interval's samples (nearest-rank
-  /// percentiles), ms; absent for topics without a stamp (world) or without samples in the interval.
+  /// percentiles of its most recent 65536), ms; absent for topics without a stamp (world) or without samples
+  /// in the interval.
   std::optional<double> latency_ms_p50;
   std::optional<double> latency_ms_p99;
 };
@@ -89,9 +91,11 @@ class TopModel {
   TopSnapshot TakeSnapshot(int64_t now_ns);
 
  private:
+  /// Latency percentiles cover at most this many of an interval's samples (its most recent ones).
+  static constexpr size_t kLatencyCapacity = 65536;
   struct TopicAccumulator {
     uint64_t interval = 0, total = 0;
-    std::vector<double> latency_ms;
+    util::LatencyStats latency_ms{kLatencyCapacity};
   };
   struct DroneAccumulator {
     std::map<std::string, TopicAccumulator> topics;

@@ -12,3 +12,13 @@ skyshield_add_test(skyshield_tools_test
     top_view_test.cc
   DEPS skyshield_tools_dds)
 target_compile_definitions(skyshield_tools_test PRIVATE SKYSHIELD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# record and top on a real DDS domain of their own (loopback).
+skyshield_add_test(skyshield_tools_dds_test
+  SOURCES record_top_dds_test.cc
+  DEPS skyshield_tools_dds
+  LABEL integration)
+target_compile_definitions(skyshield_tools_dds_test PRIVATE SKYSHIELD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+skyshield_add_benchmark(skyshield_tools_benchmark SOURCES skyshield_tools_benchmark.cc synthetic_run.cc DEPS skyshield_tools_dds)
+target_compile_definitions(skyshield_tools_benchmark PRIVATE SKYSHIELD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

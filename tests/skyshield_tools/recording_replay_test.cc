@@ -99,6 +99,19 @@ TEST(RecordingReplayTest, WithoutTheVerifiersWaitTheReplayDisagrees) {
   EXPECT_FALSE(result.all_agree());
 }
 
+TEST(RecordingReplayTest, RealTimeRunReplaysWithTheDecisionDelay) {
+  const synthetic::SyntheticRun run = synthetic::MakeSyntheticRun(SKYSHIELD_SOURCE_DIR, 60, 2, true);
+  EXPECT_EQ(run.safe_commands + run.replaced_commands, run.steps);
+  const auto config = SafetyVerifierConfigFromScenario(run.scenario, "cf1", std::chrono::milliseconds(250), 5,
+                                                       safety_verifier::TimingMode::kRealTime);
+  const ReplayResult result = ReplaySafetyVerifier(config, run.recorded);
+  EXPECT_EQ(result.compared, run.steps);
+  EXPECT_EQ(result.disagree, 0u);
+  // Replayed as lockstep, the 250 ms wait takes in the late proposal(12) that the real-time verifier missed.
+  const ReplayResult as_lockstep = ReplaySafetyVerifier(SafetyVerifierConfigFromScenario(run.scenario, "cf1"), run.recorded);
+  EXPECT_GT(as_lockstep.disagree, 0u);
+}
+
 TEST(RecordingReplayTest, OtherDronesSamplesAreIgnored) {
   const synthetic::SyntheticRun& run = TheRun();
   std::vector<TimedSample> samples = run.recorded;

@@ -22,7 +22,7 @@ Clock::time_point At(int64_t t_ns) { return Clock::time_point(std::chrono::nanos
 
 }  // namespace
 
-SyntheticRun MakeSyntheticRun(const std::string& source_dir, uint64_t steps, uint32_t seed) {
+SyntheticRun MakeSyntheticRun(const std::string& source_dir, uint64_t steps, uint32_t seed, bool real_time) {
   SyntheticRun run;
   const std::string path = source_dir + "/deploy/scenarios/canyon.textproto";
   std::ifstream file(path);
@@ -31,9 +31,13 @@ SyntheticRun MakeSyntheticRun(const std::string& source_dir, uint64_t steps, uin
   run.scenario_text = text.str();
   run.scenario = config::ParseScenario(run.scenario_text, path);
   run.steps = steps;
-  const safety_verifier::SafetyVerifierConfig config = SafetyVerifierConfigFromScenario(run.scenario, "cf1");
+  const safety_verifier::SafetyVerifierConfig config = SafetyVerifierConfigFromScenario(
+      run.scenario, "cf1", std::chrono::milliseconds(250), 5,
+      real_time ? safety_verifier::TimingMode::kRealTime : safety_verifier::TimingMode::kLockstep);
   safety_verifier::SafetyVerifierCore core(config);
-  const int64_t wait_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(config.lockstep_wait).count();
+  const int64_t wait_ns =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(real_time ? config.realtime_decision_delay : config.lockstep_wait).count();
+  const int64_t period_ns = static_cast<int64_t>(config.dt_s * 1e9);
   std::mt19937 rng(seed);
   std::uniform_int_distribution<int64_t> jitter(0, 400000);
 
@@ -114,7 +118,11 @@ SyntheticRun MakeSyntheticRun(const std::string& source_dir, uint64_t steps, uin
     record(truth, t_state);  // not the verifier's; the replay ignores it
   };
 
-  schedule_step(0, 10 * kMs);
+  if (real_time) {
+    for (uint64_t k = 0; k < steps; ++k) schedule_step(k, 10 * kMs + static_cast<int64_t>(k) * period_ns);
+  } else {
+    schedule_step(0, 10 * kMs);
+  }
   uint64_t decided = 0;
   while (decided < steps && (!events.empty() || core.NextDeadline() != Clock::time_point::max())) {
     const int64_t next_event = events.empty() ? std::numeric_limits<int64_t>::max() : events.begin()->first;
@@ -149,7 +157,7 @@ SyntheticRun MakeSyntheticRun(const std::string& source_dir, uint64_t steps, uin
       }
       if (!command->proposal_received) ++run.no_proposal_commands;
       ++run.reasons[command->reason];
-      if (decided < steps) schedule_step(command->state_seq + 1, now + 1 * kMs);
+      if (!real_time && decided < steps) schedule_step(command->state_seq + 1, now + 1 * kMs);
     }
   }
   std::stable_sort(run.recorded.begin(), run.recorded.end(),

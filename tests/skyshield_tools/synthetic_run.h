@@ -1,6 +1,6 @@
 #pragma once
 
-// A synthetic lockstep run of the safety verifier, for replay tests: a discrete-event simulation of the live
+// A synthetic lockstep (or real-time) run of the safety verifier, for replay tests: a discrete-event simulation of the live
 // node (the core polled after every sample and at its deadline, as SafetyVerifierNode does) with a gateway
 // that publishes state(k+1) 1 ms after command(k), a mission, a policy and a predictor whose samples arrive at
 // fixed offsets after the state, some missing and one late. The recorder sees every sample up to 0.4 ms after
@@ -30,6 +30,8 @@ struct SyntheticRun {
 
 /// The canyon scenario (deploy/scenarios/canyon.textproto), the world its walls, `steps` steps through the
 /// canyon entrance with proposals alternating between cautious and aggressive.
-SyntheticRun MakeSyntheticRun(const std::string& source_dir, uint64_t steps = 60, uint32_t seed = 1);
+/// With `real_time` the gateway publishes a state every control period (20 ms) whatever the commands, and
+/// the verifier decides 5 ms after each state at the latest.
+SyntheticRun MakeSyntheticRun(const std::string& source_dir, uint64_t steps = 60, uint32_t seed = 1, bool real_time = false);
 
 }  // namespace skyshield::cli::synthetic
