@@ -177,6 +177,7 @@ int RunRecordCommand(const RecordOptions& options, std::ostream& out, std::ostre
     header.set_fastdds_version("Fast DDS " FASTRTPS_VERSION_STR ", Fast CDR " FASTCDR_VERSION_STR);
     header.set_start_time_ns(dds::NowNs());
     header.set_qos(options.qos);
+    header.set_timing(options.lockstep ? recording::proto::TIMING_MODE_LOCKSTEP : recording::proto::TIMING_MODE_REAL_TIME);
     RecordingStopRule::Options rule_options;
     rule_options.drone_id = options.drone_id;
     rule_options.until_complete = options.until_complete;
@@ -262,6 +263,7 @@ void AddRecordCommand(CLI::App& app) {
   cmd->add_option("--mode", options->mode, "shield mode of the run (default: the scenario's)")
       ->check(CLI::IsMember({"learned", "restrictive"}));
   cmd->add_option("--seed", options->seed, "simulation seed of the run (default: the scenario's)");
+  cmd->add_flag("--lockstep,!--real-time", options->lockstep, "how the run's services step (stored in the header for replay)");
   cmd->callback([options]() {
     // Before any DDS thread exists, so that only the waiting thread sees the signals.
     auto loop = std::make_shared<util::EventLoop>();

@@ -21,6 +21,7 @@ struct RecordOptions {
   bool until_complete = false;            ///< stop 1 s after plan_complete, or when the gateway finished
   std::optional<std::string> mode;        ///< learned | restrictive (default: the scenario's)
   std::optional<uint64_t> seed;           ///< the run's simulation seed (default: the scenario's)
+  bool lockstep = true;                   ///< how the run's services step (--lockstep / --real-time), for the header
 };
 
 /// Records every sample of the eight topics on the domain (all drones) into `options.out_path`
@@ -36,7 +37,7 @@ struct RecordOptions {
 int RunRecordCommand(const RecordOptions& options, std::ostream& out, std::ostream& err, std::shared_ptr<util::EventLoop> loop);
 
 /// `skyshield record --scenario FILE --out FILE [--domain D] [--drone-id ID] [--qos Q] [--duration-s S]
-///  [--until-complete] [--mode learned|restrictive] [--seed S]`. The callback maps SIGINT/SIGTERM to a
+///  [--until-complete] [--mode learned|restrictive] [--seed S] [--lockstep|--real-time]`. The callback maps SIGINT/SIGTERM to a
 /// clean stop and throws CLI::RuntimeError carrying RunRecordCommand's exit code.
 void AddRecordCommand(CLI::App& app);
 

@@ -29,13 +29,14 @@ int RunReplayCommand(const ReplayCommandOptions& options, std::ostream& out, std
     return kExitBadInput;
   }
   const std::string drone_id = options.drone_id ? *options.drone_id : header.drone_id();
+  const bool real_time = options.real_time || header.timing() == recording::proto::TIMING_MODE_REAL_TIME;
   safety_verifier::SafetyVerifierConfig config;
   try {
     const std::string source = options.path + " (scenario " + (header.scenario_path().empty() ? header.scenario_name() : header.scenario_path()) + ")";
     const config::Scenario scenario = config::ParseScenario(header.scenario_text(), source);
     config = SafetyVerifierConfigFromScenario(scenario, drone_id, std::chrono::milliseconds(options.input_wait_ms),
                                               static_cast<uint64_t>(options.bounds_staleness_steps),
-                                              options.real_time ? safety_verifier::TimingMode::kRealTime
+                                              real_time ? safety_verifier::TimingMode::kRealTime
                                                                 : safety_verifier::TimingMode::kLockstep);
     config.Validate();
   } catch (const config::ScenarioSyntaxError& e) {
@@ -76,7 +77,7 @@ int RunReplayCommand(const ReplayCommandOptions& options, std::ostream& out, std
                                   {"scenario", header.scenario_name()},
                                   {"drone_id", drone_id},
                                   {"mode", recording::ShieldModeName(header.mode())},
-                                  {"timing", options.real_time ? "real_time" : "lockstep"},
+                                  {"timing", real_time ? "real_time" : "lockstep"},
                                   {"seed", header.seed()},
                                   {"software_version", header.software_version()},
                                   {"fastdds_version", header.fastdds_version()},
@@ -102,7 +103,7 @@ void AddReplayCommand(CLI::App& app) {
   cmd->add_option("--bounds-staleness-steps", options->bounds_staleness_steps, "the live verifier's --bounds-staleness-steps")
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();
-  cmd->add_flag("--real-time", options->real_time, "the run was --real-time (the verifier decided 5 ms after each state)");
+  cmd->add_flag("--real-time", options->real_time, "replay as a --real-time run (default: as the header says)");
   cmd->add_option("--tolerance", options->tolerance, "allowed difference per command value")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();

@@ -16,6 +16,7 @@
 #include "dds/qos_profiles.h"
 #include "dds/typed_endpoints.h"
 #include "record_command.h"
+#include "recording/recording_format.h"
 #include "recording/recording_reader.h"
 #include "recording_codec.h"
 #include "top_command.h"
@@ -97,6 +98,11 @@ TEST(RecordDdsTest, RecordsWhatIsPublishedAndStopsAfterPlanComplete) {
   EXPECT_EQ(contents.header.drone_id(), "cf1");
   EXPECT_EQ(contents.header.domain_id(), domain);
   EXPECT_EQ(contents.header.scenario_name(), "canyon");
+  EXPECT_EQ(contents.header.timing(), recording::proto::TIMING_MODE_LOCKSTEP);
+  EXPECT_EQ(contents.header.mode(), recording::proto::SHIELD_MODE_LEARNED);
+  EXPECT_EQ(contents.header.magic(), recording::kRecordingMagic);
+  EXPECT_FALSE(contents.header.fastdds_version().empty());
+  EXPECT_GT(contents.header.start_time_ns(), 0);
   EXPECT_FALSE(contents.header.scenario_text().empty());
   EXPECT_EQ(contents.end, recording::RecordingEnd::kClean);
   std::vector<std::string> state_cdr;

@@ -29,7 +29,8 @@ const synthetic::SyntheticRun& TheRun() {
   return run;
 }
 
-void WriteRecording(const std::string& path, const synthetic::SyntheticRun& run, const std::vector<TimedSample>& samples) {
+void WriteRecording(const std::string& path, const synthetic::SyntheticRun& run, const std::vector<TimedSample>& samples,
+                    recording::proto::TimingMode timing = recording::proto::TIMING_MODE_LOCKSTEP) {
   recording::proto::RecordingHeader header;
   header.set_scenario_name(run.scenario.name);
   header.set_scenario_path("deploy/scenarios/canyon.textproto");
@@ -37,6 +38,7 @@ void WriteRecording(const std::string& path, const synthetic::SyntheticRun& run,
   header.set_mode(recording::proto::SHIELD_MODE_LEARNED);
   header.set_seed(1);
   header.set_drone_id("cf1");
+  header.set_timing(timing);
   recording::RecordingWriter writer(path, header);
   for (const TimedSample& s : samples) writer.Append(EncodeRecordedSample(s.sample, s.receive_time_ns));
   writer.Close();
@@ -146,10 +148,29 @@ TEST(ReplayCommandTest, RecordingFileReplaysToTheSameVerdicts) {
   EXPECT_EQ(out.json["recording"]["scenario"], "canyon");
   EXPECT_EQ(out.json["recording"]["drone_id"], "cf1");
   EXPECT_EQ(out.json["recording"]["mode"], "learned");
+  EXPECT_EQ(out.json["recording"]["timing"], "lockstep");
   EXPECT_EQ(out.json["recording"]["end"], "clean");
   EXPECT_EQ(out.json["recording"]["corrupt_records"], 0);
   EXPECT_EQ(out.json["recording"]["undecodable_samples"], 0);
   EXPECT_EQ(out.json["recording"]["samples"], run.recorded.size());
+  std::remove(path.c_str());
+}
+
+TEST(ReplayCommandTest, RealTimeRecordingReplaysAsRealTime) {
+  const synthetic::SyntheticRun run = synthetic::MakeSyntheticRun(SKYSHIELD_SOURCE_DIR, 60, 2, true);
+  const std::string path = TempPath("rec");
+  WriteRecording(path, run, run.recorded, recording::proto::TIMING_MODE_REAL_TIME);
+  ReplayOutput out = Replay(path);
+  EXPECT_EQ(out.exit_code, 0) << out.json.dump(2);
+  EXPECT_EQ(out.json["recording"]["timing"], "real_time");
+  // The same samples under a lockstep header replay as lockstep, and disagree; --real-time overrides it.
+  WriteRecording(path, run, run.recorded, recording::proto::TIMING_MODE_UNSPECIFIED);
+  out = Replay(path);
+  EXPECT_EQ(out.json["recording"]["timing"], "lockstep");
+  EXPECT_EQ(out.exit_code, 1);
+  ReplayCommandOptions real_time;
+  real_time.real_time = true;
+  EXPECT_EQ(Replay(path, real_time).exit_code, 0);
   std::remove(path.c_str());
 }
 
