@@ -25,7 +25,7 @@ struct DroneGatewayConfig {
   double dt_s = 0.02;
   control::LqrWeights lqr = control::LqrWeights::Default(dynamics::QuadrotorParams{});
   /// Lockstep: how long state(k) waits for command(k) before the fail-safe acts for step k.
-  std::chrono::milliseconds lockstep_command_timeout{500};
+  std::chrono::milliseconds lockstep_command_timeout{2000};
   /// Stop after this many steps (0: no limit).
   uint64_t max_steps = 0;
   /// Stop once the mission reports the plan complete.

@@ -17,7 +17,7 @@ int Main(int argc, char** argv) {
   std::string backend = "sim";
   int64_t seed = -1;
   int wait_readers = 4;
-  int command_timeout_ms = 500;
+  int command_timeout_ms = static_cast<int>(drone_gateway::DroneGatewayConfig{}.lockstep_command_timeout.count());
   std::vector<std::string> wait_for = drone_gateway::DroneGatewayNodeOptions{}.wait_for_services;
   app.add_option("--backend", backend, "drone backend")->check(CLI::IsMember({"sim"}))->capture_default_str();
   app.add_option("--seed", seed, "simulation seed (default: the scenario's)")->check(CLI::Range(int64_t{0}, INT64_MAX));

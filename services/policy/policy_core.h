@@ -31,7 +31,7 @@ struct PolicyConfig {
   TimingMode mode = TimingMode::kLockstep;
   /// Lockstep: how long state(k) waits for the goal in force at k to be final (a goal with seq >= k) before
   /// the newest goal is used. Shorter than the verifier's wait for the proposal, so the proposal still counts.
-  std::chrono::milliseconds lockstep_goal_wait{100};
+  std::chrono::milliseconds lockstep_goal_wait{1000};
   /// Where checkpoints go (empty: none), every `checkpoint_every_trained_steps` trained steps and at stop.
   std::string checkpoint_path;
   int64_t checkpoint_every_trained_steps = 1000;

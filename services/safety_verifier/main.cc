@@ -11,7 +11,7 @@ int Main(int argc, char** argv) {
   CLI::App app{"Skyshield safety verifier: zonotope reachability shield with LQR replacement"};
   dds::ServiceOptions options;
   dds::AddServiceOptions(app, options);
-  int wait_ms = 250;
+  int wait_ms = safety_verifier::SafetyVerifierConfig{}.lockstep_wait.count();
   int staleness_steps = 5;
   app.add_option("--input-wait-ms", wait_ms, "lockstep: wait for proposal(k) and bounds(k)")->check(CLI::Range(1, 60000))->capture_default_str();
   app.add_option("--bounds-staleness-steps", staleness_steps, "bounds older than this many steps are stale")

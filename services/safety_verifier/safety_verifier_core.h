@@ -35,7 +35,7 @@ struct SafetyVerifierConfig {
   zonotope::Box worst_case{Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6)};
   TimingMode mode = TimingMode::kLockstep;
   /// Lockstep: how long to wait for proposal(k) and bounds(k) before deciding without them.
-  std::chrono::milliseconds lockstep_wait{250};
+  std::chrono::milliseconds lockstep_wait{1000};
   /// Real time: decide this long after state(k) arrived, with whatever is there.
   std::chrono::milliseconds realtime_decision_delay{5};
   /// Bounds answering a state older than k − staleness_steps are stale: worst case is used instead.

@@ -18,3 +18,9 @@ add_library(skyshield_tools_dds STATIC recording_codec.cc record_command.cc repl
 target_link_libraries(skyshield_tools_dds PUBLIC skyshield_tools skyshield::recording skyshield::dds CLI11::CLI11)
 target_compile_definitions(skyshield_tools_dds PRIVATE SKYSHIELD_VERSION="${PROJECT_VERSION}")
 target_link_libraries(skyshield PRIVATE skyshield_tools_dds)
+
+# `skyshield fly`: in-process, or through the services (fly_dds.cc) with the summary from the recording.
+add_library(skyshield_fly STATIC fly_command.cc fly_dds.cc flight_metrics.cc)
+target_include_directories(skyshield_fly PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(skyshield_fly PUBLIC skyshield_tools_dds skyshield_cli skyshield::config skyshield::sim skyshield::mission)
+target_link_libraries(skyshield PRIVATE skyshield_fly)

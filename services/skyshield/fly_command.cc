@@ -9,6 +9,7 @@
 
 #include "config/scenario_loader.h"
 #include "exit_codes.h"
+#include "fly_dds.h"
 #include "sim/closed_loop_flight.h"
 #include "util/input_error.h"
 
@@ -118,6 +119,13 @@ void WriteTraceRow(std::ostream& out, const sim::FlightStepRecord& r) {
 }  // namespace
 
 int RunFlyCommand(const FlyCommandOptions& options, std::ostream& out, std::ostream& err) {
+  if (options.stack == "dds") {
+    if (options.calibrate_envelope_flights > 0 || !options.trace_path.empty()) {
+      err << "skyshield fly: --calibrate-envelope and --trace are in-process only (--stack inprocess)\n";
+      return kExitBadInput;
+    }
+    return RunFlyThroughServices(options, out, err);
+  }
   if (options.controller != "lqr") {
     err << "skyshield fly: unknown controller '" << options.controller << "' (available: lqr)\n";
     return kExitBadInput;
@@ -191,6 +199,16 @@ void AddFlyCommand(CLI::App& app) {
       ->check(CLI::IsMember({"lqr"}))
       ->capture_default_str();
   fly->add_option("--seed", options->seed, "simulation seed (default: the scenario's)");
+  fly->add_option("--stack", options->stack, "inprocess, or dds: through the five services (skyshield up)")
+      ->check(CLI::IsMember({"inprocess", "dds"}))
+      ->capture_default_str();
+  fly->add_option("--mode", options->mode, "--stack dds: learned or restrictive shield")
+      ->check(CLI::IsMember({"learned", "restrictive"}))
+      ->capture_default_str();
+  fly->add_option("--domain", options->domain_id, "--stack dds: DDS domain id")->check(CLI::Range(0, 232))->capture_default_str();
+  fly->add_flag("--real-time", options->real_time, "--stack dds: 50 Hz wall clock instead of lockstep");
+  fly->add_option("--record", options->record_path, "--stack dds: keep the recording here");
+  fly->add_option("--log-dir", options->log_dir, "--stack dds: the services' logs (default: a new temporary directory)");
   fly->add_option("--trace", options->trace_path,
                   "write a CSV trace: time, state, measurement, goal, input, true disturbance");
   fly->add_option("--calibrate-envelope", options->calibrate_envelope_flights,

@@ -11,7 +11,8 @@ namespace skyshield::cli {
 /// Options of `skyshield fly`.
 struct FlyCommandOptions {
   std::string scenario_path;
-  /// Only "lqr" so far (the shielded stack comes with the services).
+  /// In-process: "lqr" (the backup controller alone). Through the services (--stack dds) the shielded
+  /// learning controller flies, whatever this says.
   std::string controller = "lqr";
   /// Simulation seed; unset: the scenario's seeds.simulation (flight) or 1000 (calibration).
   std::optional<std::uint64_t> seed;
@@ -20,6 +21,14 @@ struct FlyCommandOptions {
   /// > 0: calibrate the worst-case envelope over this many LQR flights (seeds seed … seed + N − 1)
   /// instead of flying once, and print the scenario's worst_case_envelope block.
   int calibrate_envelope_flights = 0;
+  /// "inprocess" (the simulation and the controller in this process) or "dds" (through the five services).
+  std::string stack = "inprocess";
+  /// --stack dds: shield mode, DDS domain, timing, recording and logs.
+  std::string mode = "learned";
+  int domain_id = 0;
+  bool real_time = false;
+  std::string record_path;
+  std::string log_dir;
 };
 
 /// The first line of the CSV trace (one row per control step, written by RunFlyCommand).

@@ -81,7 +81,7 @@ void LocalStack::Start() {
     spec.executable = ServiceExecutable("skyshield", options_.bin_dir);
     spec.args = {"record", "--scenario", options_.scenario_path, "--out", options_.record_path, "--domain",
                  std::to_string(options_.domain_id), "--drone-id", options_.drone_id, "--qos", options_.qos,
-                 "--mode", options_.mode, "--until-complete"};
+                 "--mode", options_.mode, "--until-complete", options_.lockstep ? "--lockstep" : "--real-time"};
     if (options_.seed) {
       spec.args.push_back("--seed");
       spec.args.push_back(std::to_string(*options_.seed));

@@ -4,6 +4,7 @@
 
 #include "dlu_command.h"
 #include "exit_codes.h"
+#include "fly_command.h"
 #include "record_command.h"
 #include "replay_command.h"
 #include "top_command.h"
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   skyshield::cli::AddReplayCommand(app);
   skyshield::cli::AddTopCommand(app);
   skyshield::cli::AddUpCommand(app);
+  skyshield::cli::AddFlyCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {

@@ -11,7 +11,7 @@ namespace skyshield::cli {
 struct ReplayCommandOptions {
   std::string path;
   std::optional<std::string> drone_id;  ///< default: the recording header's
-  int input_wait_ms = 250;              ///< the live verifier's --input-wait-ms
+  int input_wait_ms = 1000;             ///< the live verifier's --input-wait-ms
   int bounds_staleness_steps = 5;       ///< the live verifier's --bounds-staleness-steps
   bool real_time = false;               ///< replay as real time whatever the header says (the verifier decided 5 ms after each state)
   double tolerance = 1e-12;             ///< per command value

@@ -58,6 +58,7 @@ class GatewayTest : public ::testing::Test {
     backend_ = backend.get();
     DroneGatewayConfig config;
     config.max_steps = 100;
+    config.lockstep_command_timeout = 500ms;
     core_ = std::make_unique<DroneGatewayCore>(config, std::move(backend));
   }
   LinearBackend* backend_;

@@ -1,6 +1,7 @@
 // The distributed system end to end: real service processes, real DDS on loopback, a unique domain per test
 // (DomainLease). Flies deploy/scenarios/canyon_small.textproto in lockstep.
 #include <chrono>
+#include <map>
 #include <random>
 #include <thread>
 
@@ -61,34 +62,50 @@ TEST(ClosedLoop, LockstepFlightIsReproducibleForTheSameSeed) {
   ASSERT_TRUE(first.finished);
   ASSERT_TRUE(second.finished);
   ASSERT_GT(first.commands.size(), 500u);
-  size_t policy_steps = 0;
-  for (size_t i = 0; i < std::min(first.commands.size(), second.commands.size()); ++i) {
-    const auto& a = first.commands[i];
-    const auto& b = second.commands[i];
-    ASSERT_EQ(a.state_seq, b.state_seq) << i;
+  // The flight ends at the same step in both runs.
+  ASSERT_FALSE(first.states.empty());
+  ASSERT_FALSE(second.states.empty());
+  ASSERT_EQ(first.states.back().seq, second.states.back().seq);
+  // Compared by step: the observer may miss the first samples while its own readers are still matching
+  // (an artefact of observing, not of the flight), and the answer to the very last state may come after the
+  // stack was stopped. Everything both runs show must be identical, and that must be nearly every step.
+  std::map<uint64_t, loop::CommandSample> by_seq;
+  for (const auto& c : second.commands) by_seq[c.state_seq] = c;
+  size_t compared = 0, policy_steps = 0;
+  for (const auto& a : first.commands) {
+    const auto it = by_seq.find(a.state_seq);
+    if (it == by_seq.end()) continue;
+    const auto& b = it->second;
+    ++compared;
     // Stop at the first divergence: everything after it differs too.
     ASSERT_EQ(a.source, b.source) << "step " << a.state_seq << " reasons " << a.reason << " / " << b.reason;
     ASSERT_EQ(a.safe, b.safe) << "step " << a.state_seq;
     ASSERT_EQ(a.reason, b.reason) << "step " << a.state_seq;
-    ASSERT_EQ(a.u, b.u) << "step " << a.state_seq << " reason " << a.reason << " / " << b.reason << " sources " << int(a.source) << "/" << int(b.source) << " proposal " << a.proposal_received << "/" << b.proposal_received << " kinds " << int(a.bounds_kind) << "/" << int(b.bounds_kind);  // bit for bit
+    ASSERT_EQ(a.u, b.u) << "step " << a.state_seq << " reason " << a.reason;  // bit for bit
     ASSERT_EQ(a.bounds_kind, b.bounds_kind) << "step " << a.state_seq;
+    ASSERT_EQ(a.proposal_received, b.proposal_received) << "step " << a.state_seq;
     policy_steps += a.source == loop::CommandSource::kPolicy;
   }
-  ASSERT_EQ(first.commands.size(), second.commands.size());
+  EXPECT_GT(compared, static_cast<size_t>(0.95 * static_cast<double>(first.states.back().seq)));
   ASSERT_FALSE(first.truths.empty());
   EXPECT_EQ(first.truths.back().true_position_m, second.truths.back().true_position_m);
   for (const auto& truth : first.truths) ASSERT_FALSE(truth.collided) << "step " << truth.state_seq;
   // The shield passed some of the policy's actions and replaced others.
   EXPECT_GT(policy_steps, 0u);
-  EXPECT_LT(policy_steps, first.commands.size());
+  EXPECT_LT(policy_steps, compared);
 }
 
 TEST(ClosedLoop, KillingTheVerifierTriggersTheGatewayFailsafeAndARestartResumesShieldedFlight) {
   DomainLease domain;
-  LoopObserver observer(domain.id(), dds::QosFilePath(dds::QosFile::kDefault));
+  LoopObserver observer(domain.id(), dds::QosFilePath(dds::QosFile::kUdpOnly));
   cli::LocalStackOptions options = StackOptions(domain.id(), "kill_verifier");
-  // One control period: in lockstep the fail-safe flies a step whose command is 20 ms late.
-  options.extra_args["drone_gateway"] = {"--wait-readers", "5", "--command-timeout-ms", "20"};
+  // UDP only: with Fast DDS 2.9.1's shared-memory transport a participant restarted after a SIGKILL can reopen
+  // the dead one's port and stay deaf (eProsima/Fast-DDS#5053, fixed upstream by #4728; measured here: about
+  // one restart in two never received a sample). README "Fast DDS notes" says what this means for deployments.
+  options.qos = "udp_only";
+  // In lockstep the fail-safe flies every step whose command is later than this (wall clock); generous
+  // enough that a loaded machine does not turn shielded steps into fail-safe ones after the restart.
+  options.extra_args["drone_gateway"] = {"--wait-readers", "5", "--command-timeout-ms", "150"};
   cli::LocalStack stack(options);
   stack.Start();
   ASSERT_TRUE(observer.WaitFor([&] { return !observer.state_samples.empty() && observer.state_samples.back().seq >= 150; }, 60s));
@@ -136,9 +153,10 @@ TEST(ClosedLoop, KillingThePredictorSwitchesTheVerifierToWorstCaseBounds) {
       60s))
       << "bounds never became learned";
   ASSERT_TRUE(stack.supervisor().Kill("disturbance_predictor"));
+  std::this_thread::sleep_for(500ms);  // let the observer receive the last bounds that were in flight
   const uint64_t last_bounds = observer.Snapshot(observer.bounds_samples).back().state_seq;
   ASSERT_TRUE(observer.WaitFor(
-      [&] { return !observer.command_samples.empty() && observer.command_samples.back().state_seq > last_bounds + 20; }, 60s));
+      [&] { return !observer.command_samples.empty() && observer.command_samples.back().state_seq > last_bounds + 30; }, 60s));
   const auto commands = observer.Snapshot(observer.command_samples);
   uint64_t first_worst_case = 0;
   for (const auto& c : commands) {

@@ -21,6 +21,7 @@ PolicyConfig Config(TimingMode mode = TimingMode::kLockstep) {
   PolicyConfig c;
   c.drone_id = "cf1";
   c.mode = mode;
+  c.lockstep_goal_wait = std::chrono::milliseconds(100);
   c.learner.policy = learning::GaussianMlpConfig::ForInputBox(c.quadrotor.HoverInput(), c.quadrotor.InputLower(),
                                                                c.quadrotor.InputUpper());
   c.learner.policy.hidden_sizes = {16, 16};

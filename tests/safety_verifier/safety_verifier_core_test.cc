@@ -15,6 +15,7 @@ SafetyVerifierConfig Config(TimingMode mode = TimingMode::kLockstep) {
   SafetyVerifierConfig c;
   c.drone_id = "cf1";
   c.mode = mode;
+  c.lockstep_wait = 250ms;
   c.shield.deviation_input_box = zonotope::Box(c.quadrotor.DeviationInputLower(), c.quadrotor.DeviationInputUpper());
   Eigen::VectorXd r(6);
   r << 0.002, 0.002, 0.002, 0.03, 0.03, 0.03;

@@ -12,14 +12,10 @@ skyshield_add_test(sim_test
   DEPS skyshield::sim skyshield::config skyshield::dynamics)
 target_compile_definitions(sim_test PRIVATE SKYSHIELD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# The `skyshield fly` sub-command's code lives in services/skyshield (wired into the CLI there); it is
-# compiled and tested here on its own.
+# The `skyshield fly` sub-command lives in services/skyshield (library skyshield_fly).
 skyshield_add_test(fly_command_test
-  SOURCES
-    fly_command_test.cc
-    ${PROJECT_SOURCE_DIR}/services/skyshield/fly_command.cc
-  DEPS skyshield::config skyshield::sim CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_include_directories(fly_command_test PRIVATE ${PROJECT_SOURCE_DIR}/services/skyshield)
+  SOURCES fly_command_test.cc
+  DEPS skyshield_fly)
 target_compile_definitions(fly_command_test PRIVATE SKYSHIELD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 skyshield_add_benchmark(sim_benchmark SOURCES sim_benchmark.cc DEPS skyshield::sim skyshield::config)

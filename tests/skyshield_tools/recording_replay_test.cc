@@ -104,12 +104,12 @@ TEST(RecordingReplayTest, WithoutTheVerifiersWaitTheReplayDisagrees) {
 TEST(RecordingReplayTest, RealTimeRunReplaysWithTheDecisionDelay) {
   const synthetic::SyntheticRun run = synthetic::MakeSyntheticRun(SKYSHIELD_SOURCE_DIR, 60, 2, true);
   EXPECT_EQ(run.safe_commands + run.replaced_commands, run.steps);
-  const auto config = SafetyVerifierConfigFromScenario(run.scenario, "cf1", std::chrono::milliseconds(250), 5,
+  const auto config = SafetyVerifierConfigFromScenario(run.scenario, "cf1", safety_verifier::SafetyVerifierConfig{}.lockstep_wait, 5,
                                                        safety_verifier::TimingMode::kRealTime);
   const ReplayResult result = ReplaySafetyVerifier(config, run.recorded);
   EXPECT_EQ(result.compared, run.steps);
   EXPECT_EQ(result.disagree, 0u);
-  // Replayed as lockstep, the 250 ms wait takes in the late proposal(12) that the real-time verifier missed.
+  // Replayed as lockstep, the lockstep wait takes in the late proposal(12) that the real-time verifier missed.
   const ReplayResult as_lockstep = ReplaySafetyVerifier(SafetyVerifierConfigFromScenario(run.scenario, "cf1"), run.recorded);
   EXPECT_GT(as_lockstep.disagree, 0u);
 }

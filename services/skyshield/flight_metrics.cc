@@ -1,0 +1,84 @@
+#include "flight_metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "util/latency_stats.h"
+
+namespace skyshield::cli {
+
+FlightMetrics ComputeFlightMetrics(const std::vector<TimedSample>& samples, int plan_length) {
+  FlightMetrics m;
+  m.min_clearance_m = std::numeric_limits<double>::infinity();
+  std::map<uint64_t, int64_t> state_stamp;
+  std::map<uint64_t, loop::GoalSample> goals;
+  std::map<uint64_t, Eigen::Vector3d> true_position;
+  std::vector<double> verify_us, latency_ms;
+  bool plan_complete = false;
+  for (const TimedSample& timed : samples) {
+    if (const auto* s = std::get_if<loop::StateSample>(&timed.sample)) {
+      ++m.steps;
+      m.duration_s = std::max(m.duration_s, s->sim_time_s);
+      state_stamp[s->seq] = s->stamp_ns;
+      m.failsafe_steps += s->applied_source == loop::CommandSource::kFailsafe;
+    } else if (const auto* g = std::get_if<loop::GoalSample>(&timed.sample)) {
+      goals[g->seq] = *g;
+      plan_complete = plan_complete || g->plan_complete;
+    } else if (const auto* c = std::get_if<loop::CommandSample>(&timed.sample)) {
+      ++m.commands;
+      m.safe += c->safe;
+      m.replaced += c->source == loop::CommandSource::kBackup;
+      m.learned_bounds += c->bounds_kind == loop::BoundsKind::kLearned;
+      verify_us.push_back(c->verify_time_us);
+      if (const auto it = state_stamp.find(c->state_seq); it != state_stamp.end() && c->stamp_ns > 0 && it->second > 0) {
+        latency_ms.push_back(static_cast<double>(c->stamp_ns - it->second) / 1e6);
+      }
+    } else if (const auto* t = std::get_if<loop::TruthSample>(&timed.sample)) {
+      m.collided = m.collided || t->collided;
+      m.min_clearance_m = std::min(m.min_clearance_m, t->min_clearance_m);
+      true_position[t->state_seq] = t->true_position_m;
+    }
+  }
+  if (!std::isfinite(m.min_clearance_m)) m.min_clearance_m = 0.0;
+  m.completed = plan_complete && !m.collided;
+  // Tracking: the goal in force at k is the newest with seq ≤ k.
+  double squares = 0.0;
+  uint64_t tracked = 0;
+  for (const auto& [seq, p] : true_position) {
+    const auto it = goals.upper_bound(seq);
+    if (it == goals.begin()) continue;
+    const loop::GoalSample& goal = std::prev(it)->second;
+    if (goal.plan_index < 1 || static_cast<int>(goal.plan_index) > plan_length - 2) continue;
+    squares += (p - goal.goal.head<3>()).squaredNorm();
+    ++tracked;
+  }
+  m.tracking_error_m = tracked > 0 ? std::sqrt(squares / static_cast<double>(tracked)) : 0.0;
+  m.verify_time_us_p50 = util::NearestRankPercentile(verify_us, 50);
+  m.verify_time_us_p99 = util::NearestRankPercentile(verify_us, 99);
+  m.loop_latency_ms_p50 = util::NearestRankPercentile(latency_ms, 50);
+  m.loop_latency_ms_p99 = util::NearestRankPercentile(latency_ms, 99);
+  return m;
+}
+
+nlohmann::json FlightMetricsToJson(const FlightMetrics& m) {
+  return {{"steps", m.steps},
+          {"completed", m.completed},
+          {"collided", m.collided},
+          {"min_clearance_m", m.min_clearance_m},
+          {"duration_s", m.duration_s},
+          {"tracking_error_m", m.tracking_error_m},
+          {"commands", m.commands},
+          {"safe", m.safe},
+          {"replaced", m.replaced},
+          {"failsafe_steps", m.failsafe_steps},
+          {"learned_bounds_steps", m.learned_bounds},
+          {"safe_share", m.commands > 0 ? static_cast<double>(m.safe) / static_cast<double>(m.commands) : 0.0},
+          {"verify_time_us_p50", m.verify_time_us_p50},
+          {"verify_time_us_p99", m.verify_time_us_p99},
+          {"loop_latency_ms_p50", m.loop_latency_ms_p50},
+          {"loop_latency_ms_p99", m.loop_latency_ms_p99}};
+}
+
+}  // namespace skyshield::cli

@@ -1,0 +1,39 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "recording_samples.h"
+
+namespace skyshield::cli {
+
+/// What one flight through the services amounted to, computed from its samples (a recording or a live
+/// capture) alone.
+struct FlightMetrics {
+  uint64_t steps = 0;                ///< states seen
+  bool completed = false;            ///< a goal with plan_complete arrived and the drone did not collide
+  bool collided = false;
+  double min_clearance_m = 0.0;      ///< smallest footprint-to-wall clearance of any step (truth)
+  double duration_s = 0.0;           ///< simulated time of the last state
+  double tracking_error_m = 0.0;     ///< RMS ‖p_true − p_goal‖ over the traverse (plan indices 1 … last − 1)
+  uint64_t commands = 0;
+  uint64_t safe = 0;                 ///< commands whose verdict was safe (the policy's action applied)
+  uint64_t replaced = 0;             ///< commands that carried the backup
+  uint64_t failsafe_steps = 0;       ///< steps the gateway flew with its own fail-safe
+  uint64_t learned_bounds = 0;       ///< commands decided with LEARNED bounds
+  double verify_time_us_p50 = 0.0;
+  double verify_time_us_p99 = 0.0;
+  double loop_latency_ms_p50 = 0.0;  ///< state(k) stamp → command(k) stamp (gateway → … → verifier)
+  double loop_latency_ms_p99 = 0.0;
+};
+
+/// @param samples      the flight's samples of one drone, in receive order.
+/// @param plan_length  goals of the flight plan (take-off, traverse goals, landing): the traverse is
+///                     plan indices 1 … plan_length − 2.
+FlightMetrics ComputeFlightMetrics(const std::vector<TimedSample>& samples, int plan_length);
+
+nlohmann::json FlightMetricsToJson(const FlightMetrics& metrics);
+
+}  // namespace skyshield::cli

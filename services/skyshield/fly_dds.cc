@@ -1,0 +1,91 @@
+#include "fly_dds.h"
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "config/scenario_loader.h"
+#include "exit_codes.h"
+#include "flight_metrics.h"
+#include "local_stack.h"
+#include "mission/flight_plan.h"
+#include "recording/recording_reader.h"
+#include "recording_codec.h"
+#include "util/input_error.h"
+
+namespace skyshield::cli {
+
+int RunFlyThroughServices(const FlyCommandOptions& options, std::ostream& out, std::ostream& err) {
+  config::Scenario scenario;
+  try {
+    scenario = config::LoadScenarioFile(options.scenario_path);
+  } catch (const std::exception& e) {
+    err << "skyshield fly: " << e.what() << '\n';
+    return kExitBadInput;
+  }
+  LocalStackOptions stack_options;
+  stack_options.scenario_path = options.scenario_path;
+  stack_options.domain_id = options.domain_id;
+  stack_options.mode = options.mode;
+  stack_options.seed = options.seed;
+  stack_options.lockstep = !options.real_time;
+  stack_options.log_dir = options.log_dir;
+  if (stack_options.log_dir.empty()) {
+    std::string pattern = (std::filesystem::temp_directory_path() / "skyshield-fly-XXXXXX").string();
+    if (mkdtemp(pattern.data()) == nullptr) {
+      err << "skyshield fly: cannot create a temporary directory\n";
+      return kExitFailure;
+    }
+    stack_options.log_dir = pattern;
+  }
+  const std::string recording_path =
+      options.record_path.empty() ? stack_options.log_dir + "/flight.skyrec" : options.record_path;
+  stack_options.record_path = recording_path;
+  LocalStack stack(stack_options);
+  try {
+    stack.Start();
+  } catch (const std::exception& e) {
+    err << "skyshield fly: " << e.what() << '\n';
+    return kExitFailure;
+  }
+  // Lockstep runs as fast as the loop allows; real time takes the flight's own duration.
+  const auto timeout = std::chrono::duration_cast<std::chrono::milliseconds>(
+      std::chrono::duration<double>(scenario.max_duration_s * (options.real_time ? 1.5 : 1.0) + 60.0));
+  const auto started = std::chrono::steady_clock::now();
+  const auto exits = stack.WaitForFlight(timeout);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  bool services_ok = !exits.empty() && exits.front().name == "drone_gateway" && exits.front().status == 0;
+  for (const auto& exit : stack.Stop()) services_ok = services_ok && exit.status == 0;
+
+  recording::RecordingContents contents;
+  try {
+    contents = recording::ReadRecording(recording_path);
+  } catch (const std::exception& e) {
+    err << "skyshield fly: no readable recording: " << e.what() << " (logs in " << stack.log_dir() << ")\n";
+    return kExitFailure;
+  }
+  std::vector<TimedSample> samples;
+  for (const auto& recorded_sample : contents.samples) {
+    std::string error;
+    if (auto sample = DecodeRecordedSample(recorded_sample, &error)) samples.push_back(TimedSample{std::move(*sample), recorded_sample.receive_time_ns()});
+  }
+  const FlightMetrics metrics = ComputeFlightMetrics(samples, mission::FlightPlan(scenario.flight_plan).plan_length());
+  nlohmann::json summary = FlightMetricsToJson(metrics);
+  summary["scenario"] = scenario.name;
+  summary["stack"] = "dds";
+  summary["mode"] = options.mode;
+  summary["timing"] = options.real_time ? "real_time" : "lockstep";
+  summary["seed"] = options.seed ? *options.seed : scenario.seeds.simulation;
+  summary["services_ok"] = services_ok;
+  // Wall time from the services' start to the gateway's exit (includes discovery, about a second).
+  summary["wall_time_s"] = wall_s;
+  summary["steps_per_s"] = wall_s > 0.0 ? static_cast<double>(metrics.steps) / wall_s : 0.0;
+  summary["recording"] = recording_path;
+  summary["log_dir"] = stack.log_dir();
+  out << summary.dump() << '\n';
+  return metrics.completed && services_ok ? kExitOk : kExitFailure;
+}
+
+}  // namespace skyshield::cli
