@@ -11,9 +11,11 @@ cd "$(dirname "$0")"
 
 topic_profiles() {
   local sharing="$1"
-  # name kind reliability durability depth deadline_ns
-  while read -r name reliability durability depth deadline_ns; do
+  # name reliability durability depth deadline_ns [writer_depth]
+  while read -r name reliability durability depth deadline_ns writer_depth; do
     for role in writer reader; do
+      local role_depth="$depth"
+      [ "$role" = writer ] && [ -n "$writer_depth" ] && role_depth="$writer_depth"
       local tag="data_writer"; [ "$role" = reader ] && tag="data_reader"
       echo "    <$tag profile_name=\"${name}_${role}\">"
       echo "      <qos>"
@@ -25,7 +27,7 @@ topic_profiles() {
       echo "        <data_sharing><kind>${sharing}</kind></data_sharing>"
       [ "$role" = writer ] && echo "        <publishMode><kind>SYNCHRONOUS</kind></publishMode>"
       echo "      </qos>"
-      echo "      <topic><historyQos><kind>KEEP_LAST</kind><depth>${depth}</depth></historyQos></topic>"
+      echo "      <topic><historyQos><kind>KEEP_LAST</kind><depth>${role_depth}</depth></historyQos></topic>"
       # Heartbeats every 100 ms (Fast DDS default: 3 s), so that a sample lost while endpoints were still
       # discovering each other is repaired within a few control periods, not seconds.
       [ "$role" = writer ] && echo "      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>"
@@ -33,7 +35,7 @@ topic_profiles() {
     done
   done <<'TABLE'
 state RELIABLE VOLATILE 1 40000000
-goal RELIABLE TRANSIENT_LOCAL 1 -
+goal RELIABLE TRANSIENT_LOCAL 1 - 64
 action_proposal RELIABLE VOLATILE 1 -
 disturbance_bounds RELIABLE VOLATILE 1 -
 command RELIABLE VOLATILE 1 -
@@ -43,6 +45,8 @@ health BEST_EFFORT VOLATILE 1 -
 record RELIABLE VOLATILE 200 -
 record_durable RELIABLE TRANSIENT_LOCAL 200 -
 TABLE
+# goal: the writer keeps the last 64 goals for late joiners (a recorder that matched after take-off still gets
+# the goals in force at the first steps); readers keep the newest.
 }
 
 participant() {

@@ -8,6 +8,8 @@
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "dds/qos_profiles.h"
 #include "domain_lease.h"
 #include "local_stack.h"
@@ -174,6 +176,32 @@ TEST(ClosedLoop, KillingThePredictorSwitchesTheVerifierToWorstCaseBounds) {
     }
   }
   stack.Stop();
+}
+
+TEST(ClosedLoop, ARecordingReplaysToTheSameVerdicts) {
+  DomainLease domain;
+  cli::LocalStackOptions options = StackOptions(domain.id(), "record_replay");
+  options.record_path = options.log_dir + "/flight.skyrec";
+  options.extra_args["drone_gateway"] = {"--wait-readers", "5"};  // the services and the recorder
+  cli::LocalStack stack(options);
+  stack.Start();
+  const auto exits = stack.WaitForFlight(120s);
+  ASSERT_FALSE(exits.empty());
+  EXPECT_EQ(exits.front().name, "drone_gateway");
+  stack.Stop();
+  // The real `skyshield replay` on the real recording.
+  const std::string command = std::string(SKYSHIELD_SERVICES_DIR) + "/skyshield/skyshield replay " + options.record_path;
+  FILE* pipe = popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string out;
+  char buffer[4096];
+  while (fgets(buffer, sizeof(buffer), pipe) != nullptr) out += buffer;
+  const int status = pclose(pipe);
+  EXPECT_EQ(WEXITSTATUS(status), 0) << out;
+  const nlohmann::json result = nlohmann::json::parse(out);
+  EXPECT_GT(result["compared"].get<int>(), 1000);
+  EXPECT_EQ(result["agree"], result["compared"]);
+  EXPECT_EQ(result["disagree"], 0);
 }
 
 }  // namespace
