@@ -104,6 +104,19 @@ SequenceGate::Result SequenceGate::Offer(uint64_t seq) {
   return Result::kAccepted;
 }
 
+bool AcceptState(const StateSample& state, const std::string& drone_id, SequenceGate& gate, RejectionCounter& rejections) {
+  if (auto reason = CheckState(state, drone_id)) {
+    rejections.Count("state", *reason);
+    return false;
+  }
+  switch (gate.Offer(state.seq)) {
+    case SequenceGate::Result::kRepeated: rejections.Count("state", "repeated seq"); return false;
+    case SequenceGate::Result::kStale: rejections.Count("state", "stale seq"); return false;
+    case SequenceGate::Result::kAccepted: break;
+  }
+  return true;
+}
+
 void RejectionCounter::Count(const std::string& topic, const std::string& reason) {
   Entry& entry = by_topic_[topic];
   ++entry.count;

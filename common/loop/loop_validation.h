@@ -47,6 +47,12 @@ class SequenceGate {
   std::optional<uint64_t> last_;
 };
 
+class RejectionCounter;
+
+/// The common gate of every service for `state`: CheckState, then the sequence gate (a repeated or older seq is
+/// a replay or a late duplicate). Returns true for a state to use; otherwise counts the rejection under "state".
+bool AcceptState(const StateSample& state, const std::string& drone_id, SequenceGate& gate, RejectionCounter& rejections);
+
 /// Counts rejected samples by topic and reason, for the `health` topic.
 class RejectionCounter {
  public:

@@ -37,15 +37,7 @@ DisturbancePredictorCore::DisturbancePredictorCore(DisturbancePredictorConfig co
       dlu_(config_.dlu, model_.A_d, model_.B_d, config_.quadrotor.HoverInput()) {}
 
 std::optional<loop::BoundsSample> DisturbancePredictorCore::OnState(const loop::StateSample& state) {
-  if (auto reason = loop::CheckState(state, config_.drone_id)) {
-    rejections_.Count("state", *reason);
-    return std::nullopt;
-  }
-  switch (state_gate_.Offer(state.seq)) {
-    case loop::SequenceGate::Result::kRepeated: rejections_.Count("state", "repeated seq"); return std::nullopt;
-    case loop::SequenceGate::Result::kStale: rejections_.Count("state", "stale seq"); return std::nullopt;
-    case loop::SequenceGate::Result::kAccepted: break;
-  }
+  if (!loop::AcceptState(state, config_.drone_id, state_gate_, rejections_)) return std::nullopt;
   ++counters_.states;
   const auto started = std::chrono::steady_clock::now();
 

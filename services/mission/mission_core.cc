@@ -33,15 +33,7 @@ loop::GoalSample MissionCore::InitialGoal() const {
 }
 
 std::optional<loop::GoalSample> MissionCore::OnState(const loop::StateSample& state) {
-  if (auto reason = loop::CheckState(state, config_.drone_id)) {
-    rejections_.Count("state", *reason);
-    return std::nullopt;
-  }
-  switch (gate_.Offer(state.seq)) {
-    case loop::SequenceGate::Result::kRepeated: rejections_.Count("state", "repeated seq"); return std::nullopt;
-    case loop::SequenceGate::Result::kStale: rejections_.Count("state", "stale seq"); return std::nullopt;
-    case loop::SequenceGate::Result::kAccepted: break;
-  }
+  if (!loop::AcceptState(state, config_.drone_id, gate_, rejections_)) return std::nullopt;
   const mission::PlanStep step = plan_.Update(state.sim_time_s, state.x);
   complete_ = complete_ || plan_.finished() || plan_.timed_out();
   return MakeGoal(state.seq + 1, step);

@@ -63,15 +63,7 @@ void SafetyVerifierCore::OnGoal(const loop::GoalSample& goal) {
 }
 
 void SafetyVerifierCore::OnState(const loop::StateSample& state, Clock::time_point now) {
-  if (auto reason = loop::CheckState(state, config_.drone_id)) {
-    rejections_.Count("state", *reason);
-    return;
-  }
-  switch (state_gate_.Offer(state.seq)) {
-    case loop::SequenceGate::Result::kRepeated: rejections_.Count("state", "repeated seq"); return;
-    case loop::SequenceGate::Result::kStale: rejections_.Count("state", "stale seq"); return;
-    case loop::SequenceGate::Result::kAccepted: break;
-  }
+  if (!loop::AcceptState(state, config_.drone_id, state_gate_, rejections_)) return;
   ++counters_.states;
   if (pending_) ++counters_.skipped_states;  // a newer state supersedes an undecided one
   pending_ = state;
