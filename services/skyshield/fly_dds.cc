@@ -56,7 +56,14 @@ int RunFlyThroughServices(const FlyCommandOptions& options, std::ostream& out, s
   const auto started = std::chrono::steady_clock::now();
   const auto exits = stack.WaitForFlight(timeout);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  bool services_ok = !exits.empty() && exits.front().name == "drone_gateway" && exits.front().status == 0;
+  // The gateway ends the flight; the recorder may stop first (it saw the gateway's last state).
+  bool gateway_finished = false;
+  bool services_ok = true;
+  for (const auto& exit : exits) {
+    gateway_finished = gateway_finished || exit.name == "drone_gateway";
+    services_ok = services_ok && exit.status == 0;
+  }
+  services_ok = services_ok && gateway_finished;
   for (const auto& exit : stack.Stop()) services_ok = services_ok && exit.status == 0;
 
   recording::RecordingContents contents;

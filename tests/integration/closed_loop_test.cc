@@ -187,7 +187,7 @@ TEST(ClosedLoop, ARecordingReplaysToTheSameVerdicts) {
   stack.Start();
   const auto exits = stack.WaitForFlight(120s);
   ASSERT_FALSE(exits.empty());
-  EXPECT_EQ(exits.front().name, "drone_gateway");
+  EXPECT_EQ(exits.back().name, "drone_gateway");  // the recorder may have stopped just before
   stack.Stop();
   // The real `skyshield replay` on the real recording.
   const std::string command = std::string(SKYSHIELD_SERVICES_DIR) + "/skyshield/skyshield replay " + options.record_path;
