@@ -3,6 +3,7 @@
 #include <iostream>
 #include <memory>
 #include <mutex>
+#include <sched.h>
 #include <stdexcept>
 
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -23,6 +24,10 @@ void AddServiceOptions(CLI::App& app, ServiceOptions& options) {
   app.add_option("--qos", options.qos, "QoS: default, udp_only, discovery_client or an XML file")->capture_default_str();
   app.add_option("--log-level", options.log_level, "trace, debug, info, warn, error, off")->capture_default_str();
   app.add_flag("--lockstep,!--real-time", options.lockstep, "lockstep (default) or 50 Hz real time");
+  app.add_option("--rt-priority", options.rt_priority,
+                 "real-time scheduling (SCHED_FIFO) at this priority, 1-99; needs CAP_SYS_NICE (0: normal scheduling)")
+      ->check(CLI::Range(0, 99))
+      ->capture_default_str();
 }
 
 Participant::Options ParticipantOptionsFor(const std::string& service, const ServiceOptions& options) {
@@ -63,6 +68,16 @@ int RunServiceMain(const std::string& service, CLI::App& app, ServiceOptions& op
   }
   try {
     ConfigureLogging(service, options);
+    if (options.rt_priority > 0) {
+      // Before any DDS thread exists, so that every thread of the service inherits the policy.
+      sched_param param{};
+      param.sched_priority = options.rt_priority;
+      if (sched_setscheduler(0, SCHED_FIFO, &param) != 0) {
+        throw std::runtime_error("--rt-priority " + std::to_string(options.rt_priority) +
+                                 ": cannot switch to SCHED_FIFO (needs root or CAP_SYS_NICE)");
+      }
+      spdlog::info("scheduling SCHED_FIFO at priority {}", options.rt_priority);
+    }
     return run([mutex, stop, requested](std::function<void()> action) {
       std::lock_guard<std::mutex> lock(*mutex);
       *stop = std::move(action);

@@ -19,6 +19,7 @@ struct ServiceOptions {
   std::string qos = "default";   ///< default | udp_only | discovery_client | path to an XML file
   std::string log_level = "info";
   bool lockstep = true;          ///< --lockstep / --real-time
+  int rt_priority = 0;           ///< --rt-priority: SCHED_FIFO priority 1–99 for the whole process (0: normal)
 };
 
 /// Adds the common options to a service's CLI11 app (with ranges: domain 0..232, drone id 1..64 chars).

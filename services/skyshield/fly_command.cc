@@ -207,6 +207,8 @@ void AddFlyCommand(CLI::App& app) {
       ->capture_default_str();
   fly->add_option("--domain", options->domain_id, "--stack dds: DDS domain id")->check(CLI::Range(0, 232))->capture_default_str();
   fly->add_flag("--real-time", options->real_time, "--stack dds: 50 Hz wall clock instead of lockstep");
+  fly->add_option("--rt-priority", options->rt_priority, "--stack dds: run the services SCHED_FIFO at this priority (root)")
+      ->check(CLI::Range(0, 99));
   fly->add_option("--record", options->record_path, "--stack dds: keep the recording here");
   fly->add_option("--log-dir", options->log_dir, "--stack dds: the services' logs (default: a new temporary directory)");
   fly->add_option("--trace", options->trace_path,

@@ -27,6 +27,7 @@ struct FlyCommandOptions {
   std::string mode = "learned";
   int domain_id = 0;
   bool real_time = false;
+  int rt_priority = 0;
   std::string record_path;
   std::string log_dir;
 };

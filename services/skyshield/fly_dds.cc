@@ -31,6 +31,7 @@ int RunFlyThroughServices(const FlyCommandOptions& options, std::ostream& out, s
   stack_options.mode = options.mode;
   stack_options.seed = options.seed;
   stack_options.lockstep = !options.real_time;
+  stack_options.rt_priority = options.rt_priority;
   stack_options.log_dir = options.log_dir;
   if (stack_options.log_dir.empty()) {
     std::string pattern = (std::filesystem::temp_directory_path() / "skyshield-fly-XXXXXX").string();

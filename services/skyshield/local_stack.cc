@@ -55,6 +55,10 @@ std::vector<std::string> LocalStack::ServiceArgs(const std::string& name) const 
                                    "--domain", std::to_string(options_.domain_id), "--qos", options_.qos,
                                    "--log-level", options_.log_level, options_.lockstep ? "--lockstep" : "--real-time"};
   if (name == "disturbance_predictor" && options_.mode == "restrictive") args.push_back("--restrictive");
+  if (options_.rt_priority > 0) {
+    args.push_back("--rt-priority");
+    args.push_back(std::to_string(options_.rt_priority));
+  }
   if ((name == "drone_gateway" || name == "policy") && options_.seed) {
     args.push_back("--seed");
     args.push_back(std::to_string(*options_.seed));

@@ -20,6 +20,7 @@ struct LocalStackOptions {
   std::string mode = "learned";   ///< learned | restrictive (the predictor's --restrictive)
   std::optional<uint64_t> seed;   ///< simulation seed (gateway) and policy seeds offset; default: the scenario's
   bool lockstep = true;
+  int rt_priority = 0;            ///< > 0: the services run SCHED_FIFO at this priority (--rt-priority)
   std::string log_dir;            ///< one <service>.log per service; empty: a temporary directory
   std::string log_level = "info";
   std::string record_path;        ///< if set, `skyshield record` runs beside the services into this file
