@@ -81,6 +81,8 @@ void AddUpCommand(CLI::App& app) {
   up->add_option("--drone-id", options->stack.drone_id, "drone id")->capture_default_str();
   up->add_option("--qos", options->stack.qos, "default, udp_only, discovery_client or an XML file")->capture_default_str();
   up->add_flag("--lockstep,!--real-time", options->stack.lockstep, "lockstep (default) or 50 Hz real time");
+  up->add_option("--rt-priority", options->stack.rt_priority, "run the services SCHED_FIFO at this priority (root)")
+      ->check(CLI::Range(0, 99));
   up->add_option("--log-dir", options->stack.log_dir, "directory for the services' logs (default: a new temporary one)");
   up->add_option("--log-level", options->stack.log_level, "services' log level")->capture_default_str();
   up->add_option("--record", options->stack.record_path, "also record every topic into this file");
