@@ -2,6 +2,7 @@
 // publishes command.
 #include "config/scenario_loader.h"
 #include "dds/service_runtime.h"
+#include "safety_verifier_config.h"
 #include "safety_verifier_node.h"
 
 namespace skyshield {
@@ -18,16 +19,9 @@ int Main(int argc, char** argv) {
       ->check(CLI::Range(0, 1000))->capture_default_str();
   return dds::RunServiceMain("safety_verifier", app, options, argc, argv, [&](auto set_stop) {
     const config::Scenario scenario = config::LoadScenarioFile(options.scenario_path);
-    safety_verifier::SafetyVerifierConfig config;
-    config.drone_id = options.drone_id;
-    config.quadrotor = scenario.quadrotor;
-    config.dt_s = scenario.control_period_s;
-    config.shield = scenario.shield;
-    config.lqr = scenario.lqr;
-    config.worst_case = zonotope::Box(scenario.worst_case_envelope.lower, scenario.worst_case_envelope.upper);
-    config.mode = options.lockstep ? safety_verifier::TimingMode::kLockstep : safety_verifier::TimingMode::kRealTime;
-    config.lockstep_wait = std::chrono::milliseconds(wait_ms);
-    config.bounds_staleness_steps = static_cast<uint64_t>(staleness_steps);
+    safety_verifier::SafetyVerifierConfig config = safety_verifier::BuildSafetyVerifierConfig(
+        scenario, options.drone_id, std::chrono::milliseconds(wait_ms), static_cast<uint64_t>(staleness_steps),
+        options.lockstep ? safety_verifier::TimingMode::kLockstep : safety_verifier::TimingMode::kRealTime);
     safety_verifier::SafetyVerifierNode node(dds::ParticipantOptionsFor("safety_verifier", options), std::move(config));
     set_stop([&node] { node.Stop(); });
     return node.Run();

@@ -11,7 +11,7 @@ target_link_libraries(skyshield PRIVATE skyshield_cli skyshield::learning CLI11:
 # rendering, record's stop rule), testable alone …
 add_library(skyshield_tools STATIC recording_replay.cc recording_samples.cc recording_stop_rule.cc top_model.cc top_view.cc)
 target_include_directories(skyshield_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(skyshield_tools PUBLIC safety_verifier_core skyshield::config skyshield::loop skyshield::util
+target_link_libraries(skyshield_tools PUBLIC safety_verifier_config skyshield::config skyshield::loop skyshield::util
                                              nlohmann_json::nlohmann_json)
 # … and the parts that meet DDS: the recording codec and the three commands.
 add_library(skyshield_tools_dds STATIC recording_codec.cc record_command.cc replay_command.cc top_command.cc)

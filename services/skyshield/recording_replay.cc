@@ -49,24 +49,6 @@ std::vector<std::string> DifferingFields(const loop::CommandSample& recorded, co
 
 }  // namespace
 
-safety_verifier::SafetyVerifierConfig SafetyVerifierConfigFromScenario(const config::Scenario& scenario,
-                                                                       const std::string& drone_id,
-                                                                       std::chrono::milliseconds input_wait,
-                                                                       uint64_t bounds_staleness_steps,
-                                                                       safety_verifier::TimingMode mode) {
-  safety_verifier::SafetyVerifierConfig config;
-  config.drone_id = drone_id;
-  config.quadrotor = scenario.quadrotor;
-  config.dt_s = scenario.control_period_s;
-  config.shield = scenario.shield;
-  config.lqr = scenario.lqr;
-  config.worst_case = zonotope::Box(scenario.worst_case_envelope.lower, scenario.worst_case_envelope.upper);
-  config.mode = mode;
-  config.lockstep_wait = input_wait;
-  config.bounds_staleness_steps = bounds_staleness_steps;
-  return config;
-}
-
 ReplayResult ReplaySafetyVerifier(const safety_verifier::SafetyVerifierConfig& config, const std::vector<TimedSample>& samples,
                                   const ReplayOptions& options) {
   if (!(options.tolerance >= 0.0) || !std::isfinite(options.tolerance)) {

@@ -11,6 +11,7 @@
 #include "config/scenario.h"
 #include "loop/loop_messages.h"
 #include "recording_samples.h"
+#include "safety_verifier_config.h"
 #include "safety_verifier_core.h"
 
 // `skyshield replay`: the safety verifier's decisions re-run offline on a recording, step by step, and
@@ -18,14 +19,6 @@
 
 namespace skyshield::cli {
 
-/// The safety verifier's configuration for a scenario, as services/safety_verifier/main.cc builds it:
-/// quadrotor, control period, shield, LQR weights, worst case from scenario.worst_case_envelope.
-/// @param input_wait the verifier's --input-wait-ms; @param bounds_staleness_steps its --bounds-staleness-steps;
-/// @param mode lockstep (its default) or real time.
-safety_verifier::SafetyVerifierConfig SafetyVerifierConfigFromScenario(
-    const config::Scenario& scenario, const std::string& drone_id,
-    std::chrono::milliseconds input_wait = std::chrono::milliseconds(250), uint64_t bounds_staleness_steps = 5,
-    safety_verifier::TimingMode mode = safety_verifier::TimingMode::kLockstep);
 
 struct ReplayOptions {
   /// |recorded − replayed| allowed per command value (thrust N, roll rad, pitch rad).

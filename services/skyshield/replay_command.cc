@@ -34,7 +34,7 @@ int RunReplayCommand(const ReplayCommandOptions& options, std::ostream& out, std
   try {
     const std::string source = options.path + " (scenario " + (header.scenario_path().empty() ? header.scenario_name() : header.scenario_path()) + ")";
     const config::Scenario scenario = config::ParseScenario(header.scenario_text(), source);
-    config = SafetyVerifierConfigFromScenario(scenario, drone_id, std::chrono::milliseconds(options.input_wait_ms),
+    config = safety_verifier::BuildSafetyVerifierConfig(scenario, drone_id, std::chrono::milliseconds(options.input_wait_ms),
                                               static_cast<uint64_t>(options.bounds_staleness_steps),
                                               real_time ? safety_verifier::TimingMode::kRealTime
                                                                 : safety_verifier::TimingMode::kLockstep);

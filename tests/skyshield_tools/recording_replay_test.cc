@@ -80,7 +80,7 @@ TEST(SyntheticRunTest, ExercisesTheVerifiersPaths) {
 
 TEST(RecordingReplayTest, ReplayAgreesWithTheLiveDecisionsAtEveryStep) {
   const synthetic::SyntheticRun& run = TheRun();
-  const ReplayResult result = ReplaySafetyVerifier(SafetyVerifierConfigFromScenario(run.scenario, "cf1"), run.recorded);
+  const ReplayResult result = ReplaySafetyVerifier(safety_verifier::BuildSafetyVerifierConfig(run.scenario, "cf1"), run.recorded);
   EXPECT_EQ(result.steps, run.steps);
   EXPECT_EQ(result.compared, run.steps);
   EXPECT_EQ(result.agree, run.steps);
@@ -96,7 +96,7 @@ TEST(RecordingReplayTest, WithoutTheVerifiersWaitTheReplayDisagrees) {
   // late, so the verdicts change.
   const synthetic::SyntheticRun& run = TheRun();
   const ReplayResult result =
-      ReplaySafetyVerifier(SafetyVerifierConfigFromScenario(run.scenario, "cf1", std::chrono::milliseconds(1)), run.recorded);
+      ReplaySafetyVerifier(safety_verifier::BuildSafetyVerifierConfig(run.scenario, "cf1", std::chrono::milliseconds(1)), run.recorded);
   EXPECT_GT(result.disagree, 0u);
   EXPECT_FALSE(result.all_agree());
 }
@@ -104,13 +104,13 @@ TEST(RecordingReplayTest, WithoutTheVerifiersWaitTheReplayDisagrees) {
 TEST(RecordingReplayTest, RealTimeRunReplaysWithTheDecisionDelay) {
   const synthetic::SyntheticRun run = synthetic::MakeSyntheticRun(SKYSHIELD_SOURCE_DIR, 60, 2, true);
   EXPECT_EQ(run.safe_commands + run.replaced_commands, run.steps);
-  const auto config = SafetyVerifierConfigFromScenario(run.scenario, "cf1", safety_verifier::SafetyVerifierConfig{}.lockstep_wait, 5,
+  const auto config = safety_verifier::BuildSafetyVerifierConfig(run.scenario, "cf1", safety_verifier::SafetyVerifierConfig{}.lockstep_wait, 5,
                                                        safety_verifier::TimingMode::kRealTime);
   const ReplayResult result = ReplaySafetyVerifier(config, run.recorded);
   EXPECT_EQ(result.compared, run.steps);
   EXPECT_EQ(result.disagree, 0u);
   // Replayed as lockstep, the lockstep wait takes in the late proposal(12) that the real-time verifier missed.
-  const ReplayResult as_lockstep = ReplaySafetyVerifier(SafetyVerifierConfigFromScenario(run.scenario, "cf1"), run.recorded);
+  const ReplayResult as_lockstep = ReplaySafetyVerifier(safety_verifier::BuildSafetyVerifierConfig(run.scenario, "cf1"), run.recorded);
   EXPECT_GT(as_lockstep.disagree, 0u);
 }
 
@@ -129,7 +129,7 @@ TEST(RecordingReplayTest, OtherDronesSamplesAreIgnored) {
     if (auto* c = std::get_if<loop::CommandSample>(&other.sample)) c->u(0) += 0.01;  // would disagree if read
     samples.push_back(other);
   }
-  const ReplayResult result = ReplaySafetyVerifier(SafetyVerifierConfigFromScenario(run.scenario, "cf1"), samples);
+  const ReplayResult result = ReplaySafetyVerifier(safety_verifier::BuildSafetyVerifierConfig(run.scenario, "cf1"), samples);
   EXPECT_EQ(result.compared, run.steps);
   EXPECT_EQ(result.disagree, 0u);
 }
@@ -318,14 +318,14 @@ TEST(ReplaySafetyVerifierTest, BadToleranceThrows) {
   const synthetic::SyntheticRun& run = TheRun();
   ReplayOptions options;
   options.tolerance = -1.0;
-  EXPECT_THROW(ReplaySafetyVerifier(SafetyVerifierConfigFromScenario(run.scenario, "cf1"), {}, options), std::invalid_argument);
+  EXPECT_THROW(ReplaySafetyVerifier(safety_verifier::BuildSafetyVerifierConfig(run.scenario, "cf1"), {}, options), std::invalid_argument);
   options.tolerance = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THROW(ReplaySafetyVerifier(SafetyVerifierConfigFromScenario(run.scenario, "cf1"), {}, options), std::invalid_argument);
+  EXPECT_THROW(ReplaySafetyVerifier(safety_verifier::BuildSafetyVerifierConfig(run.scenario, "cf1"), {}, options), std::invalid_argument);
 }
 
 TEST(ReplaySafetyVerifierTest, InvalidConfigThrows) {
   const synthetic::SyntheticRun& run = TheRun();
-  safety_verifier::SafetyVerifierConfig config = SafetyVerifierConfigFromScenario(run.scenario, "cf1");
+  safety_verifier::SafetyVerifierConfig config = safety_verifier::BuildSafetyVerifierConfig(run.scenario, "cf1");
   config.dt_s = -1.0;
   EXPECT_THROW(ReplaySafetyVerifier(config, {}), std::invalid_argument);
 }

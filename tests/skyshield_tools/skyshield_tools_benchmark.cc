@@ -35,7 +35,7 @@ BENCHMARK(BM_DecodeStateSample);
 // Per replayed step of the synthetic canyon run (60 steps, every verdict kind).
 void BM_ReplayStep(benchmark::State& state) {
   const synthetic::SyntheticRun run = synthetic::MakeSyntheticRun(SKYSHIELD_SOURCE_DIR);
-  const auto config = SafetyVerifierConfigFromScenario(run.scenario, "cf1");
+  const auto config = safety_verifier::BuildSafetyVerifierConfig(run.scenario, "cf1");
   for (auto _ : state) benchmark::DoNotOptimize(ReplaySafetyVerifier(config, run.recorded));
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(run.steps));
 }

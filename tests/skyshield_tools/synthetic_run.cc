@@ -31,7 +31,7 @@ SyntheticRun MakeSyntheticRun(const std::string& source_dir, uint64_t steps, uin
   run.scenario_text = text.str();
   run.scenario = config::ParseScenario(run.scenario_text, path);
   run.steps = steps;
-  const safety_verifier::SafetyVerifierConfig config = SafetyVerifierConfigFromScenario(
+  const safety_verifier::SafetyVerifierConfig config = safety_verifier::BuildSafetyVerifierConfig(
       run.scenario, "cf1", safety_verifier::SafetyVerifierConfig{}.lockstep_wait, 5,
       real_time ? safety_verifier::TimingMode::kRealTime : safety_verifier::TimingMode::kLockstep);
   safety_verifier::SafetyVerifierCore core(config);
