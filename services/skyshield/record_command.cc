@@ -1,5 +1,7 @@
 #include "record_command.h"
 
+#include "all_topic_readers.h"
+
 #include <chrono>
 #include <fstream>
 #include <iomanip>
@@ -106,41 +108,6 @@ class RecordingSink {
   std::string stop_reason_;
 };
 
-// The eight readers; goal and world durable so that their last sample before the recorder joined arrives.
-struct RecordingReaders {
-  template <typename PubSubType>
-  static std::unique_ptr<dds::TypedReader<PubSubType>> Make(dds::Participant& participant, RecordingSink& sink, const char* topic,
-                                                            const std::string& profile) {
-    return std::make_unique<dds::TypedReader<PubSubType>>(
-        participant, topic, [&sink, topic](typename PubSubType::type&& m) { sink.OnMessage<PubSubType>(topic, m); }, profile);
-  }
-
-  RecordingReaders(dds::Participant& p, RecordingSink& sink)
-      : state(Make<msg::StatePubSubType>(p, sink, dds::kStateTopic, dds::kRecordReaderProfile)),
-        goal(Make<msg::GoalPubSubType>(p, sink, dds::kGoalTopic, dds::kRecordDurableReaderProfile)),
-        proposal(Make<msg::ActionProposalPubSubType>(p, sink, dds::kProposalTopic, dds::kRecordReaderProfile)),
-        bounds(Make<msg::DisturbanceBoundsPubSubType>(p, sink, dds::kBoundsTopic, dds::kRecordReaderProfile)),
-        command(Make<msg::CommandPubSubType>(p, sink, dds::kCommandTopic, dds::kRecordReaderProfile)),
-        world(Make<msg::WorldPubSubType>(p, sink, dds::kWorldTopic, dds::kRecordDurableReaderProfile)),
-        truth(Make<msg::TruthPubSubType>(p, sink, dds::kTruthTopic, dds::kRecordReaderProfile)),
-        // health is BEST_EFFORT: a RELIABLE record reader would never match its writers.
-        health(Make<msg::HealthPubSubType>(p, sink, dds::kHealthTopic, dds::ReaderProfile(dds::kHealthTopic))) {}
-
-  uint64_t malformed() const {
-    return state->malformed() + goal->malformed() + proposal->malformed() + bounds->malformed() + command->malformed() +
-           world->malformed() + truth->malformed() + health->malformed();
-  }
-
-  std::unique_ptr<dds::TypedReader<msg::StatePubSubType>> state;
-  std::unique_ptr<dds::TypedReader<msg::GoalPubSubType>> goal;
-  std::unique_ptr<dds::TypedReader<msg::ActionProposalPubSubType>> proposal;
-  std::unique_ptr<dds::TypedReader<msg::DisturbanceBoundsPubSubType>> bounds;
-  std::unique_ptr<dds::TypedReader<msg::CommandPubSubType>> command;
-  std::unique_ptr<dds::TypedReader<msg::WorldPubSubType>> world;
-  std::unique_ptr<dds::TypedReader<msg::TruthPubSubType>> truth;
-  std::unique_ptr<dds::TypedReader<msg::HealthPubSubType>> health;
-};
-
 std::string ReadTextFile(const std::string& path) {
   std::ifstream file(path, std::ios::binary);
   if (!file) throw util::InputError("--scenario", "cannot read '" + path + "'");
@@ -205,7 +172,7 @@ int RunRecordCommand(const RecordOptions& options, std::ostream& out, std::ostre
   try {
     dds::Participant participant(dds::Participant::Options{options.domain_id, qos_path, "skyshield.record." + options.drone_id});
     {
-      RecordingReaders readers(participant, sink);
+      AllTopicReaders<RecordingSink> readers(participant, sink);
       loop->Every(std::chrono::milliseconds(20), [&sink] { sink.Tick(); });
       loop->Run();
       malformed = readers.malformed();

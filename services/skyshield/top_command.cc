@@ -1,5 +1,7 @@
 #include "top_command.h"
 
+#include "all_topic_readers.h"
+
 #include <unistd.h>
 
 #include <chrono>
@@ -22,47 +24,25 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// The eight readers; every sample is decoded on the DDS thread and posted to the loop, which owns the model.
-struct TopReaders {
+// Every sample is decoded on the DDS thread and posted to the loop, which owns the model.
+struct TopSink {
+  util::EventLoop& loop;
+  TopModel& model;
+  std::optional<std::string> only;
+
   template <typename PubSubType>
-  static std::unique_ptr<dds::TypedReader<PubSubType>> Make(dds::Participant& participant, util::EventLoop& loop, TopModel& model,
-                                                            const std::optional<std::string>& only, const char* topic,
-                                                            const std::string& profile) {
-    return std::make_unique<dds::TypedReader<PubSubType>>(
-        participant, topic,
-        [&loop, &model, only](typename PubSubType::type&& m) {
-          const int64_t received_ns = dds::NowNs();
-          LoopSample sample = [&]() -> LoopSample {
-            if constexpr (std::is_same_v<PubSubType, msg::HealthPubSubType>) {
-              return HealthSample{dds::Decode(m), m.stamp_ns()};
-            } else {
-              return dds::Decode(m);
-            }
-          }();
-          if (only && DroneOf(sample) != *only) return;
-          loop.Post([&model, sample = std::move(sample), received_ns] { model.Add(sample, received_ns); });
-        },
-        profile);
+  void OnMessage(const char* /*topic*/, const typename PubSubType::type& m) {
+    const int64_t received_ns = dds::NowNs();
+    LoopSample sample = [&]() -> LoopSample {
+      if constexpr (std::is_same_v<PubSubType, msg::HealthPubSubType>) {
+        return HealthSample{dds::Decode(m), m.stamp_ns()};
+      } else {
+        return dds::Decode(m);
+      }
+    }();
+    if (only && DroneOf(sample) != *only) return;
+    loop.Post([this, sample = std::move(sample), received_ns] { model.Add(sample, received_ns); });
   }
-
-  TopReaders(dds::Participant& p, util::EventLoop& l, TopModel& m, const std::optional<std::string>& only)
-      : state(Make<msg::StatePubSubType>(p, l, m, only, dds::kStateTopic, dds::kRecordReaderProfile)),
-        goal(Make<msg::GoalPubSubType>(p, l, m, only, dds::kGoalTopic, dds::kRecordDurableReaderProfile)),
-        proposal(Make<msg::ActionProposalPubSubType>(p, l, m, only, dds::kProposalTopic, dds::kRecordReaderProfile)),
-        bounds(Make<msg::DisturbanceBoundsPubSubType>(p, l, m, only, dds::kBoundsTopic, dds::kRecordReaderProfile)),
-        command(Make<msg::CommandPubSubType>(p, l, m, only, dds::kCommandTopic, dds::kRecordReaderProfile)),
-        world(Make<msg::WorldPubSubType>(p, l, m, only, dds::kWorldTopic, dds::kRecordDurableReaderProfile)),
-        truth(Make<msg::TruthPubSubType>(p, l, m, only, dds::kTruthTopic, dds::kRecordReaderProfile)),
-        health(Make<msg::HealthPubSubType>(p, l, m, only, dds::kHealthTopic, dds::ReaderProfile(dds::kHealthTopic))) {}
-
-  std::unique_ptr<dds::TypedReader<msg::StatePubSubType>> state;
-  std::unique_ptr<dds::TypedReader<msg::GoalPubSubType>> goal;
-  std::unique_ptr<dds::TypedReader<msg::ActionProposalPubSubType>> proposal;
-  std::unique_ptr<dds::TypedReader<msg::DisturbanceBoundsPubSubType>> bounds;
-  std::unique_ptr<dds::TypedReader<msg::CommandPubSubType>> command;
-  std::unique_ptr<dds::TypedReader<msg::WorldPubSubType>> world;
-  std::unique_ptr<dds::TypedReader<msg::TruthPubSubType>> truth;
-  std::unique_ptr<dds::TypedReader<msg::HealthPubSubType>> health;
 };
 
 }  // namespace
@@ -101,7 +81,8 @@ int RunTopCommand(const TopOptions& options, std::ostream& out, std::ostream& er
   };
   try {
     dds::Participant participant(dds::Participant::Options{options.domain_id, qos_path, "skyshield.top"});
-    TopReaders readers(participant, *loop, model, options.drone_id);
+    TopSink sink{*loop, model, options.drone_id};
+    AllTopicReaders<TopSink> readers(participant, sink);
     bool done = false;
     loop->Every(std::chrono::milliseconds(10), [&] {
       const Clock::time_point now = Clock::now();

@@ -1,0 +1,56 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "dds/msg/skyshieldPubSubTypes.h"
+#include "dds/participant.h"
+#include "dds/qos_profiles.h"
+#include "dds/typed_endpoints.h"
+
+namespace skyshield::cli {
+
+/// One reader per topic of the system, for the tools that watch everything (`skyshield record`, `top`): volatile
+/// topics with the record profile, goal and world durable (so their last samples before the tool joined arrive),
+/// health with its own BEST_EFFORT profile (a RELIABLE reader would never match its writers). Every sample goes
+/// to `handler.OnMessage<PubSubType>(topic, message)`, on a Fast DDS thread.
+template <typename Handler>
+class AllTopicReaders {
+ public:
+  AllTopicReaders(dds::Participant& p, Handler& h)
+      : state_(Make<msg::StatePubSubType>(p, h, dds::kStateTopic, dds::kRecordReaderProfile)),
+        goal_(Make<msg::GoalPubSubType>(p, h, dds::kGoalTopic, dds::kRecordDurableReaderProfile)),
+        proposal_(Make<msg::ActionProposalPubSubType>(p, h, dds::kProposalTopic, dds::kRecordReaderProfile)),
+        bounds_(Make<msg::DisturbanceBoundsPubSubType>(p, h, dds::kBoundsTopic, dds::kRecordReaderProfile)),
+        command_(Make<msg::CommandPubSubType>(p, h, dds::kCommandTopic, dds::kRecordReaderProfile)),
+        world_(Make<msg::WorldPubSubType>(p, h, dds::kWorldTopic, dds::kRecordDurableReaderProfile)),
+        truth_(Make<msg::TruthPubSubType>(p, h, dds::kTruthTopic, dds::kRecordReaderProfile)),
+        health_(Make<msg::HealthPubSubType>(p, h, dds::kHealthTopic, dds::ReaderProfile(dds::kHealthTopic))) {}
+
+  /// Payloads of any topic that failed to deserialize.
+  uint64_t malformed() const {
+    return state_->malformed() + goal_->malformed() + proposal_->malformed() + bounds_->malformed() +
+           command_->malformed() + world_->malformed() + truth_->malformed() + health_->malformed();
+  }
+
+ private:
+  template <typename PubSubType>
+  static std::unique_ptr<dds::TypedReader<PubSubType>> Make(dds::Participant& participant, Handler& handler, const char* topic,
+                                                            const std::string& profile) {
+    return std::make_unique<dds::TypedReader<PubSubType>>(
+        participant, topic,
+        [&handler, topic](typename PubSubType::type&& m) { handler.template OnMessage<PubSubType>(topic, m); }, profile);
+  }
+
+  std::unique_ptr<dds::TypedReader<msg::StatePubSubType>> state_;
+  std::unique_ptr<dds::TypedReader<msg::GoalPubSubType>> goal_;
+  std::unique_ptr<dds::TypedReader<msg::ActionProposalPubSubType>> proposal_;
+  std::unique_ptr<dds::TypedReader<msg::DisturbanceBoundsPubSubType>> bounds_;
+  std::unique_ptr<dds::TypedReader<msg::CommandPubSubType>> command_;
+  std::unique_ptr<dds::TypedReader<msg::WorldPubSubType>> world_;
+  std::unique_ptr<dds::TypedReader<msg::TruthPubSubType>> truth_;
+  std::unique_ptr<dds::TypedReader<msg::HealthPubSubType>> health_;
+};
+
+}  // namespace skyshield::cli
