@@ -17,6 +17,7 @@ PACKAGES=(
   fastddsgen default-jre-headless           # IDL code generator (Java)
   fastdds-tools                             # fastdds CLI (discovery server, shm tools)
   libcairo2-dev                             # figures (PNG and SVG)
+  libxml2-dev                               # tests parse the generated SVG and HTML
   iproute2                                  # network namespaces for multi-host tests
 )
 
