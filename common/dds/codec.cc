@@ -134,6 +134,8 @@ msg::ActionProposal Encode(const loop::ProposalSample& s) {
   m.roll_rad(s.u(1));
   m.pitch_rad(s.u(2));
   m.policy_version(s.policy_version);
+  m.skipped_training_steps(s.skipped_training_steps);
+  m.training_loss(s.training_loss);
   return m;
 }
 
@@ -144,6 +146,8 @@ loop::ProposalSample Decode(const msg::ActionProposal& m) {
   s.stamp_ns = m.stamp_ns();
   s.u << m.thrust_n(), m.roll_rad(), m.pitch_rad();
   s.policy_version = m.policy_version();
+  s.skipped_training_steps = m.skipped_training_steps();
+  s.training_loss = m.training_loss();
   return s;
 }
 

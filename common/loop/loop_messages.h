@@ -53,7 +53,9 @@ struct ProposalSample {
   uint64_t state_seq = 0;
   int64_t stamp_ns = 0;
   dynamics::Input u = dynamics::Input::Zero();
-  uint64_t policy_version = 0;
+  uint64_t policy_version = 0;          ///< training steps taken so far
+  uint64_t skipped_training_steps = 0;  ///< training steps skipped so far (the action was replaced)
+  double training_loss = 0.0;           ///< ‖u^r − u‖ of the last training step (paper §IV-B), 0 before the first
 };
 
 /// Topic `disturbance_bounds`: per-step W for state_seq.

@@ -43,6 +43,7 @@ std::optional<std::string> CheckGoal(const GoalSample& s, const std::string& dro
 std::optional<std::string> CheckProposal(const ProposalSample& s, const std::string& drone_id, const SampleLimits& limits) {
   if (auto e = CheckDrone(s.drone_id, drone_id, limits)) return e;
   if (!s.u.allFinite()) return "non-finite action";
+  if (!std::isfinite(s.training_loss) || s.training_loss < 0.0) return "training loss not a finite non-negative number";
   return std::nullopt;
 }
 

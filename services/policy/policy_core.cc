@@ -1,5 +1,6 @@
 #include "policy_core.h"
 
+#include <cmath>
 #include <iterator>
 #include <stdexcept>
 #include <utility>
@@ -116,6 +117,9 @@ loop::ProposalSample PolicyCore::Propose(const loop::StateSample& state) {
   sample.state_seq = state.seq;
   sample.u = proposal.action;
   sample.policy_version = static_cast<uint64_t>(learner_.trained_steps());
+  sample.skipped_training_steps = static_cast<uint64_t>(learner_.skipped_steps());
+  // NaN before the first training step: published as 0 (every sample field is finite, DESIGN §2).
+  sample.training_loss = std::isfinite(learner_.last_loss()) ? learner_.last_loss() : 0.0;
   ++counters_.proposals;
 
   outstanding_[state.seq] = Outstanding{std::move(proposal), state.x, goal};

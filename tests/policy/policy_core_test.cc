@@ -88,6 +88,7 @@ TEST_F(PolicyTest, ProposesForTheStatesSeqAtTheGoalInForce) {
   EXPECT_EQ(proposal->state_seq, 4u);
   EXPECT_EQ(proposal->drone_id, "cf1");
   EXPECT_EQ(proposal->policy_version, 0u);
+  EXPECT_EQ(proposal->training_loss, 0.0);  // no training step yet: 0, not NaN (samples are finite)
   // Goal 3 is in force at step 4 (the newest with seq <= 4), not goal 5.
   const learning::ActionProposal expected = reference_.Propose(State(4).x, Goal(3, 0.5).goal);
   EXPECT_EQ(proposal->u, expected.action);
@@ -159,6 +160,9 @@ TEST_F(PolicyTest, TrainsOnlyWhenTheProposalWasAppliedWithTheLqrTeacher) {
   // Step 1: replaced by the backup → no training, a skipped step; the version counts training steps.
   const loop::ProposalSample p1 = ProposeAt(core_, 1, 0.1, t0_ + 1s);
   EXPECT_EQ(p1.policy_version, 1u);
+  EXPECT_EQ(p1.skipped_training_steps, 0u);
+  EXPECT_GT(p1.training_loss, 0.0);
+  EXPECT_EQ(p1.training_loss, core_.learner().last_loss());
   const learning::ActionProposal r1 = reference_.Propose(State(1).x, Goal(1, 0.1).goal);
   ASSERT_EQ(p1.u, r1.action);
   const Eigen::VectorXd trained = core_.learner().policy().parameters();
@@ -173,7 +177,9 @@ TEST_F(PolicyTest, TrainsOnlyWhenTheProposalWasAppliedWithTheLqrTeacher) {
   EXPECT_EQ(core_.learner().policy().parameters(), trained);
   EXPECT_EQ(core_.counters().skipped, 2u);
   EXPECT_EQ(core_.counters().trained, 1u);
-  EXPECT_EQ(ProposeAt(core_, 3, 0.1, t0_ + 3s).policy_version, 1u);
+  const loop::ProposalSample p3 = ProposeAt(core_, 3, 0.1, t0_ + 3s);
+  EXPECT_EQ(p3.policy_version, 1u);
+  EXPECT_EQ(p3.skipped_training_steps, 2u);
   EXPECT_EQ(core_.rejections().total(), 0u);
 }
 

@@ -187,6 +187,12 @@ TEST_F(VerifierTest, BadSamplesAreRejectedAndCounted) {
   loop::ProposalSample nan_proposal = Proposal(5);
   nan_proposal.u(0) = std::numeric_limits<double>::infinity();
   core_.OnProposal(nan_proposal);
+  loop::ProposalSample negative_loss = Proposal(5);
+  negative_loss.training_loss = -1.0;
+  core_.OnProposal(negative_loss);
+  loop::ProposalSample nan_loss = Proposal(5);
+  nan_loss.training_loss = std::numeric_limits<double>::quiet_NaN();
+  core_.OnProposal(nan_loss);
   core_.OnProposal(Proposal(5));
   core_.OnProposal(Proposal(5));  // replayed
   loop::WorldSample bad_world = World();
@@ -194,7 +200,7 @@ TEST_F(VerifierTest, BadSamplesAreRejectedAndCounted) {
   core_.OnWorld(bad_world);
   EXPECT_EQ(core_.rejections().count("state"), 4u);
   EXPECT_EQ(core_.rejections().count("disturbance_bounds"), 1u);
-  EXPECT_EQ(core_.rejections().count("action_proposal"), 2u);
+  EXPECT_EQ(core_.rejections().count("action_proposal"), 4u);
   EXPECT_EQ(core_.rejections().count("world"), 1u);
   EXPECT_TRUE(core_.has_world());  // the good world is kept
   EXPECT_EQ(core_.counters().states, 1u);

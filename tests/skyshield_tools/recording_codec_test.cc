@@ -46,6 +46,8 @@ loop::ProposalSample AProposal() {
   p.stamp_ns = 1700000000000000078;
   p.u << 0.3139, 0.123, -0.321;
   p.policy_version = 4242;
+  p.skipped_training_steps = 17;
+  p.training_loss = 0.0123;
   return p;
 }
 
@@ -164,6 +166,8 @@ void ExpectEqual(const LoopSample& a, const LoopSample& b) {
     EXPECT_EQ(p->stamp_ns, q.stamp_ns);
     EXPECT_EQ(p->u, q.u);
     EXPECT_EQ(p->policy_version, q.policy_version);
+    EXPECT_EQ(p->skipped_training_steps, q.skipped_training_steps);
+    EXPECT_EQ(p->training_loss, q.training_loss);
   } else if (const auto* w = std::get_if<loop::BoundsSample>(&a)) {
     const auto& v = std::get<loop::BoundsSample>(b);
     EXPECT_EQ(w->drone_id, v.drone_id);
