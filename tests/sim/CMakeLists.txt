@@ -20,3 +20,11 @@ target_compile_definitions(fly_command_test PRIVATE SKYSHIELD_SOURCE_DIR="${PROJ
 
 skyshield_add_benchmark(sim_benchmark SOURCES sim_benchmark.cc DEPS skyshield::sim skyshield::config)
 target_compile_definitions(sim_benchmark PRIVATE SKYSHIELD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Analysis tool (not a test): where the canyon's per-step disturbance w_t comes from, what it does
+# to the restrictive shield, and how the DLU covers it in the closed loop. Run
+#   build/tests/sim/disturbance_budget [--seeds 5] [budget|verdict|restrictive|coverage|all]
+add_executable(disturbance_budget disturbance_budget_main.cc)
+target_link_libraries(disturbance_budget PRIVATE skyshield::sim skyshield::config skyshield::shield
+                      skyshield::learning skyshield::control skyshield::dynamics)
+target_compile_definitions(disturbance_budget PRIVATE SKYSHIELD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
