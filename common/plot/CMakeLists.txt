@@ -14,6 +14,7 @@ skyshield_add_library(plot
     legend.cc
     panel_layout.cc
     panel_renderer.cc
+    polyline_decimation.cc
     text.cc
     ticks.cc
     transform.cc

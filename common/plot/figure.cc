@@ -3,8 +3,12 @@
 #include <cairo-svg.h>
 #include <cairo.h>
 
+#include <cerrno>
+#include <cstring>
+#include <fstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "plot/figure_renderer.h"
 
@@ -19,6 +23,34 @@ std::runtime_error CairoError(const std::string& what, const std::string& path, 
 cairo_status_t AppendToString(void* closure, const unsigned char* data, unsigned int length) {
   static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
   return CAIRO_STATUS_SUCCESS;
+}
+
+/// cairo names the SVG's root group after the surface's process-wide serial number (id="surface7" for the
+/// seventh surface the process made); renaming it, and any reference to it, to "surface1" makes the document
+/// depend on the drawing calls only.
+std::string WithStableSurfaceId(std::string svg) {
+  const std::string key = "<g id=\"surface";
+  const std::size_t at = svg.find(key);
+  if (at == std::string::npos) return svg;
+  const std::size_t digits = at + key.size();
+  std::size_t end = digits;
+  while (end < svg.size() && svg[end] >= '0' && svg[end] <= '9') ++end;
+  const std::string old_id = "surface" + svg.substr(digits, end - digits);
+  if (old_id == "surface1") return svg;
+  std::string out;
+  out.reserve(svg.size());
+  for (std::size_t i = 0; i < svg.size();) {
+    const bool match = svg.compare(i, old_id.size(), old_id) == 0 &&
+                       (i + old_id.size() >= svg.size() || svg[i + old_id.size()] < '0' || svg[i + old_id.size()] > '9') &&
+                       i > 0 && (svg[i - 1] == '"' || svg[i - 1] == '#');
+    if (match) {
+      out += "surface1";
+      i += old_id.size();
+    } else {
+      out += svg[i++];
+    }
+  }
+  return out;
 }
 
 /// Owns a surface and a context drawing on it.
@@ -116,18 +148,20 @@ std::string Figure::EncodePng() const {
 }
 
 void Figure::WriteSvg(const std::string& path) const {
-  const FigureContent content{width_px_, height_px_, rows_, cols_, &title_, &axes_};
-  cairo_status_t status;
-  {
-    Canvas canvas(cairo_svg_surface_create(path.c_str(), width_px_, height_px_));
-    if (canvas.status() == CAIRO_STATUS_SUCCESS) {
-      cairo_svg_surface_set_document_unit(canvas.surface(), CAIRO_SVG_UNIT_PX);
-      RenderFigure(canvas.cr(), content);
-      cairo_surface_finish(canvas.surface());
-    }
-    status = canvas.status();
+  std::string svg;
+  try {
+    svg = EncodeSvg();
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("Figure::WriteSvg: '" + path + "': " + e.what());
   }
-  if (status != CAIRO_STATUS_SUCCESS) throw CairoError("WriteSvg", path, status);
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(svg.data(), static_cast<std::streamsize>(svg.size()));
+  out.close();
+  if (!out) {
+    const int error = errno;
+    throw std::runtime_error("Figure::WriteSvg: '" + path + "': " + cairo_status_to_string(CAIRO_STATUS_WRITE_ERROR) +
+                             " (" + std::strerror(error) + ")");
+  }
 }
 
 std::string Figure::EncodeSvg() const {
@@ -144,7 +178,7 @@ std::string Figure::EncodeSvg() const {
     status = canvas.status();
   }
   if (status != CAIRO_STATUS_SUCCESS) throw CairoError("EncodeSvg", "", status);
-  return bytes;
+  return WithStableSurfaceId(std::move(bytes));
 }
 
 }  // namespace skyshield::plot

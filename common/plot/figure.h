@@ -10,10 +10,11 @@ namespace skyshield::plot {
 
 /// A figure of rows × cols equal panels (Axes) under an optional title, rendered with cairo to PNG or SVG.
 ///
-/// Rendering is deterministic: the same calls give byte-identical PNG files, and byte-identical SVG files
-/// when rendered in a fresh process (cairo numbers SVG glyph and surface ids from a process-wide counter, so a
-/// second SVG rendering in the same process may differ in those ids only). Layout is measured on a private
-/// image surface with hinting off, so PNG and SVG place everything at the same coordinates.
+/// Rendering is deterministic: the same calls give byte-identical PNG and SVG bytes, within a process and
+/// across processes on the same cairo, pixman, FreeType and font build. (cairo names the SVG root group after
+/// a process-wide surface counter, "surface7"; EncodeSvg renames it "surface1".) Layout is measured on a
+/// private image surface with hinting off, so PNG and SVG place everything at the same coordinates; SVG text
+/// is embedded as glyph outlines, so the file needs no fonts.
 class Figure {
  public:
   static constexpr int kMaxSizePx = 20000;
@@ -37,8 +38,10 @@ class Figure {
   /// @throws std::runtime_error with the path and cairo's status string if rendering or writing fails
   ///         (e.g. an unwritable directory).
   void WritePng(const std::string& path) const;
-  /// Renders to an SVG file (cairo_svg_surface, document unit px: width="Wpx" height="Hpx").
-  /// @throws std::runtime_error with the path and cairo's status string if rendering or writing fails.
+  /// Renders to an SVG file (cairo_svg_surface, document unit px: width="Wpx" height="Hpx"); the file holds
+  /// exactly EncodeSvg().
+  /// @throws std::runtime_error with the path and cairo's status string if rendering or writing fails
+  ///         (writing adds the system's error text, e.g. "No such file or directory").
   void WriteSvg(const std::string& path) const;
   /// The PNG file's bytes, without touching the file system (e.g. to embed in HTML).
   /// @throws std::runtime_error with cairo's status string if rendering fails.

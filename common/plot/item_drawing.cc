@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "plot/polyline_decimation.h"
 #include "plot/text.h"
 
 namespace skyshield::plot {
@@ -13,6 +14,7 @@ namespace {
 
 constexpr double kGuardPx = 4096.0;
 constexpr double kPi = 3.14159265358979323846;
+constexpr std::size_t kRoundJoinMaxSegments = 2000;
 
 struct Box {
   double x0, y0, x1, y1;
@@ -53,45 +55,57 @@ bool ClipSegment(const Box& b, double& px, double& py, double& qx, double& qy) {
   return true;
 }
 
-/// Appends the polyline through finite pixel points to cr's path; a non-finite point breaks it.
-void AppendPolyline(cairo_t* cr, const std::vector<double>& x, const std::vector<double>& y, const DataToPixel& t) {
+/// Appends the polyline through the finite points to cr's path; a non-finite point breaks it. The pixel points are
+/// first reduced per pixel column (DecimatePixelColumns, M4), which keeps a 50,000-point series cheap to stroke.
+/// @return the number of segments appended.
+std::size_t AppendPolyline(cairo_t* cr, const std::vector<double>& x, const std::vector<double>& y,
+                           const DataToPixel& t) {
+  std::vector<PixelPoint> pixels(x.size());
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    pixels[i] = std::isfinite(x[i]) && std::isfinite(y[i]) ? PixelPoint{t.X(x[i]), t.Y(y[i])} : PixelPoint{nan, nan};
+  }
+  pixels = DecimatePixelColumns(pixels);
   const Box box = GuardBox(t);
   bool have_prev = false;
   double prev_x = 0, prev_y = 0;
   bool pen_at_prev = false;  // the current point of the path is (prev_x, prev_y)
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    if (!std::isfinite(x[i]) || !std::isfinite(y[i])) {
+  std::size_t segments = 0;
+  for (const PixelPoint& p : pixels) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
       have_prev = false;
       pen_at_prev = false;
       continue;
     }
-    const double cx = t.X(x[i]);
-    const double cy = t.Y(y[i]);
     if (!have_prev) {
-      // A lone point inside the box starts a piece; a later segment draws from it.
+      // The first point of a piece; the next segment draws from it.
       have_prev = true;
       pen_at_prev = false;
-      prev_x = cx;
-      prev_y = cy;
+      prev_x = p.x;
+      prev_y = p.y;
       continue;
     }
-    double ax = prev_x, ay = prev_y, bx = cx, by = cy;
+    double ax = prev_x, ay = prev_y, bx = p.x, by = p.y;
     const bool visible = ClipSegment(box, ax, ay, bx, by);
     if (visible) {
       if (!pen_at_prev || ax != prev_x || ay != prev_y) cairo_move_to(cr, ax, ay);
       cairo_line_to(cr, bx, by);
+      ++segments;
     }
-    pen_at_prev = visible && bx == cx && by == cy;
-    prev_x = cx;
-    prev_y = cy;
+    pen_at_prev = visible && bx == p.x && by == p.y;
+    prev_x = p.x;
+    prev_y = p.y;
   }
+  return segments;
 }
 
 void StrokeLine(cairo_t* cr, const std::vector<double>& x, const std::vector<double>& y, const LineStyle& style,
                 const DataToPixel& t) {
   cairo_new_path(cr);
-  AppendPolyline(cr, x, y, t);
+  const std::size_t segments = AppendPolyline(cr, x, y, t);
   ApplyLineStyle(cr, style);
+  // Round joins on thousands of pixel-sized segments double cairo's stroking time and are invisible there.
+  if (segments > kRoundJoinMaxSegments) cairo_set_line_join(cr, CAIRO_LINE_JOIN_BEVEL);
   cairo_stroke(cr);
 }
 

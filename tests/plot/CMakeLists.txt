@@ -8,6 +8,9 @@ skyshield_add_test(plot_test
     figure_test.cc
     heat_grid_test.cc
     png_reader.cc
+    polyline_decimation_test.cc
     ticks_test.cc
     transform_test.cc
   DEPS skyshield::plot PkgConfig::LIBXML2)
+
+skyshield_add_benchmark(plot_benchmark SOURCES plot_benchmark.cc DEPS skyshield::plot)

@@ -316,6 +316,27 @@ TEST(FigureRendering, SvgIsWellFormedWithFigureSize) {
   EXPECT_EQ(ReadFile(path).substr(0, 5), "<?xml");
 }
 
+/// SVG is byte-identical for the same calls too, also when other surfaces were made in between (cairo's
+/// surface counter moves on), and WriteSvg writes exactly EncodeSvg.
+TEST(FigureRendering, SameCallsGiveIdenticalSvgBytes) {
+  auto make = [] {
+    Figure fig(300, 200);
+    fig.SetTitle("t");
+    fig.At(0, 0).Line({0, 1}, {0, 1}, LineStyle{}, "a");
+    fig.At(0, 0).SetLegend(true);
+    fig.At(0, 0).Heatmap(HeatGrid::Empty(0, 0, 1, 1, 2, 2), 0, 1, Color{}, "v");
+    return fig;
+  };
+  const std::string a = make().EncodeSvg();
+  make().EncodePng();  // makes more cairo surfaces
+  const std::string b = make().EncodeSvg();
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a.find("<g id=\"surface1\">"), std::string::npos);
+  const std::string path = TempPath("same.svg");
+  make().WriteSvg(path);
+  EXPECT_EQ(ReadFile(path), a);
+}
+
 TEST(Figure, ConstructorThrowsOnBadSize) {
   EXPECT_THROW(Figure(0, 100), std::invalid_argument);
   EXPECT_THROW(Figure(100, -1), std::invalid_argument);
