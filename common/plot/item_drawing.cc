@@ -134,29 +134,38 @@ void DrawStep(cairo_t* cr, const StepItem& step, const DataToPixel& t) {
 /// Clamps a pixel coordinate into the guard box (for filled areas whose vertices lie far outside).
 double Clamp(double v, double lo, double hi) { return std::min(std::max(v, lo), hi); }
 
-void DrawBand(cairo_t* cr, const BandItem& band, const DataToPixel& t) {
+/// Appends one closed band piece, points [i, j): the upper edge forwards, the lower edge backwards, each edge
+/// reduced per pixel column (DecimatePixelColumns) and clamped into the guard box.
+void AppendBandPiece(cairo_t* cr, const BandItem& band, std::size_t i, std::size_t j, const DataToPixel& t) {
   const Box box = GuardBox(t);
+  std::vector<PixelPoint> upper, lower;
+  upper.reserve(j - i);
+  lower.reserve(j - i);
+  for (std::size_t k = i; k < j; ++k) {
+    const double px = Clamp(t.X(band.x[k]), box.x0, box.x1);
+    upper.push_back({px, Clamp(t.Y(band.upper[k]), box.y0, box.y1)});
+    lower.push_back({px, Clamp(t.Y(band.lower[k]), box.y0, box.y1)});
+  }
+  upper = DecimatePixelColumns(upper);
+  lower = DecimatePixelColumns(lower);
+  cairo_move_to(cr, upper.front().x, upper.front().y);
+  for (std::size_t k = 1; k < upper.size(); ++k) cairo_line_to(cr, upper[k].x, upper[k].y);
+  for (std::size_t k = lower.size(); k-- > 0;) cairo_line_to(cr, lower[k].x, lower[k].y);
+  cairo_close_path(cr);
+}
+
+void DrawBand(cairo_t* cr, const BandItem& band, const DataToPixel& t) {
   cairo_new_path(cr);
   const std::size_t n = band.x.size();
+  auto valid = [&](std::size_t k) {
+    return std::isfinite(band.x[k]) && std::isfinite(band.lower[k]) && std::isfinite(band.upper[k]);
+  };
   std::size_t i = 0;
   while (i < n) {
-    auto valid = [&](std::size_t k) {
-      return std::isfinite(band.x[k]) && std::isfinite(band.lower[k]) && std::isfinite(band.upper[k]);
-    };
     while (i < n && !valid(i)) ++i;
     std::size_t j = i;
     while (j < n && valid(j)) ++j;
-    if (j - i >= 1) {
-      for (std::size_t k = i; k < j; ++k) {
-        const double px = Clamp(t.X(band.x[k]), box.x0, box.x1), py = Clamp(t.Y(band.upper[k]), box.y0, box.y1);
-        if (k == i) cairo_move_to(cr, px, py);
-        else cairo_line_to(cr, px, py);
-      }
-      for (std::size_t k = j; k-- > i;) {
-        cairo_line_to(cr, Clamp(t.X(band.x[k]), box.x0, box.x1), Clamp(t.Y(band.lower[k]), box.y0, box.y1));
-      }
-      cairo_close_path(cr);
-    }
+    if (j > i) AppendBandPiece(cr, band, i, j, t);
     i = j;
   }
   SetColor(cr, band.fill.color);

@@ -198,6 +198,20 @@ TEST(FigureRendering, BandFillsBetweenLowerAndUpper) {
   ExpectNotColor(img.AtPoint(t.X(0.5), t.Y(0.5)), Rgb8Of(c), "below lower");
 }
 
+TEST(FigureRendering, BandBreaksAtNonFiniteBound) {
+  Figure fig(500, 300);
+  Axes& ax = fig.At(0, 0);
+  ax.SetXRange(0, 4);
+  ax.SetYRange(0, 4);
+  const Color c = Rgb(200, 60, 30);
+  ax.Band({0, 1, 1.8, 2, 2.2, 3, 4}, {1, 1, 1, kNaN, 1, 1, 1}, {3, 3, 3, 3, 3, 3, 3}, FillStyle{c});
+  const PngImage img = PngImage::FromBytes(fig.EncodePng());
+  const DataToPixel t = fig.PanelTransform(0, 0);
+  ExpectColor(img.AtPoint(t.X(0.7), t.Y(2.3)), Rgb8Of(c), "first piece");
+  ExpectColor(img.AtPoint(t.X(3.3), t.Y(2.3)), Rgb8Of(c), "second piece");
+  ExpectNotColor(img.AtPoint(t.X(2.0), t.Y(2.3)), Rgb8Of(c), "gap where lower is NaN");
+}
+
 TEST(FigureRendering, LegendShowsLabelledItemsTopRight) {
   const Color c = Rgb(0, 170, 0);
   auto render = [&](bool legend) {
