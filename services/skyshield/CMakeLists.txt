@@ -9,7 +9,7 @@ target_link_libraries(skyshield PRIVATE skyshield_cli skyshield::learning CLI11:
 
 # Recording, replay and top: the DDS-free parts (replay against the verifier core, top's aggregation and
 # rendering, record's stop rule), testable alone …
-add_library(skyshield_tools STATIC recording_replay.cc recording_samples.cc recording_stop_rule.cc top_model.cc top_view.cc)
+add_library(skyshield_tools STATIC flight_metrics.cc recording_replay.cc recording_samples.cc recording_stop_rule.cc top_model.cc top_view.cc)
 target_include_directories(skyshield_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(skyshield_tools PUBLIC safety_verifier_config skyshield::config skyshield::loop skyshield::util
                                              nlohmann_json::nlohmann_json)
@@ -20,7 +20,18 @@ target_compile_definitions(skyshield_tools_dds PRIVATE SKYSHIELD_VERSION="${PROJ
 target_link_libraries(skyshield PRIVATE skyshield_tools_dds)
 
 # `skyshield fly`: in-process, or through the services (fly_dds.cc) with the summary from the recording.
-add_library(skyshield_fly STATIC fly_command.cc fly_dds.cc flight_metrics.cc)
+add_library(skyshield_fly STATIC fly_command.cc fly_dds.cc)
 target_include_directories(skyshield_fly PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(skyshield_fly PUBLIC skyshield_tools_dds skyshield_cli skyshield::config skyshield::sim skyshield::mission)
 target_link_libraries(skyshield PRIVATE skyshield_fly)
+
+# `skyshield experiment` and `skyshield report`: the DDS-free measures, figures and page of an experiment …
+add_library(skyshield_experiment STATIC experiment_analysis.cc experiment_figures.cc experiment_manifest.cc experiment_page.cc
+                                        experiment_progress.cc experiment_report.cc flight_trace.cc safe_ratio_grid.cc)
+target_include_directories(skyshield_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(skyshield_experiment PUBLIC skyshield_tools skyshield::config skyshield::dynamics skyshield::learning
+                                                  skyshield::mission skyshield::plot skyshield::util)
+# … and the commands: flights through LocalStack with a live progress line, recordings decoded for the report.
+add_library(skyshield_experiment_dds STATIC experiment_command.cc report_command.cc)
+target_link_libraries(skyshield_experiment_dds PUBLIC skyshield_experiment skyshield_tools_dds skyshield_cli CLI11::CLI11)
+target_link_libraries(skyshield PRIVATE skyshield_experiment_dds)

@@ -4,8 +4,10 @@
 
 #include "dlu_command.h"
 #include "exit_codes.h"
+#include "experiment_command.h"
 #include "fly_command.h"
 #include "record_command.h"
+#include "report_command.h"
 #include "replay_command.h"
 #include "top_command.h"
 #include "up_command.h"
@@ -21,6 +23,8 @@ int main(int argc, char** argv) {
   skyshield::cli::AddTopCommand(app);
   skyshield::cli::AddUpCommand(app);
   skyshield::cli::AddFlyCommand(app);
+  skyshield::cli::AddExperimentCommand(app);
+  skyshield::cli::AddReportCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "config/scenario.h"
+#include "recording_samples.h"
+
+namespace skyshield::cli {
+
+/// One recording's samples that decoded and passed validation, in receive order, and what was dropped.
+struct LoadedRecording {
+  std::vector<TimedSample> samples;
+  uint64_t undecodable = 0;  ///< bytes that are not a sample of their topic
+  uint64_t rejected = 0;     ///< decoded samples that failed validation (loop::Check*)
+};
+/// Reads one recording of a flight of `scenario` (validation uses its input box). @throws std::runtime_error if
+/// it cannot.
+using RecordingLoader = std::function<LoadedRecording(const std::string& path, const config::Scenario& scenario)>;
+
+struct ExperimentReport {
+  nlohmann::json summary;          ///< what summary.json holds
+  std::vector<std::string> files;  ///< every file written, relative to the run directory
+};
+
+/// Computes an experiment's measures and draws its figures from the run directory alone (manifest.json, the
+/// scenario copy, the recordings; experiment_manifest.h) and writes summary.json, figures/ and index.html
+/// into it. Flights are analysed one at a time (a full canyon flight is ~15,000 steps).
+/// @throws util::InputError on a bad manifest or scenario; std::runtime_error if a recording cannot be read, a
+///         mode of the manifest has no flight with a readable state, or an output cannot be written.
+ExperimentReport WriteExperimentReport(const std::string& run_dir, const RecordingLoader& load);
+
+/// The keys of summary.json that are measurements of the machine (compute time, latency), not of the flight:
+/// two runs with the same seeds agree on every other value (lockstep).
+const std::vector<std::string>& MachineDependentSummaryKeys();
+/// A copy of `summary` without the MachineDependentSummaryKeys at any depth and without "created_utc".
+nlohmann::json WithoutMachineDependentKeys(const nlohmann::json& summary);
+
+}  // namespace skyshield::cli
