@@ -98,15 +98,14 @@ std::vector<double> MovingMean(const std::vector<double>& values, int window) {
   return out;
 }
 
-std::vector<Eigen::Vector2d> FootprintCentres(const FlightTrace& trace, const config::Scenario& scenario, double every_s) {
+std::vector<Eigen::Vector2d> FootprintCentres(const FlightTrace& trace, const config::Scenario& scenario, double every_m) {
   std::vector<Eigen::Vector2d> centres;
   const sim::CanyonRegions& regions = scenario.sim.world.regions();
-  double next_t = -std::numeric_limits<double>::infinity();
+  double next_y = regions.entrance_y_m;
   for (const FlightStep& step : trace.steps) {
-    const bool in_walls = step.x(1) >= regions.entrance_y_m && step.x(1) <= regions.exit_y_m;
-    if (!in_walls || step.x(2) < 0.1 || step.sim_time_s < next_t) continue;
+    if (step.x(2) < 0.1 || step.x(1) < next_y || step.x(1) > regions.exit_y_m) continue;
     centres.emplace_back(step.x(0), step.x(1));
-    next_t = step.sim_time_s + every_s;
+    next_y = step.x(1) + every_m;
   }
   return centres;
 }
@@ -179,7 +178,21 @@ void DrawFlightTimeSeries(const FlightTrace& trace, const FlightRun& run, const 
       upper[axis].push_back(step.bounds ? step.bounds->upper(3 + axis) : kNaN);
     }
   }
-  plot::Figure figure(1600, 1100, 3, 1);
+  // The zoom: 10 s from the first step in the narrow part (or the flight's last 10 s if it never got there).
+  const sim::CanyonRegions& regions = scenario.sim.world.regions();
+  double zoom_start = t.empty() ? 0.0 : std::max(t.front(), t.back() - 10.0);
+  for (size_t i = 0; i < t.size(); ++i) {
+    if (y[i] >= regions.narrow_y_min_m && y[i] <= regions.narrow_y_max_m) {
+      zoom_start = t[i];
+      break;
+    }
+  }
+  const double zoom_end = zoom_start + 10.0;
+  std::vector<double> zoom_replaced_t;
+  for (double rt : replaced_t) {
+    if (rt >= zoom_start && rt <= zoom_end) zoom_replaced_t.push_back(rt);
+  }
+  plot::Figure figure(1600, 1400, 4, 1);
   figure.SetTitle(run.mode + " flight " + std::to_string(run.index + 1) + " (seed " + std::to_string(run.seed) + ")");
   plot::Axes& py = figure.At(0, 0);
   py.SetTitle("position along the canyon; red: the shield replaced the learner's action");
@@ -187,7 +200,6 @@ void DrawFlightTimeSeries(const FlightTrace& trace, const FlightRun& run, const 
   py.Step(goal_t, goal_y, plot::LineStyle{plot::Rgb(0, 0, 0), 1.2, {5.0, 3.0}}, "goal y");
   py.Line(t, y, plot::LineStyle{plot::Palette(0), 1.5, {}}, "measured y");
   py.Markers(replaced_t, replaced_y, plot::MarkerStyle{kReplaced, plot::MarkerShape::kTickDown, 4.0}, "replaced action");
-  const sim::CanyonRegions& regions = scenario.sim.world.regions();
   py.HorizontalLine(regions.narrow_y_min_m, plot::LineStyle{plot::Rgb(120, 120, 120), 1.0, {2.0, 3.0}}, "narrow part");
   py.HorizontalLine(regions.narrow_y_max_m, plot::LineStyle{plot::Rgb(120, 120, 120), 1.0, {2.0, 3.0}});
   py.SetLegend(true);
@@ -206,6 +218,21 @@ void DrawFlightTimeSeries(const FlightTrace& trace, const FlightRun& run, const 
     a.SetLegend(true);
   }
   figure.At(2, 0).SetXLabel("simulated time [s]");
+  plot::Axes& zoom = figure.At(3, 0);
+  const double lo = scenario.worst_case_envelope.lower(4), hi = scenario.worst_case_envelope.upper(4);
+  zoom.SetTitle("d_vy in the narrow part, 10 s from t = " + std::to_string(static_cast<int>(zoom_start)) +
+                " s; red ticks: replaced actions");
+  zoom.SetYLabel("d_vy [m/s per step]");
+  zoom.SetXLabel("simulated time [s]");
+  zoom.SetXRange(zoom_start, zoom_end);
+  zoom.SetYRange(1.6 * lo, 1.6 * hi);
+  zoom.Band({zoom_start, zoom_end}, {lo, lo}, {hi, hi}, plot::FillStyle{plot::Rgb(190, 190, 190, 0.5)}, "worst-case envelope");
+  zoom.Band(t, lower[1], upper[1], plot::FillStyle{plot::Rgb(31, 100, 180, 0.35)}, "bounds used (W)");
+  zoom.Line(t, w[1], plot::LineStyle{plot::Rgb(20, 20, 20), 1.0, {}}, "measured w_k");
+  zoom.Line(t, field[1], plot::LineStyle{plot::Rgb(44, 160, 44), 1.2, {}}, "air field share (truth)");
+  zoom.Markers(zoom_replaced_t, std::vector<double>(zoom_replaced_t.size(), 1.45 * lo),
+               plot::MarkerStyle{kReplaced, plot::MarkerShape::kTickUp, 5.0}, "replaced action");
+  zoom.SetLegend(true);
   Write(figure, stem);
 }
 

@@ -22,7 +22,8 @@ void DrawSafeRatioHeatmap(const ModeSummary& mode, const config::Scenario& scena
 
 /// Paper Fig. 3 for one flight: y with the goal's steps and the replaced actions marked; the measured d_vx and
 /// d_vy (w_k's velocity components, what the bounds must cover) with the bounds the shield used, the worst-case
-/// envelope as a band and the air field's share (truth, a_field · dt).
+/// envelope as a band and the air field's share (truth, a_field · dt); and d_vy over a 10 s window in the narrow
+/// part of the canyon, where the paper's figure zooms in.
 /// @throws std::runtime_error if a file cannot be written.
 void DrawFlightTimeSeries(const FlightTrace& trace, const FlightRun& run, const config::Scenario& scenario,
                           const std::string& stem);
@@ -32,9 +33,9 @@ void DrawFlightTimeSeries(const FlightTrace& trace, const FlightRun& run, const 
 /// @throws std::runtime_error if a file cannot be written.
 void DrawTrainingFigure(const std::vector<const FlightAnalysis*>& flights, const std::string& stem);
 
-/// Footprint centres for the heatmap: the measured xy of `trace` every `every_s` seconds while airborne in the
-/// walls' y range.
-std::vector<Eigen::Vector2d> FootprintCentres(const FlightTrace& trace, const config::Scenario& scenario, double every_s);
+/// Footprint centres for the heatmap: the measured xy of `trace` each time it has advanced `every_m` further in y
+/// while airborne between the canyon's entrance and exit.
+std::vector<Eigen::Vector2d> FootprintCentres(const FlightTrace& trace, const config::Scenario& scenario, double every_m);
 
 /// Moving mean over `window` samples (centred; shorter at the ends).
 std::vector<double> MovingMean(const std::vector<double>& values, int window);

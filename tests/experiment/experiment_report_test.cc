@@ -1,0 +1,133 @@
+// The report from a run directory alone (DDS-free): synthetic recordings written in the recorder's format, read
+// back through the report's loader, measures, figures (PNG decoded, SVG parsed) and a page that parses as XML
+// with every link resolving; the page's escaping; the loader's validation.
+#include "experiment_report.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "experiment_manifest.h"
+#include "experiment_page.h"
+#include "recording/recording_writer.h"
+#include "recording_codec.h"
+#include "report_command.h"
+#include "run_dir_checks.h"
+#include "synthetic_flight.h"
+
+namespace skyshield::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::MakeSyntheticFlight;
+using testing::SyntheticFlightSpec;
+
+void WriteRecording(const std::string& path, const std::vector<TimedSample>& samples) {
+  recording::RecordingWriter writer(path, recording::proto::RecordingHeader{});
+  for (const TimedSample& t : samples) writer.Append(EncodeRecordedSample(t.sample, t.receive_time_ns));
+  writer.Close();
+}
+
+/// A run directory with one synthetic flight per mode: restrictive never safe, learned safe every other step.
+std::string MakeRunDirectory(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir / "recordings");
+  fs::copy_file(testing::SmallCanyonPath(), dir / "scenario.textproto");
+  const config::Scenario scenario = testing::SmallCanyon();
+  SyntheticFlightSpec restrictive, learned;
+  restrictive.safe = [](int) { return false; };
+  restrictive.trained = [](int) { return false; };
+  learned.safe = [](int k) { return k % 2 == 0; };
+  learned.trained = [](int k) { return k % 2 == 1; };
+  WriteRecording((dir / "recordings/restrictive-1.skyrec").string(), MakeSyntheticFlight(restrictive, scenario));
+  WriteRecording((dir / "recordings/learned-1.skyrec").string(), MakeSyntheticFlight(learned, scenario));
+  ExperimentManifest manifest;
+  manifest.scenario_name = scenario.name;
+  manifest.created_utc = "2026-12-12T10:00:00Z";
+  manifest.flights = {{"restrictive", 0, 1, "recordings/restrictive-1.skyrec"}, {"learned", 0, 1, "recordings/learned-1.skyrec"}};
+  WriteManifest(dir.string(), manifest);
+  return dir.string();
+}
+
+TEST(ExperimentReportTest, WritesACompleteValidRunDirectoryFromRecordingsAlone) {
+  const std::string dir = MakeRunDirectory("report_complete");
+  const ExperimentReport report = WriteExperimentReport(dir, LoadRecordingForReport);
+  const nlohmann::json summary = testing::CheckRunDirectory(dir);
+  EXPECT_EQ(summary, report.summary);
+  EXPECT_DOUBLE_EQ(summary["modes"]["restrictive"]["canyon_safe_ratio"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(summary["modes"]["learned"]["canyon_safe_ratio"].get<double>(), 0.5);
+  EXPECT_EQ(summary["modes"]["learned"]["training_steps"].get<int>(), 50);
+  EXPECT_EQ(summary["modes"]["restrictive"]["training_steps"].get<int>(), 0);
+  EXPECT_EQ(summary["modes"]["restrictive"]["skipped_training_steps"].get<int>(), 99);
+  EXPECT_TRUE(summary["comparison"]["learned_over_restrictive"].is_null());  // restrictive 0: no ratio
+  EXPECT_EQ(summary["flights"].size(), 2u);
+  EXPECT_EQ(summary["flights"][0]["rejected_samples"].get<int>(), 0);
+  // 2 flights + 2 heatmaps + training, PNG and SVG each, summary.json and index.html.
+  EXPECT_EQ(report.files.size(), 12u);
+}
+
+TEST(ExperimentReportTest, RegeneratingGivesTheSameSummaryAndPage) {
+  const std::string dir = MakeRunDirectory("report_twice");
+  const ExperimentReport first = WriteExperimentReport(dir, LoadRecordingForReport);
+  std::ifstream page_in(dir + "/index.html");
+  const std::string page((std::istreambuf_iterator<char>(page_in)), {});
+  const ExperimentReport second = WriteExperimentReport(dir, LoadRecordingForReport);
+  EXPECT_EQ(first.summary, second.summary);
+  EXPECT_EQ(RenderExperimentPage(second.summary), page);
+}
+
+TEST(ExperimentReportTest, TheLoaderCountsAndDropsInvalidSamples) {
+  const std::string dir = MakeRunDirectory("report_invalid");
+  const config::Scenario scenario = testing::SmallCanyon();
+  std::vector<TimedSample> samples = MakeSyntheticFlight(SyntheticFlightSpec{}, scenario);
+  int poisoned = 0;
+  for (TimedSample& t : samples) {
+    if (auto* c = std::get_if<loop::CommandSample>(&t.sample); c && c->state_seq % 10 == 3) {
+      c->u(0) = 1e3;  // thrust far outside U
+      ++poisoned;
+    }
+  }
+  WriteRecording(dir + "/recordings/learned-1.skyrec", samples);
+  const LoadedRecording loaded = LoadRecordingForReport(dir + "/recordings/learned-1.skyrec", scenario);
+  EXPECT_EQ(loaded.rejected, static_cast<uint64_t>(poisoned));
+  EXPECT_EQ(loaded.undecodable, 0u);
+  const nlohmann::json summary = WriteExperimentReport(dir, LoadRecordingForReport).summary;
+  EXPECT_EQ(summary["flights"][1]["rejected_samples"].get<int>(), poisoned);
+  EXPECT_EQ(summary["modes"]["learned"]["verdicts"].get<int>(), 100 - poisoned);
+}
+
+TEST(ExperimentReportTest, BadRunDirectoriesAreClearErrors) {
+  const std::string dir = MakeRunDirectory("report_bad");
+  fs::remove(dir + "/recordings/learned-1.skyrec");
+  EXPECT_THROW(WriteExperimentReport(dir, LoadRecordingForReport), std::runtime_error);
+  std::ostringstream out, err;
+  EXPECT_EQ(RunReportCommand(dir, out, err), 1);
+  EXPECT_NE(err.str().find("learned-1.skyrec"), std::string::npos) << err.str();
+  fs::remove(dir + "/manifest.json");
+  EXPECT_EQ(RunReportCommand(dir, out, err), 1);
+  std::ofstream(dir + "/manifest.json") << R"({"format_version": 1})";
+  EXPECT_EQ(RunReportCommand(dir, out, err), 2);  // a manifest without its fields: bad input
+}
+
+TEST(ExperimentPageTest, EscapesEverythingItQuotes) {
+  EXPECT_EQ(HtmlEscape("<a href=\"x\">&'</a>"), "&lt;a href=&quot;x&quot;&gt;&amp;&#39;&lt;/a&gt;");
+  const std::string dir = MakeRunDirectory("report_escape");
+  nlohmann::json summary = WriteExperimentReport(dir, LoadRecordingForReport).summary;
+  summary["scenario"] = "<script>alert(1)</script>";
+  const std::string page = RenderExperimentPage(summary);
+  EXPECT_EQ(page.find("<script>"), std::string::npos);
+  EXPECT_NE(page.find("&lt;script&gt;"), std::string::npos);
+}
+
+TEST(ExperimentReportTest, MachineDependentKeysAreRemovedAtAnyDepth) {
+  const nlohmann::json j = {{"created_utc", "x"},
+                            {"modes", {{"learned", {{"verify_time_us_p50", 1.0}, {"loop_latency_ms_p99", 2.0}, {"collisions", 0}}}}},
+                            {"flights", {{{"verify_time_us_p99", 3.0}, {"seed", 1}}}}};
+  const nlohmann::json expected = {{"modes", {{"learned", {{"collisions", 0}}}}}, {"flights", {{{"seed", 1}}}}};
+  EXPECT_EQ(WithoutMachineDependentKeys(j), expected);
+}
+
+}  // namespace
+}  // namespace skyshield::cli
