@@ -58,6 +58,7 @@ int DroneGatewayNode::Run() {
     spdlog::warn("only {} of {} state readers matched after {} ms; flying anyway (the fail-safe covers missing commands)",
                  state_writer_.matched_readers(), options_.wait_for_state_readers, options_.match_timeout.count());
   }
+  std::this_thread::sleep_for(options_.startup_settle);
   health_.MarkReady();  // flying: the gateway's health now reports its real status
   PublishState();
   loop_.Run();

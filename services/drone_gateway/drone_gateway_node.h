@@ -22,6 +22,11 @@ struct DroneGatewayNodeOptions {
   /// (status past STARTING), so that no first sample is lost to discovery and a lockstep run is reproducible.
   std::vector<std::string> wait_for_services = {"mission", "disturbance_predictor", "policy", "safety_verifier"};
   std::chrono::milliseconds match_timeout{15000};
+  /// Then wait this long before state(0). Readiness reports that a service's *readers* matched their writers;
+  /// the writers' side of the same match can follow a few ms later, and a volatile sample written before it is
+  /// lost for that reader (seen here as a step-0 `disturbance_bounds` missing at the verifier or the recorder
+  /// in about 1 of 10 lockstep flights). The settle time lets every writer of the loop finish matching.
+  std::chrono::milliseconds startup_settle{300};
 };
 
 /// Wires DroneGatewayCore to DDS: publishes `state` and (simulation) `truth`, reads `command` and `goal`.

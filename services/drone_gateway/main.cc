@@ -17,6 +17,7 @@ int Main(int argc, char** argv) {
   std::string backend = "sim";
   int64_t seed = -1;
   int wait_readers = 4;
+  int startup_settle_ms = static_cast<int>(drone_gateway::DroneGatewayNodeOptions{}.startup_settle.count());
   int command_timeout_ms = static_cast<int>(drone_gateway::DroneGatewayConfig{}.lockstep_command_timeout.count());
   std::vector<std::string> wait_for = drone_gateway::DroneGatewayNodeOptions{}.wait_for_services;
   app.add_option("--backend", backend, "drone backend")->check(CLI::IsMember({"sim"}))->capture_default_str();
@@ -26,6 +27,8 @@ int Main(int argc, char** argv) {
       ->check(CLI::Range(1, 60000))->capture_default_str();
   app.add_option("--wait-for", wait_for, "services whose readiness (health) state(0) waits for; 'none' for none")
       ->delimiter(',')->capture_default_str();
+  app.add_option("--startup-settle-ms", startup_settle_ms, "after the waits, before state(0): let every writer finish matching")
+      ->check(CLI::Range(0, 10000))->capture_default_str();
   return dds::RunServiceMain("drone_gateway", app, options, argc, argv, [&](auto set_stop) {
     const config::Scenario scenario = config::LoadScenarioFile(options.scenario_path);
     drone_gateway::DroneGatewayConfig config;
@@ -42,6 +45,7 @@ int Main(int argc, char** argv) {
     auto sim = std::make_unique<drone_gateway::SimBackend>(scenario.sim, start, sim_seed);
     drone_gateway::DroneGatewayNodeOptions node_options;
     node_options.wait_for_state_readers = wait_readers;
+    node_options.startup_settle = std::chrono::milliseconds(startup_settle_ms);
     node_options.wait_for_services = wait_for.size() == 1 && wait_for[0] == "none" ? std::vector<std::string>{} : wait_for;
     drone_gateway::DroneGatewayNode node(dds::ParticipantOptionsFor("drone_gateway", options), config, std::move(sim),
                                          node_options);

@@ -28,6 +28,13 @@ class AllTopicReaders {
         truth_(Make<msg::TruthPubSubType>(p, h, dds::kTruthTopic, dds::kRecordReaderProfile)),
         health_(Make<msg::HealthPubSubType>(p, h, dds::kHealthTopic, dds::ReaderProfile(dds::kHealthTopic))) {}
 
+  /// Every topic of the control loop (state, goal, action_proposal, disturbance_bounds, command, truth) has at
+  /// least one matched writer.
+  bool LoopTopicsMatched() const {
+    return state_->matched_writers() >= 1 && goal_->matched_writers() >= 1 && proposal_->matched_writers() >= 1 &&
+           bounds_->matched_writers() >= 1 && command_->matched_writers() >= 1 && truth_->matched_writers() >= 1;
+  }
+
   /// Payloads of any topic that failed to deserialize.
   uint64_t malformed() const {
     return state_->malformed() + goal_->malformed() + proposal_->malformed() + bounds_->malformed() +

@@ -1,5 +1,6 @@
 #include "local_stack.h"
 
+#include <algorithm>
 #include <climits>
 #include <cstdlib>
 #include <filesystem>
@@ -63,9 +64,25 @@ std::vector<std::string> LocalStack::ServiceArgs(const std::string& name) const 
     args.push_back("--seed");
     args.push_back(std::to_string(*options_.seed));
   }
-  if (const auto it = options_.extra_args.find(name); it != options_.extra_args.end()) {
-    args.insert(args.end(), it->second.begin(), it->second.end());
+  const auto extra = options_.extra_args.find(name);
+  const auto has_extra = [&](const char* flag) {
+    return extra != options_.extra_args.end() && std::find(extra->second.begin(), extra->second.end(), flag) != extra->second.end();
+  };
+  // With a recorder, state(0) also waits for it (its readiness and its state reader), so that the recording
+  // holds the flight from its first step.
+  if (name == "drone_gateway" && !options_.record_path.empty() && !has_extra("--wait-for") && !has_extra("--wait-readers")) {
+    std::vector<std::string> wait_for;
+    for (const std::string& service : options_.services) {
+      if (service != "drone_gateway") wait_for.push_back(service);
+    }
+    args.push_back("--wait-readers");
+    args.push_back(std::to_string(wait_for.size() + 1));
+    std::string joined = "record";
+    for (const std::string& service : wait_for) joined += "," + service;
+    args.push_back("--wait-for");
+    args.push_back(joined);
   }
+  if (extra != options_.extra_args.end()) args.insert(args.end(), extra->second.begin(), extra->second.end());
   return args;
 }
 
@@ -85,7 +102,8 @@ void LocalStack::Start() {
     spec.executable = ServiceExecutable("skyshield", options_.bin_dir);
     spec.args = {"record", "--scenario", options_.scenario_path, "--out", options_.record_path, "--domain",
                  std::to_string(options_.domain_id), "--drone-id", options_.drone_id, "--qos", options_.qos,
-                 "--mode", options_.mode, "--until-complete", options_.lockstep ? "--lockstep" : "--real-time"};
+                 "--mode", options_.mode, "--until-complete", options_.lockstep ? "--lockstep" : "--real-time",
+                 "--announce-ready"};
     if (options_.seed) {
       spec.args.push_back("--seed");
       spec.args.push_back(std::to_string(*options_.seed));

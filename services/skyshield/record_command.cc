@@ -15,6 +15,7 @@
 #include "config/scenario_loader.h"
 #include "dds/codec.h"
 #include "dds/health_publisher.h"
+#include "dds/startup_readiness.h"
 #include "dds/msg/skyshieldPubSubTypes.h"
 #include "dds/participant.h"
 #include "dds/qos_profiles.h"
@@ -174,6 +175,17 @@ int RunRecordCommand(const RecordOptions& options, std::ostream& out, std::ostre
     {
       AllTopicReaders<RecordingSink> readers(participant, sink);
       loop->Every(std::chrono::milliseconds(20), [&sink] { sink.Tick(); });
+      std::unique_ptr<dds::HealthPublisher> health;
+      if (options.announce_ready) {
+        health = std::make_unique<dds::HealthPublisher>(participant, "record", options.drone_id);
+        const auto publish = [&health] {
+          loop::HealthReport report;
+          report.status = loop::HealthStatus::kOk;
+          health->Publish(std::move(report));
+        };
+        loop->Every(std::chrono::seconds(1), publish);
+        dds::AnnounceReadiness(*loop, *health, [&readers] { return readers.LoopTopicsMatched(); }, publish);
+      }
       loop->Run();
       malformed = readers.malformed();
     }  // readers gone: no callback runs past here
@@ -231,6 +243,8 @@ void AddRecordCommand(CLI::App& app) {
       ->check(CLI::IsMember({"learned", "restrictive"}));
   cmd->add_option("--seed", options->seed, "simulation seed of the run (default: the scenario's)");
   cmd->add_flag("--lockstep,!--real-time", options->lockstep, "how the run's services step (stored in the header for replay)");
+  cmd->add_flag("--announce-ready", options->announce_ready,
+                "publish health as service 'record', ready once every loop topic has a writer (for a gateway's --wait-for)");
   cmd->callback([options]() {
     // Before any DDS thread exists, so that only the waiting thread sees the signals.
     auto loop = std::make_shared<util::EventLoop>();

@@ -22,6 +22,10 @@ struct RecordOptions {
   std::optional<std::string> mode;        ///< learned | restrictive (default: the scenario's)
   std::optional<uint64_t> seed;           ///< the run's simulation seed (default: the scenario's)
   bool lockstep = true;                   ///< how the run's services step (--lockstep / --real-time), for the header
+  /// Publish health as service "record" and mark it ready once every loop topic (state, goal, action_proposal,
+  /// disturbance_bounds, command, truth) has a matched writer: a lockstep gateway that waits for "record"
+  /// (--wait-for) then starts only when nothing of the flight's first steps can be lost to discovery.
+  bool announce_ready = false;
 };
 
 /// Records every sample of the eight topics on the domain (all drones) into `options.out_path`

@@ -18,3 +18,13 @@ skyshield_add_test(experiment_test
     experiment_report_test.cc
     safe_ratio_grid_test.cc
   DEPS skyshield_experiment_dds experiment_test_support)
+
+skyshield_add_test(experiment_integration_test
+  SOURCES experiment_command_test.cc
+  DEPS skyshield_experiment experiment_test_support
+  LABEL integration
+  TIMEOUT 600)
+target_include_directories(experiment_integration_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration)
+target_compile_definitions(experiment_integration_test PRIVATE
+  SKYSHIELD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKYSHIELD_SERVICES_DIR="${PROJECT_BINARY_DIR}/services")
+add_dependencies(experiment_integration_test drone_gateway safety_verifier policy disturbance_predictor mission skyshield)

@@ -1,0 +1,111 @@
+// `skyshield experiment` and `skyshield report` as a user runs them: the real executable, the five services as
+// processes, real DDS on loopback in a domain of the test's own. The small canyon, one flight per mode.
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "domain_lease.h"
+#include "experiment_report.h"
+#include "run_dir_checks.h"
+
+namespace skyshield::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kSkyshield = std::string(SKYSHIELD_SERVICES_DIR) + "/skyshield/skyshield";
+const std::string kSmallCanyon = std::string(SKYSHIELD_SOURCE_DIR) + "/deploy/scenarios/canyon_small.textproto";
+
+/// Runs the command line, its output into `log`; returns the exit code.
+int RunSkyshield(const std::string& args, const std::string& log) {
+  const int status = std::system((kSkyshield + " " + args + " >" + log + " 2>&1").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+class ExperimentCommandTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::path(::testing::TempDir()) / ("experiment_" + std::to_string(lease_.id()));
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+  }
+  std::string Experiment(const std::string& out_name, int* exit_code, const std::string& extra = "") {
+    const std::string out = (root_ / out_name).string();
+    const std::string log = out + ".log";
+    *exit_code = RunSkyshield("experiment --scenario " + kSmallCanyon + " --flights 1 --seed 3 --no-progress --domain " +
+                         std::to_string(lease_.id()) + " --out " + out + " " + extra,
+                     log);
+    return out;
+  }
+
+  skyshield::testing::DomainLease lease_;
+  fs::path root_;
+};
+
+TEST_F(ExperimentCommandTest, ShortExperimentWritesACompleteRunAndTheSameSeedGivesTheSameSummary) {
+  int code = -1;
+  const std::string a = Experiment("a", &code);
+  ASSERT_EQ(code, 0) << Slurp(a + ".log");
+  const nlohmann::json summary_a = testing::CheckRunDirectory(a);
+  EXPECT_EQ(summary_a["scenario"], "canyon_small");
+  EXPECT_EQ(summary_a["seeds"]["restrictive"], nlohmann::json::array({3}));
+  EXPECT_EQ(summary_a["seeds"]["learned"], nlohmann::json::array({3}));
+  for (const char* mode : {"restrictive", "learned"}) {
+    const nlohmann::json& m = summary_a["modes"][mode];
+    EXPECT_EQ(m["flights"], 1) << mode;
+    EXPECT_EQ(m["completed"], 1) << mode;
+    EXPECT_EQ(m["collisions"], 0) << mode;
+    EXPECT_GT(m["verdicts"].get<int>(), 500) << mode;
+    EXPECT_GT(m["canyon"]["nonempty_cells"].get<int>(), 10) << mode;
+    EXPECT_TRUE(fs::exists(fs::path(a) / ("recordings/" + std::string(mode) + "-1.skyrec")));
+  }
+  // Restrictive: the worst-case bounds; every proposal it replaces is a training step skipped.
+  EXPECT_EQ(summary_a["modes"]["restrictive"]["coverage"].get<double>(), 1.0);
+  EXPECT_GE(summary_a["modes"]["learned"]["training_steps"].get<int>(), summary_a["modes"]["restrictive"]["training_steps"].get<int>());
+
+  // Lockstep: the same seeds fly the same flights, so every measure but the machine's timing agrees.
+  const std::string b = Experiment("b", &code);
+  ASSERT_EQ(code, 0) << Slurp(b + ".log");
+  const nlohmann::json summary_b = testing::CheckRunDirectory(b);
+  EXPECT_EQ(WithoutMachineDependentKeys(summary_a), WithoutMachineDependentKeys(summary_b));
+
+  // `skyshield report` regenerates everything from the run directory alone: the same summary, timing included.
+  fs::remove(fs::path(a) / "summary.json");
+  fs::remove_all(fs::path(a) / "figures");
+  fs::remove(fs::path(a) / "index.html");
+  ASSERT_EQ(RunSkyshield("report " + a, a + ".report.log"), 0) << Slurp(a + ".report.log");
+  EXPECT_EQ(testing::CheckRunDirectory(a), summary_a);
+}
+
+TEST_F(ExperimentCommandTest, BadInputIsExitTwoWithAClearMessage) {
+  const std::string log = (root_ / "bad.log").string();
+  EXPECT_EQ(RunSkyshield("experiment --scenario " + kSmallCanyon + " --flights 0", log), 2);
+  EXPECT_EQ(RunSkyshield("experiment --scenario /no/such/scenario.textproto", log), 2);
+  EXPECT_NE(Slurp(log).find("scenario"), std::string::npos) << Slurp(log);
+  const std::string broken = (root_ / "broken.textproto").string();
+  std::ofstream(broken) << Slurp(kSmallCanyon) << "\nshield { horizon_steps: -3 }\n";
+  EXPECT_EQ(RunSkyshield("experiment --scenario " + broken + " --out " + (root_ / "never").string(), log), 2);
+  EXPECT_FALSE(fs::exists(root_ / "never" / "manifest.json"));
+  // An output directory that already holds a run is never overwritten.
+  fs::create_directories(root_ / "taken");
+  std::ofstream(root_ / "taken" / "manifest.json") << "{}";
+  EXPECT_EQ(RunSkyshield("experiment --scenario " + kSmallCanyon + " --out " + (root_ / "taken").string(), log), 2);
+  EXPECT_NE(Slurp(log).find("already holds a run"), std::string::npos) << Slurp(log);
+  EXPECT_EQ(Slurp((root_ / "taken" / "manifest.json").string()), "{}");
+  EXPECT_EQ(RunSkyshield("report " + (root_ / "taken").string(), log), 2);
+  EXPECT_EQ(RunSkyshield("report " + (root_ / "no-such-dir").string(), log), 2);
+}
+
+}  // namespace
+}  // namespace skyshield::cli
