@@ -48,10 +48,7 @@ FlightAnalysis AnalyzeFlight(const FlightRun& run, const std::vector<TimedSample
   const sim::DisturbanceEnvelope& envelope = scenario.worst_case_envelope;
   uint64_t last_version = 0;
   for (const FlightStep& step : trace.steps) {
-    if (step.command) {
-      a.verify_time_us.push_back(step.command->verify_time_us);
-      if (step.command->proposal_received && a.grid.Add(step.x(0), step.x(1), step.command->safe)) ++a.verdicts;
-    }
+    if (step.command && step.command->proposal_received && a.grid.Add(step.x(0), step.x(1), step.command->safe)) ++a.verdicts;
     if (step.w && step.bounds) a.coverage.Add(*step.w, step.bounds->lower, step.bounds->upper);
     if (step.w) a.worst_case_coverage.Add(*step.w, envelope.lower, envelope.upper);
     if (step.proposal) {
@@ -67,19 +64,9 @@ FlightAnalysis AnalyzeFlight(const FlightRun& run, const std::vector<TimedSample
       }
     }
   }
-  // The same latency definition as the flight summary (state stamp → command stamp).
-  std::map<uint64_t, int64_t> state_stamp;
-  for (const TimedSample& timed : samples) {
-    if (const auto* s = std::get_if<loop::StateSample>(&timed.sample)) state_stamp.emplace(s->seq, s->stamp_ns);
-  }
-  for (const TimedSample& timed : samples) {
-    if (const auto* c = std::get_if<loop::CommandSample>(&timed.sample)) {
-      const auto it = state_stamp.find(c->state_seq);
-      if (it != state_stamp.end() && c->stamp_ns > 0 && it->second > 0) {
-        a.loop_latency_ms.push_back(static_cast<double>(c->stamp_ns - it->second) / 1e6);
-      }
-    }
-  }
+  FlightTimings timings = CollectFlightTimings(samples);
+  a.verify_time_us = std::move(timings.verify_time_us);
+  a.loop_latency_ms = std::move(timings.loop_latency_ms);
   a.canyon = a.grid.InRegion(EvaluationRegionOf(scenario));
   return a;
 }

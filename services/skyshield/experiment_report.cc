@@ -73,7 +73,7 @@ ExperimentReport WriteExperimentReport(const std::string& run_dir, const Recordi
     if (trace.steps.empty()) throw std::runtime_error(run.recording + ": no state samples");
     analyses.push_back(std::make_unique<FlightAnalysis>(AnalyzeFlight(run, samples, trace, scenario)));
     dropped.emplace_back(loaded.undecodable, loaded.rejected);
-    if (!footprints.count(run.mode)) footprints[run.mode] = FootprintCentres(trace, scenario, 2.0);
+    if (!footprints.count(run.mode)) footprints[run.mode] = FootprintCentres(trace, scenario, 0.1);
     const std::string stem = "figures/flight_" + run.mode + "_" + std::to_string(run.index + 1);
     DrawFlightTimeSeries(trace, run, scenario, (dir / stem).string());
     figures["flights"].push_back({{"mode", run.mode}, {"index", run.index}, {"seed", run.seed}, {"stem", stem}});

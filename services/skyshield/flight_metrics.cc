@@ -9,19 +9,33 @@
 
 namespace skyshield::cli {
 
+FlightTimings CollectFlightTimings(const std::vector<TimedSample>& samples) {
+  FlightTimings t;
+  std::map<uint64_t, int64_t> state_stamp;
+  for (const TimedSample& timed : samples) {
+    if (const auto* s = std::get_if<loop::StateSample>(&timed.sample)) {
+      state_stamp.emplace(s->seq, s->stamp_ns);
+    } else if (const auto* c = std::get_if<loop::CommandSample>(&timed.sample)) {
+      t.verify_time_us.push_back(c->verify_time_us);
+      const auto it = state_stamp.find(c->state_seq);
+      if (it != state_stamp.end() && c->stamp_ns > 0 && it->second > 0) {
+        t.loop_latency_ms.push_back(static_cast<double>(c->stamp_ns - it->second) / 1e6);
+      }
+    }
+  }
+  return t;
+}
+
 FlightMetrics ComputeFlightMetrics(const std::vector<TimedSample>& samples, int plan_length) {
   FlightMetrics m;
   m.min_clearance_m = std::numeric_limits<double>::infinity();
-  std::map<uint64_t, int64_t> state_stamp;
   std::map<uint64_t, loop::GoalSample> goals;
   std::map<uint64_t, Eigen::Vector3d> true_position;
-  std::vector<double> verify_us, latency_ms;
   bool plan_complete = false;
   for (const TimedSample& timed : samples) {
     if (const auto* s = std::get_if<loop::StateSample>(&timed.sample)) {
       ++m.steps;
       m.duration_s = std::max(m.duration_s, s->sim_time_s);
-      state_stamp[s->seq] = s->stamp_ns;
       m.failsafe_steps += s->applied_source == loop::CommandSource::kFailsafe;
     } else if (const auto* g = std::get_if<loop::GoalSample>(&timed.sample)) {
       goals[g->seq] = *g;
@@ -31,10 +45,6 @@ FlightMetrics ComputeFlightMetrics(const std::vector<TimedSample>& samples, int 
       m.safe += c->safe;
       m.replaced += c->source == loop::CommandSource::kBackup;
       m.learned_bounds += c->bounds_kind == loop::BoundsKind::kLearned;
-      verify_us.push_back(c->verify_time_us);
-      if (const auto it = state_stamp.find(c->state_seq); it != state_stamp.end() && c->stamp_ns > 0 && it->second > 0) {
-        latency_ms.push_back(static_cast<double>(c->stamp_ns - it->second) / 1e6);
-      }
     } else if (const auto* t = std::get_if<loop::TruthSample>(&timed.sample)) {
       m.collided = m.collided || t->collided;
       m.min_clearance_m = std::min(m.min_clearance_m, t->min_clearance_m);
@@ -55,10 +65,11 @@ FlightMetrics ComputeFlightMetrics(const std::vector<TimedSample>& samples, int 
     ++tracked;
   }
   m.tracking_error_m = tracked > 0 ? std::sqrt(squares / static_cast<double>(tracked)) : 0.0;
-  m.verify_time_us_p50 = util::NearestRankPercentile(verify_us, 50);
-  m.verify_time_us_p99 = util::NearestRankPercentile(verify_us, 99);
-  m.loop_latency_ms_p50 = util::NearestRankPercentile(latency_ms, 50);
-  m.loop_latency_ms_p99 = util::NearestRankPercentile(latency_ms, 99);
+  const FlightTimings timings = CollectFlightTimings(samples);
+  m.verify_time_us_p50 = util::NearestRankPercentile(timings.verify_time_us, 50);
+  m.verify_time_us_p99 = util::NearestRankPercentile(timings.verify_time_us, 99);
+  m.loop_latency_ms_p50 = util::NearestRankPercentile(timings.loop_latency_ms, 50);
+  m.loop_latency_ms_p99 = util::NearestRankPercentile(timings.loop_latency_ms, 99);
   return m;
 }
 

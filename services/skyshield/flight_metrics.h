@@ -29,6 +29,14 @@ struct FlightMetrics {
   double loop_latency_ms_p99 = 0.0;
 };
 
+/// Per command of a flight: the verifier's compute time and the loop latency state(k) stamp → command(k) stamp
+/// (commands whose state was not seen have no latency).
+struct FlightTimings {
+  std::vector<double> verify_time_us;
+  std::vector<double> loop_latency_ms;
+};
+FlightTimings CollectFlightTimings(const std::vector<TimedSample>& samples);
+
 /// @param samples      the flight's samples of one drone, in receive order.
 /// @param plan_length  goals of the flight plan (take-off, traverse goals, landing): the traverse is
 ///                     plan indices 1 … plan_length − 2.

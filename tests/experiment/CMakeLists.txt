@@ -14,6 +14,7 @@ target_compile_definitions(experiment_test_support PRIVATE SKYSHIELD_SOURCE_DIR=
 skyshield_add_test(experiment_test
   SOURCES
     experiment_analysis_test.cc
+    experiment_figures_test.cc
     experiment_manifest_test.cc
     experiment_report_test.cc
     safe_ratio_grid_test.cc
