@@ -12,16 +12,16 @@ namespace skyshield::cli {
 
 namespace {
 
-nlohmann::json RatioOrNull(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr); }
+nlohmann::json NumberOrNull(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr); }
 
 nlohmann::json CoverageToJson(const learning::CoverageCounts& c) {
   nlohmann::json per_component = nlohmann::json::array();
-  for (int i = 0; i < learning::kStateSize; ++i) per_component.push_back(RatioOrNull(c.Share(i)));
-  return {{"steps", c.steps}, {"all_components", RatioOrNull(c.Share())}, {"per_component", per_component}};
+  for (int i = 0; i < learning::kStateSize; ++i) per_component.push_back(NumberOrNull(c.Share(i)));
+  return {{"steps", c.steps}, {"all_components", NumberOrNull(c.Share())}, {"per_component", per_component}};
 }
 
 nlohmann::json RegionToJson(const SafeRatioGrid::RegionRatio& r) {
-  return {{"mean_cell_safe_ratio", RatioOrNull(r.mean_ratio)},
+  return {{"mean_cell_safe_ratio", NumberOrNull(r.mean_ratio)},
           {"nonempty_cells", r.nonempty_cells},
           {"verdicts", r.verdicts},
           {"safe_verdicts", r.safe}};
@@ -48,8 +48,14 @@ FlightAnalysis AnalyzeFlight(const FlightRun& run, const std::vector<TimedSample
   const sim::DisturbanceEnvelope& envelope = scenario.worst_case_envelope;
   uint64_t last_version = 0;
   for (const FlightStep& step : trace.steps) {
-    if (step.command && step.command->proposal_received && a.grid.Add(step.x(0), step.x(1), step.command->safe)) ++a.verdicts;
-    if (step.w && step.bounds) a.coverage.Add(*step.w, step.bounds->lower, step.bounds->upper);
+    if (step.command && step.command->proposal_received && a.grid.Add(step.x(0), step.x(1), step.command->safe)) {
+      ++a.verdicts;
+      a.safe_verdicts += step.command->safe ? 1 : 0;
+    }
+    if (step.w && step.bounds) {
+      a.coverage.Add(*step.w, step.bounds->lower, step.bounds->upper);
+      if (step.bounds->kind == loop::BoundsKind::kLearned) a.learned_coverage.Add(*step.w, step.bounds->lower, step.bounds->upper);
+    }
     if (step.w) a.worst_case_coverage.Add(*step.w, envelope.lower, envelope.upper);
     if (step.proposal) {
       a.training_steps = static_cast<int64_t>(step.proposal->policy_version);
@@ -79,6 +85,7 @@ ModeSummary SummarizeMode(const std::string& mode, const std::vector<const Fligh
   std::vector<double> verify, latency;
   int64_t safe = 0;
   double tracking = 0.0;
+  int tracking_flights = 0;
   for (const FlightAnalysis* f : flights) {
     if (f->run.mode != mode) {
       throw std::invalid_argument("SummarizeMode: flight " + std::to_string(f->run.index) + " is of mode '" + f->run.mode +
@@ -96,15 +103,20 @@ ModeSummary SummarizeMode(const std::string& mode, const std::vector<const Fligh
     s.training_steps += f->training_steps;
     s.skipped_training_steps += f->skipped_training_steps;
     Merge(s.coverage, f->coverage);
+    Merge(s.learned_coverage, f->learned_coverage);
     Merge(s.worst_case_coverage, f->worst_case_coverage);
-    tracking += f->metrics.tracking_error_m;
-    s.min_clearance_m = std::min(s.min_clearance_m, f->metrics.min_clearance_m);
+    if (f->metrics.tracked_steps > 0) {
+      tracking += f->metrics.tracking_error_m;
+      ++tracking_flights;
+    }
+    if (f->metrics.truth_samples > 0) s.min_clearance_m = std::min(s.min_clearance_m, f->metrics.min_clearance_m);
     verify.insert(verify.end(), f->verify_time_us.begin(), f->verify_time_us.end());
     latency.insert(latency.end(), f->loop_latency_ms.begin(), f->loop_latency_ms.end());
   }
   s.canyon = s.grid.InRegion(region);
-  s.safe_share = s.verdicts > 0 ? static_cast<double>(safe) / static_cast<double>(s.verdicts) : 0.0;
-  s.tracking_error_m = tracking / static_cast<double>(s.flights);
+  s.safe_share = s.verdicts > 0 ? static_cast<double>(safe) / static_cast<double>(s.verdicts) : std::numeric_limits<double>::quiet_NaN();
+  s.tracking_error_m = tracking_flights > 0 ? tracking / tracking_flights : std::numeric_limits<double>::quiet_NaN();
+  if (!std::isfinite(s.min_clearance_m)) s.min_clearance_m = std::numeric_limits<double>::quiet_NaN();
   s.verify_time_us_p50 = util::NearestRankPercentile(verify, 50);
   s.verify_time_us_p99 = util::NearestRankPercentile(verify, 99);
   s.loop_latency_ms_p50 = util::NearestRankPercentile(latency, 50);
@@ -113,21 +125,22 @@ ModeSummary SummarizeMode(const std::string& mode, const std::vector<const Fligh
 }
 
 nlohmann::json ModeSummaryToJson(const ModeSummary& s) {
-  return {{"canyon_safe_ratio", RatioOrNull(s.canyon.mean_ratio)},
+  return {{"canyon_safe_ratio", NumberOrNull(s.canyon.mean_ratio)},
           {"canyon", RegionToJson(s.canyon)},
           {"flights", s.flights},
           {"completed", s.completed},
           {"collisions", s.collisions},
           {"seeds", s.seeds},
-          {"safe_share", s.safe_share},
+          {"safe_share", NumberOrNull(s.safe_share)},
           {"verdicts", s.verdicts},
           {"training_steps", s.training_steps},
           {"skipped_training_steps", s.skipped_training_steps},
-          {"coverage", RatioOrNull(s.coverage.Share())},
+          {"coverage", NumberOrNull(s.coverage.Share())},
           {"coverage_detail", CoverageToJson(s.coverage)},
+          {"learned_coverage", CoverageToJson(s.learned_coverage)},
           {"worst_case_coverage", CoverageToJson(s.worst_case_coverage)},
-          {"tracking_error_m", s.tracking_error_m},
-          {"min_clearance_m", std::isfinite(s.min_clearance_m) ? nlohmann::json(s.min_clearance_m) : nlohmann::json(nullptr)},
+          {"tracking_error_m", NumberOrNull(s.tracking_error_m)},
+          {"min_clearance_m", NumberOrNull(s.min_clearance_m)},
           {"verify_time_us_p50", s.verify_time_us_p50},
           {"verify_time_us_p99", s.verify_time_us_p99},
           {"loop_latency_ms_p50", s.loop_latency_ms_p50},
@@ -140,13 +153,19 @@ nlohmann::json FlightAnalysisToJson(const FlightAnalysis& f) {
   j["index"] = f.run.index;
   j["seed"] = f.run.seed;
   j["recording"] = f.run.recording;
-  j["canyon_safe_ratio"] = RatioOrNull(f.canyon.mean_ratio);
+  j["canyon_safe_ratio"] = NumberOrNull(f.canyon.mean_ratio);
   j["canyon"] = RegionToJson(f.canyon);
   j["verdicts"] = f.verdicts;
+  // Verdicts on proposals, as the mode's safe_share (the flight summary's counts every command).
+  j["safe_share"] = f.verdicts > 0 ? nlohmann::json(static_cast<double>(f.safe_verdicts) / static_cast<double>(f.verdicts))
+                                   : nlohmann::json(nullptr);
+  if (f.metrics.truth_samples == 0) j["min_clearance_m"] = nullptr;
+  if (f.metrics.tracked_steps == 0) j["tracking_error_m"] = nullptr;
   j["training_steps"] = f.training_steps;
   j["skipped_training_steps"] = f.skipped_training_steps;
-  j["coverage"] = RatioOrNull(f.coverage.Share());
-  j["worst_case_coverage"] = RatioOrNull(f.worst_case_coverage.Share());
+  j["coverage"] = NumberOrNull(f.coverage.Share());
+  j["learned_coverage"] = NumberOrNull(f.learned_coverage.Share());
+  j["worst_case_coverage"] = NumberOrNull(f.worst_case_coverage.Share());
   return j;
 }
 

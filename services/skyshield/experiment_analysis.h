@@ -39,10 +39,12 @@ struct FlightAnalysis {
   SafeRatioGrid grid;
   SafeRatioGrid::RegionRatio canyon;         ///< grid restricted to the evaluation region
   int64_t verdicts = 0;                       ///< verdicts on proposals (all of the flight)
+  int64_t safe_verdicts = 0;
   int64_t training_steps = 0;                 ///< the policy's count at its last proposal
   int64_t skipped_training_steps = 0;
   /// Measured w_k against the bounds used for step k (all kinds), and against the worst-case envelope.
   learning::CoverageCounts coverage;
+  learning::CoverageCounts learned_coverage;  ///< the steps whose bounds were LEARNED (the DLU's own figure)
   learning::CoverageCounts worst_case_coverage;
   std::vector<double> verify_time_us;         ///< per command
   std::vector<double> loop_latency_ms;        ///< state stamp → command stamp, per command
@@ -69,9 +71,10 @@ struct ModeSummary {
   int64_t training_steps = 0;          ///< summed over the flights
   int64_t skipped_training_steps = 0;
   learning::CoverageCounts coverage;
+  learning::CoverageCounts learned_coverage;
   learning::CoverageCounts worst_case_coverage;
-  double tracking_error_m = 0.0;       ///< mean of the flights' RMS tracking errors
-  double min_clearance_m = 0.0;        ///< smallest of any flight
+  double tracking_error_m = 0.0;       ///< mean of the RMS tracking errors of the flights that tracked any step; NaN if none
+  double min_clearance_m = 0.0;        ///< smallest of the flights with truth; NaN if none had truth
   double verify_time_us_p50 = 0.0, verify_time_us_p99 = 0.0;    ///< over all commands of the mode
   double loop_latency_ms_p50 = 0.0, loop_latency_ms_p99 = 0.0;
 };

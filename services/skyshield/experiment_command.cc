@@ -3,11 +3,14 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <climits>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <thread>
 
 #include "config/scenario_loader.h"
 #include "dds/codec.h"
@@ -66,9 +69,111 @@ struct FlightOutcome {
   std::string problem;
 };
 
-}  // namespace
+/// Writers of `state` or `command` already on the domain: another stack flying there would mix its samples
+/// into this experiment's lockstep loop and recordings.
+int ForeignLoopWriters(int domain_id, const std::string& qos_path) {
+  dds::Participant participant(dds::Participant::Options{domain_id, qos_path, "skyshield.experiment.probe"});
+  dds::TypedReader<msg::StatePubSubType> state(participant, dds::kStateTopic, [](msg::State&&) {}, dds::kRecordReaderProfile);
+  dds::TypedReader<msg::CommandPubSubType> command(participant, dds::kCommandTopic, [](msg::Command&&) {}, dds::kRecordReaderProfile);
+  // Discovery on loopback completes within a few hundred ms (the participants announce every 100 ms or so).
+  const auto until = Clock::now() + std::chrono::milliseconds(1500);
+  while (Clock::now() < until && state.matched_writers() + command.matched_writers() == 0) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return state.matched_writers() + command.matched_writers();
+}
 
-int RunExperimentCommand(const ExperimentOptions& options, std::ostream& out, std::ostream& err) {
+/// The run directory: `out` if given (it must not exist or be empty), else results/<UTC time>, with a suffix
+/// if that exists already. Empty on failure, with the reason on `err`.
+std::optional<fs::path> CreateRunDirectory(const std::string& out, std::ostream& err) {
+  std::error_code ec;
+  fs::path dir;
+  if (!out.empty()) {
+    dir = out;
+    if (fs::exists(dir, ec) && !fs::is_empty(dir, ec)) {
+      err << "skyshield experiment: " << dir.string()
+          << (fs::exists(dir / "manifest.json", ec) ? " already holds a run (manifest.json)" : " is not empty")
+          << "; choose another --out\n";
+      return std::nullopt;
+    }
+  } else {
+    const std::string stamp = UtcNow("%Y%m%d-%H%M%S");
+    dir = fs::path("results") / stamp;
+    for (int n = 2; fs::exists(dir, ec); ++n) dir = fs::path("results") / (stamp + "-" + std::to_string(n));
+  }
+  for (const char* sub : {"recordings", "logs"}) {
+    if (!fs::create_directories(dir / sub, ec) && ec) {
+      err << "skyshield experiment: cannot create " << (dir / sub).string() << ": " << ec.message() << '\n';
+      return std::nullopt;
+    }
+  }
+  return dir;
+}
+
+/// Flies one flight through a LocalStack, showing the progress line; returns when the gateway ended the
+/// flight, a process failed, or the time limit passed, with everything stopped.
+FlightOutcome FlyOnce(const LocalStackOptions& stack_options, const ExperimentOptions& options, const std::string& qos_path,
+                      std::chrono::milliseconds timeout, ExperimentProgress& progress, std::ostream& out) {
+  FlightOutcome outcome;
+  const bool tty = isatty(STDOUT_FILENO) == 1;
+  try {
+    LocalStack stack(stack_options);
+    std::unique_ptr<ProgressMonitor> monitor;
+    try {
+      if (options.progress) monitor = std::make_unique<ProgressMonitor>(options.domain_id, qos_path, progress);
+      stack.Start();
+      bool gateway_finished = false, failed = false;
+      int last_decile = -1;
+      const auto deadline = Clock::now() + timeout;
+      while (!gateway_finished && !failed && Clock::now() < deadline) {
+        for (const auto& exit : stack.WaitForFlight(std::chrono::milliseconds(250))) {
+          if (exit.name == "drone_gateway") gateway_finished = true;
+          if (exit.status != 0) {
+            failed = true;
+            outcome.problem = exit.name + " exited with status " + std::to_string(exit.status);
+          } else if (exit.name != "drone_gateway" && exit.name != "record") {
+            failed = true;
+            outcome.problem = exit.name + " exited before the flight ended";
+          }
+        }
+        if (!options.progress) continue;
+        const ExperimentProgress::Snapshot snapshot = progress.Take();
+        if (tty) {
+          out << '\r' << ExperimentProgress::Render(snapshot) << "\033[K" << std::flush;
+        } else if (const int decile = snapshot.plan_length > 1 ? 10 * snapshot.plan_index / (snapshot.plan_length - 1) : 0;
+                   decile > last_decile) {
+          last_decile = decile;
+          out << ExperimentProgress::Render(snapshot) << '\n' << std::flush;
+        }
+      }
+      if (!gateway_finished && outcome.problem.empty()) outcome.problem = "the flight did not end within its time limit";
+      outcome.services_ok = gateway_finished && !failed;
+    } catch (const std::exception& e) {
+      outcome.problem = e.what();
+    }
+    monitor.reset();
+    // The recorder included: a recorder that failed (e.g. a full disk) leaves a recording that is not the flight.
+    for (const auto& exit : stack.Stop()) {
+      if (exit.status == 0) continue;
+      outcome.services_ok = false;
+      if (outcome.problem.empty()) outcome.problem = exit.name + " stopped with status " + std::to_string(exit.status);
+    }
+  } catch (const std::exception& e) {
+    outcome.services_ok = false;
+    if (outcome.problem.empty()) outcome.problem = e.what();
+  }
+  if (options.progress) out << (tty ? "\r" : "") << ExperimentProgress::Render(progress.Take()) << (tty ? "\033[K\n" : "\n");
+  return outcome;
+}
+
+std::string Percent(const nlohmann::json& ratio) {
+  if (!ratio.is_number()) return "n/a";
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.1f %%", 100.0 * ratio.get<double>());
+  return text;
+}
+
+int RunExperiment(const ExperimentOptions& options, std::ostream& out, std::ostream& err) {
   config::Scenario scenario;
   std::string qos_path;
   try {
@@ -84,19 +189,22 @@ int RunExperimentCommand(const ExperimentOptions& options, std::ostream& out, st
     return kExitBadInput;
   }
   const uint64_t base_seed = options.seed.value_or(scenario.seeds.simulation);
+  // The services take seeds up to INT64_MAX (and offset the policy's seeds by a few).
+  constexpr uint64_t kMaxSeed = static_cast<uint64_t>(INT64_MAX) - 1000;
+  if (base_seed > kMaxSeed - static_cast<uint64_t>(flights)) {
+    err << "skyshield experiment: --seed must be at most " << kMaxSeed - static_cast<uint64_t>(flights) << ", got " << base_seed << '\n';
+    return kExitBadInput;
+  }
+  if (const int foreign = ForeignLoopWriters(options.domain_id, qos_path); foreign > 0) {
+    err << "skyshield experiment: DDS domain " << options.domain_id << " already has " << foreign
+        << " state/command writer(s) of another stack; choose a free --domain\n";
+    return kExitBadInput;
+  }
   const std::string created = UtcNow("%Y-%m-%dT%H:%M:%SZ");
-  const fs::path run_dir = options.out_dir.empty() ? fs::path("results") / UtcNow("%Y%m%d-%H%M%S") : fs::path(options.out_dir);
+  const std::optional<fs::path> created_dir = CreateRunDirectory(options.out_dir, err);
+  if (!created_dir) return kExitBadInput;
+  const fs::path run_dir = *created_dir;
   std::error_code ec;
-  if (fs::exists(run_dir / "manifest.json")) {
-    err << "skyshield experiment: " << run_dir.string() << " already holds a run (manifest.json); choose another --out\n";
-    return kExitBadInput;
-  }
-  fs::create_directories(run_dir / "recordings", ec);
-  fs::create_directories(run_dir / "logs", ec);
-  if (ec) {
-    err << "skyshield experiment: cannot create " << run_dir.string() << ": " << ec.message() << '\n';
-    return kExitBadInput;
-  }
   fs::copy_file(options.scenario_path, run_dir / "scenario.textproto", fs::copy_options::overwrite_existing, ec);
   if (ec) {
     err << "skyshield experiment: cannot copy the scenario into " << run_dir.string() << ": " << ec.message() << '\n';
@@ -113,7 +221,6 @@ int RunExperimentCommand(const ExperimentOptions& options, std::ostream& out, st
   }
   const int plan_length = mission::FlightPlan(scenario.flight_plan).plan_length();
   const int total = flights * static_cast<int>(modes.size());
-  const bool tty = isatty(STDOUT_FILENO) == 1;
   const auto flight_timeout = std::chrono::duration_cast<std::chrono::milliseconds>(
       std::chrono::duration<double>(scenario.max_duration_s * (options.real_time ? 1.5 : 1.0) + 60.0));
   out << "skyshield experiment: " << scenario.name << ", " << flights << " flight(s) per mode, seeds " << base_seed << " … "
@@ -133,7 +240,8 @@ int RunExperimentCommand(const ExperimentOptions& options, std::ostream& out, st
       const std::string name = mode + "-" + std::to_string(i + 1);
       run.recording = "recordings/" + name + ".skyrec";
       LocalStackOptions stack_options;
-      stack_options.scenario_path = options.scenario_path;
+      // The services fly the run directory's copy: the file the report reads is the one that was flown.
+      stack_options.scenario_path = (run_dir / "scenario.textproto").string();
       stack_options.domain_id = options.domain_id;
       stack_options.qos = options.qos;
       stack_options.mode = mode;
@@ -142,58 +250,13 @@ int RunExperimentCommand(const ExperimentOptions& options, std::ostream& out, st
       stack_options.rt_priority = options.rt_priority;
       stack_options.log_dir = (run_dir / "logs" / name).string();
       stack_options.record_path = (run_dir / run.recording).string();
-      fs::create_directories(stack_options.log_dir, ec);
       progress.BeginFlight(mode, i + 1, flights, number, total, run.seed, plan_length);
-      FlightOutcome outcome;
-      {
-        LocalStack stack(stack_options);
-        std::unique_ptr<ProgressMonitor> monitor;
-        try {
-          if (options.progress) monitor = std::make_unique<ProgressMonitor>(options.domain_id, qos_path, progress);
-          stack.Start();
-          bool gateway_finished = false, service_failed = false;
-          int last_decile = -1;
-          const auto deadline = Clock::now() + flight_timeout;
-          while (!gateway_finished && !service_failed && Clock::now() < deadline) {
-            for (const auto& exit : stack.WaitForFlight(std::chrono::milliseconds(250))) {
-              if (exit.name == "drone_gateway") gateway_finished = true;
-              if (exit.status != 0) {
-                service_failed = true;
-                outcome.problem = exit.name + " exited with status " + std::to_string(exit.status);
-              } else if (exit.name != "drone_gateway" && exit.name != "record") {
-                service_failed = true;
-                outcome.problem = exit.name + " exited before the flight ended";
-              }
-            }
-            if (!options.progress) continue;
-            const ExperimentProgress::Snapshot snapshot = progress.Take();
-            if (tty) {
-              out << '\r' << ExperimentProgress::Render(snapshot) << "\033[K" << std::flush;
-            } else if (const int decile = snapshot.plan_length > 1 ? 10 * snapshot.plan_index / (snapshot.plan_length - 1) : 0;
-                       decile > last_decile) {
-              last_decile = decile;
-              out << ExperimentProgress::Render(snapshot) << '\n' << std::flush;
-            }
-          }
-          if (!gateway_finished && outcome.problem.empty()) outcome.problem = "the flight did not end within its time limit";
-          outcome.services_ok = gateway_finished && !service_failed;
-        } catch (const std::exception& e) {
-          outcome.problem = e.what();
-        }
-        monitor.reset();
-        for (const auto& exit : stack.Stop()) {
-          if (exit.status != 0 && exit.name != "record") {
-            outcome.services_ok = false;
-            if (outcome.problem.empty()) outcome.problem = exit.name + " stopped with status " + std::to_string(exit.status);
-          }
-        }
-      }
-      if (options.progress) out << (tty ? "\r" : "") << ExperimentProgress::Render(progress.Take()) << (tty ? "\033[K\n" : "\n");
+      const FlightOutcome outcome = FlyOnce(stack_options, options, qos_path, flight_timeout, progress, out);
       if (!outcome.services_ok) {
         all_ok = false;
         err << "skyshield experiment: " << name << ": " << outcome.problem << " (logs in " << stack_options.log_dir << ")\n";
       }
-      if (fs::exists(run_dir / run.recording)) manifest.flights.push_back(run);
+      if (fs::exists(run_dir / run.recording, ec)) manifest.flights.push_back(run);
       // After every flight, so that an interrupted experiment can still be reported.
       try {
         WriteManifest(run_dir.string(), manifest);
@@ -215,24 +278,40 @@ int RunExperimentCommand(const ExperimentOptions& options, std::ostream& out, st
     return kExitFailure;
   }
   const double wall_s = std::chrono::duration<double>(Clock::now() - started).count();
-  const auto percent = [](const nlohmann::json& ratio) {
-    if (!ratio.is_number()) return std::string("n/a");
-    char text[32];
-    std::snprintf(text, sizeof(text), "%.1f %%", 100.0 * ratio.get<double>());
-    return std::string(text);
-  };
   for (const std::string& mode : ExperimentModes()) {
     if (!report.summary.at("modes").contains(mode)) continue;
     const nlohmann::json& m = report.summary.at("modes").at(mode);
-    out << "  " << mode << ": canyon safe ratio " << percent(m.at("canyon_safe_ratio")) << ", collisions "
+    out << "  " << mode << ": canyon safe ratio " << Percent(m.at("canyon_safe_ratio")) << ", collisions "
         << m.at("collisions").get<int>() << ", training steps " << m.at("training_steps").get<long long>() << ", coverage "
-        << percent(m.at("coverage")) << '\n';
+        << Percent(m.at("coverage")) << '\n';
   }
   for (const nlohmann::json& f : report.summary.at("flights")) {
+    if (!f.at("usable").get<bool>()) {
+      err << "skyshield experiment: " << f.at("recording").get<std::string>() << " not usable: " << f.at("problem").get<std::string>() << '\n';
+      all_ok = false;
+      continue;
+    }
+    if (f.at("recording_end").get<std::string>() != "clean" || f.at("corrupt_records").get<long long>() > 0) {
+      err << "skyshield experiment: " << f.at("recording").get<std::string>() << ": recording "
+          << f.at("recording_end").get<std::string>() << ", " << f.at("corrupt_records").get<long long>() << " corrupt records\n";
+      all_ok = false;
+    }
     all_ok = all_ok && f.at("completed").get<bool>() && !f.at("collided").get<bool>();
   }
   out << "skyshield experiment: done in " << static_cast<int>(wall_s) << " s; open " << (run_dir / "index.html").string() << '\n';
   return all_ok ? kExitOk : kExitFailure;
+}
+
+}  // namespace
+
+int RunExperimentCommand(const ExperimentOptions& options, std::ostream& out, std::ostream& err) {
+  try {
+    return RunExperiment(options, out, err);
+  } catch (const std::exception& e) {
+    // Whatever escaped (e.g. a file system error): a message and a failure, never an abort.
+    err << "skyshield experiment: " << e.what() << '\n';
+    return kExitFailure;
+  }
 }
 
 void AddExperimentCommand(CLI::App& app) {

@@ -122,9 +122,13 @@ void DrawSafeRatioHeatmap(const ModeSummary& mode, const config::Scenario& scena
       y_min = std::min(y_min, v.y()), y_max = std::max(y_max, v.y());
     }
   }
+  // Visited cells widen the view, but at most 0.5 m beyond the walls and the region: one stray state (the
+  // samples allow ±1000 m) must not make a gigapixel grid. Cells outside are counted in the measures all the same.
+  const double wx0 = x_min - 0.5, wx1 = x_max + 0.5, wy0 = y_min - 2.5, wy1 = y_max + 0.5;
   for (const auto& [index, cell] : mode.grid.cells()) {
-    x_min = std::min(x_min, index.first * mode.grid.cell_m()), x_max = std::max(x_max, (index.first + 1) * mode.grid.cell_m());
-    y_min = std::min(y_min, index.second * mode.grid.cell_m()), y_max = std::max(y_max, (index.second + 1) * mode.grid.cell_m());
+    const double cx0 = index.first * mode.grid.cell_m(), cy0 = index.second * mode.grid.cell_m();
+    x_min = std::max(wx0, std::min(x_min, cx0)), x_max = std::min(wx1, std::max(x_max, cx0 + mode.grid.cell_m()));
+    y_min = std::max(wy0, std::min(y_min, cy0)), y_max = std::min(wy1, std::max(y_max, cy0 + mode.grid.cell_m()));
   }
   const double pad = 0.05;
   plot::Figure figure(1500, 950, 1, 2);
@@ -160,7 +164,10 @@ void DrawFlightTimeSeries(const FlightTrace& trace, const FlightRun& run, const 
   const double dt = scenario.control_period_s;
   std::vector<double> t, y, goal_t, goal_y, replaced_t, replaced_y;
   std::vector<double> w[2], field[2], lower[2], upper[2];
-  for (const FlightStep& step : trace.steps) {
+  for (size_t i = 0; i < trace.steps.size(); ++i) {
+    const FlightStep& step = trace.steps[i];
+    // truth(k+1) holds the field's mean over [k, k+1), the step w_k covers.
+    const FlightStep* next = i + 1 < trace.steps.size() && trace.steps[i + 1].seq == step.seq + 1 ? &trace.steps[i + 1] : nullptr;
     t.push_back(step.sim_time_s);
     y.push_back(step.x(1));
     if (step.goal) {
@@ -173,9 +180,16 @@ void DrawFlightTimeSeries(const FlightTrace& trace, const FlightRun& run, const 
     }
     for (int axis = 0; axis < 2; ++axis) {
       w[axis].push_back(step.w ? (*step.w)(3 + axis) : kNaN);
-      field[axis].push_back(step.truth ? step.truth->disturbance_accel_mps2(axis) * dt : kNaN);
+      field[axis].push_back(next && next->truth ? next->truth->disturbance_accel_mps2(axis) * dt : kNaN);
       lower[axis].push_back(step.bounds ? step.bounds->lower(3 + axis) : kNaN);
       upper[axis].push_back(step.bounds ? step.bounds->upper(3 + axis) : kNaN);
+    }
+  }
+  // Axes wide enough for every w_k: one outside the worst-case envelope is a finding (DESIGN §6), not clipped.
+  double max_abs_w[2] = {0.0, 0.0};
+  for (int axis = 0; axis < 2; ++axis) {
+    for (double v : w[axis]) {
+      if (std::isfinite(v)) max_abs_w[axis] = std::max(max_abs_w[axis], std::abs(v));
     }
   }
   // The zoom: 10 s from the first step in the narrow part (or the flight's last 10 s if it never got there).
@@ -209,7 +223,7 @@ void DrawFlightTimeSeries(const FlightTrace& trace, const FlightRun& run, const 
     const double lo = scenario.worst_case_envelope.lower(3 + axis), hi = scenario.worst_case_envelope.upper(3 + axis);
     a.SetTitle(std::string(names[axis]) + ": per-step velocity disturbance w_k and the bounds the shield used");
     a.SetYLabel(std::string(names[axis]) + " [m/s per step]");
-    a.SetYRange(1.6 * lo, 1.6 * hi);
+    a.SetYRange(std::min(1.6 * lo, -1.05 * max_abs_w[axis]), std::max(1.6 * hi, 1.05 * max_abs_w[axis]));
     a.Band({t.empty() ? 0.0 : t.front(), t.empty() ? 1.0 : t.back()}, {lo, lo}, {hi, hi},
            plot::FillStyle{plot::Rgb(190, 190, 190, 0.5)}, "worst-case envelope");
     a.Band(t, lower[axis], upper[axis], plot::FillStyle{plot::Rgb(31, 100, 180, 0.35)}, "bounds used (W)");
@@ -225,7 +239,7 @@ void DrawFlightTimeSeries(const FlightTrace& trace, const FlightRun& run, const 
   zoom.SetYLabel("d_vy [m/s per step]");
   zoom.SetXLabel("simulated time [s]");
   zoom.SetXRange(zoom_start, zoom_end);
-  zoom.SetYRange(1.6 * lo, 1.6 * hi);
+  zoom.SetYRange(std::min(1.6 * lo, -1.05 * max_abs_w[1]), std::max(1.6 * hi, 1.05 * max_abs_w[1]));
   zoom.Band({zoom_start, zoom_end}, {lo, lo}, {hi, hi}, plot::FillStyle{plot::Rgb(190, 190, 190, 0.5)}, "worst-case envelope");
   zoom.Band(t, lower[1], upper[1], plot::FillStyle{plot::Rgb(31, 100, 180, 0.35)}, "bounds used (W)");
   zoom.Line(t, w[1], plot::LineStyle{plot::Rgb(20, 20, 20), 1.0, {}}, "measured w_k");

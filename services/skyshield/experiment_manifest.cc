@@ -81,6 +81,12 @@ ExperimentManifest ManifestFromJson(const nlohmann::json& json) {
     if (!seed.is_number_unsigned()) throw util::InputError(util::JoinPath(path, "seed"), "must be a non-negative integer");
     run.seed = seed.get<uint64_t>();
     run.recording = RequireRelativePath(f, "recording", path);
+    for (const FlightRun& other : m.flights) {
+      if (other.mode == run.mode && other.index == run.index) {
+        throw util::InputError(path, "a second " + run.mode + " flight with index " + std::to_string(run.index));
+      }
+      if (other.recording == run.recording) throw util::InputError(util::JoinPath(path, "recording"), "listed twice: " + run.recording);
+    }
     m.flights.push_back(std::move(run));
   }
   return m;
@@ -89,21 +95,28 @@ ExperimentManifest ManifestFromJson(const nlohmann::json& json) {
 ExperimentManifest ReadManifest(const std::string& run_dir) {
   const std::string path = (std::filesystem::path(run_dir) / "manifest.json").string();
   std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read " + path + " (not an experiment run directory?)");
+  if (!in) throw util::InputError("manifest.json", "cannot read " + path + " (not an experiment run directory?)");
   nlohmann::json json;
   try {
     in >> json;
   } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(path + ": not JSON: " + e.what());
+    throw util::InputError("manifest.json", path + " is not JSON: " + e.what());
   }
   return ManifestFromJson(json);
 }
 
 void WriteManifest(const std::string& run_dir, const ExperimentManifest& manifest) {
+  // Written beside and renamed over the old one: a run killed mid-write keeps the previous manifest.
   const std::string path = (std::filesystem::path(run_dir) / "manifest.json").string();
-  std::ofstream out(path);
-  out << ManifestToJson(manifest).dump(2) << '\n';
-  if (!out) throw std::runtime_error("cannot write " + path);
+  const std::string partial = path + ".partial";
+  {
+    std::ofstream out(partial);
+    out << ManifestToJson(manifest).dump(2) << '\n';
+    if (!out.flush()) throw std::runtime_error("cannot write " + partial);
+  }
+  std::error_code ec;
+  std::filesystem::rename(partial, path, ec);
+  if (ec) throw std::runtime_error("cannot write " + path + ": " + ec.message());
 }
 
 }  // namespace skyshield::cli

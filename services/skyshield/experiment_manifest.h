@@ -27,13 +27,15 @@ struct ExperimentManifest {
 
 nlohmann::json ManifestToJson(const ExperimentManifest& manifest);
 /// @throws util::InputError naming the field on a missing or wrong-typed field, an unknown key, an unknown
-///         mode, a format version other than kFormatVersion, an absolute or escaping ("..") path, or no flights.
+///         mode, a format version other than kFormatVersion, an absolute or escaping ("..") path, no flights, or
+///         two flights with the same mode and index or the same recording.
 ExperimentManifest ManifestFromJson(const nlohmann::json& json);
 
 /// Reads <run_dir>/manifest.json.
-/// @throws std::runtime_error if the file cannot be read or is not JSON; util::InputError as ManifestFromJson.
+/// @throws util::InputError if the file cannot be read, is not JSON, or as ManifestFromJson.
 ExperimentManifest ReadManifest(const std::string& run_dir);
-/// Writes <run_dir>/manifest.json. @throws std::runtime_error if it cannot be written.
+/// Writes <run_dir>/manifest.json atomically (a temporary file renamed over it).
+/// @throws std::runtime_error if it cannot be written.
 void WriteManifest(const std::string& run_dir, const ExperimentManifest& manifest);
 
 /// The modes an experiment knows, in report order.

@@ -123,6 +123,15 @@ std::string RenderExperimentPage(const nlohmann::json& summary) {
        << "<th>tracking RMS</th><th>duration</th><th>recording</th></tr>\n";
   for (const nlohmann::json& f : summary.at("flights")) {
     const std::string recording = HtmlEscape(f.at("recording").get<std::string>());
+    if (!f.at("usable").get<bool>()) {
+      html << "<tr><td>" << HtmlEscape(f.at("mode").get<std::string>()) << " " << f.at("index").get<int>() + 1 << "</td><td>"
+           << f.at("seed").get<unsigned long long>() << "</td><td colspan=\"9\"><b>not usable:</b> "
+           << HtmlEscape(f.at("problem").get<std::string>()) << "</td><td>" << recording << "</td></tr>\n";  // it may not exist
+      continue;
+    }
+    std::string flags;
+    if (f.at("recording_end").get<std::string>() != "clean") flags += " (" + HtmlEscape(f.at("recording_end").get<std::string>()) + ")";
+    if (f.at("corrupt_records").get<long long>() > 0) flags += " (" + std::to_string(f.at("corrupt_records").get<long long>()) + " corrupt records)";
     html << "<tr><td>" << HtmlEscape(f.at("mode").get<std::string>()) << " " << f.at("index").get<int>() + 1 << "</td><td>"
          << f.at("seed").get<unsigned long long>() << "</td><td>" << (f.at("completed").get<bool>() ? "yes" : "no")
          << "</td><td>" << (f.at("collided").get<bool>() ? "<b>yes</b>" : "no") << "</td><td>"
@@ -130,7 +139,7 @@ std::string RenderExperimentPage(const nlohmann::json& summary) {
          << f.at("training_steps").get<long long>() << "</td><td>" << f.at("skipped_training_steps").get<long long>()
          << "</td><td>" << Percent(f.at("coverage")) << "</td><td>" << Number(f.at("tracking_error_m"), "%.1f cm", 100.0)
          << "</td><td>" << Number(f.at("duration_s"), "%.0f s") << "</td><td><a href=\"" << recording << "\">" << recording
-         << "</a></td></tr>\n";
+         << "</a>" << flags << "</td></tr>\n";
   }
   html << "</table>\n<h2>Time series per flight (paper Fig. 3)</h2>\n";
   for (const nlohmann::json& f : figures.at("flights")) {

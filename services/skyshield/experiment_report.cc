@@ -65,20 +65,43 @@ ExperimentReport WriteExperimentReport(const std::string& run_dir, const Recordi
   nlohmann::json figures = {{"heatmaps", nlohmann::json::object()}, {"flights", nlohmann::json::array()}};
   std::vector<std::unique_ptr<FlightAnalysis>> analyses;
   std::map<std::string, std::vector<Eigen::Vector2d>> footprints;  // of each mode's first flight
-  std::vector<std::pair<uint64_t, uint64_t>> dropped;                // undecodable, rejected per flight
+  std::vector<nlohmann::json> recording_notes;                      // per usable flight: what the loader dropped
+  nlohmann::json unusable = nlohmann::json::array();
   for (const FlightRun& run : manifest.flights) {
-    const LoadedRecording loaded = load((dir / run.recording).string(), scenario);
-    const std::vector<TimedSample>& samples = loaded.samples;
-    const FlightTrace trace = BuildFlightTrace(samples, model, u_hover);
-    if (trace.steps.empty()) throw std::runtime_error(run.recording + ": no state samples");
-    analyses.push_back(std::make_unique<FlightAnalysis>(AnalyzeFlight(run, samples, trace, scenario)));
-    dropped.emplace_back(loaded.undecodable, loaded.rejected);
+    LoadedRecording loaded;
+    std::string problem;
+    try {
+      loaded = load((dir / run.recording).string(), scenario);
+      if (loaded.mode != run.mode) problem = "the recording's header says mode " + loaded.mode + ", the manifest " + run.mode;
+      if (loaded.seed != run.seed) problem = "the recording's header says seed " + std::to_string(loaded.seed) + ", the manifest " + std::to_string(run.seed);
+    } catch (const std::exception& e) {
+      problem = e.what();
+    }
+    FlightTrace trace;
+    if (problem.empty()) {
+      trace = BuildFlightTrace(loaded.samples, model, u_hover);
+      if (trace.steps.empty()) problem = "no valid state sample of drone '" + loaded.drone_id + "'";
+    }
+    if (!problem.empty()) {
+      unusable.push_back({{"mode", run.mode}, {"index", run.index}, {"seed", run.seed}, {"recording", run.recording},
+                          {"usable", false}, {"problem", problem}});
+      continue;
+    }
+    analyses.push_back(std::make_unique<FlightAnalysis>(AnalyzeFlight(run, loaded.samples, trace, scenario)));
+    recording_notes.push_back({{"usable", true},
+                               {"recording_end", loaded.end},
+                               {"corrupt_records", loaded.corrupt_records},
+                               {"undecodable_samples", loaded.undecodable},
+                               {"rejected_samples", loaded.rejected}});
     if (!footprints.count(run.mode)) footprints[run.mode] = FootprintCentres(trace, scenario, 0.1);
     const std::string stem = "figures/flight_" + run.mode + "_" + std::to_string(run.index + 1);
     DrawFlightTimeSeries(trace, run, scenario, (dir / stem).string());
     figures["flights"].push_back({{"mode", run.mode}, {"index", run.index}, {"seed", run.seed}, {"stem", stem}});
     report.files.push_back(stem + ".png");
     report.files.push_back(stem + ".svg");
+  }
+  if (analyses.empty()) {
+    throw std::runtime_error("no usable flight: " + (unusable.empty() ? std::string("none listed") : unusable[0]["problem"].get<std::string>()));
   }
 
   nlohmann::json modes = nlohmann::json::object(), seeds = nlohmann::json::object();
@@ -109,9 +132,9 @@ ExperimentReport WriteExperimentReport(const std::string& run_dir, const Recordi
   nlohmann::json flights = nlohmann::json::array();
   for (size_t i = 0; i < all.size(); ++i) {
     flights.push_back(FlightAnalysisToJson(*all[i]));
-    flights.back()["undecodable_samples"] = dropped[i].first;
-    flights.back()["rejected_samples"] = dropped[i].second;
+    flights.back().update(recording_notes[i]);
   }
+  for (const nlohmann::json& f : unusable) flights.push_back(f);
   nlohmann::json comparison = {{"paper_canyon_safe_ratio", {{"restrictive", kPaperRestrictive}, {"learned", kPaperLearned}}},
                                {"paper_learned_over_restrictive", kPaperLearned / kPaperRestrictive}};
   if (canyon.count("restrictive") && canyon.count("learned") && std::isfinite(canyon["learned"]) &&

@@ -14,8 +14,13 @@ namespace skyshield::cli {
 /// One recording's samples that decoded and passed validation, in receive order, and what was dropped.
 struct LoadedRecording {
   std::vector<TimedSample> samples;
-  uint64_t undecodable = 0;  ///< bytes that are not a sample of their topic
-  uint64_t rejected = 0;     ///< decoded samples that failed validation (loop::Check*)
+  uint64_t undecodable = 0;      ///< bytes that are not a sample of their topic
+  uint64_t rejected = 0;         ///< decoded samples that failed validation (loop::Check*) or of another drone
+  uint64_t corrupt_records = 0;  ///< records that failed their CRC or did not parse (skipped by the reader)
+  std::string end = "clean";     ///< clean | truncated | unreadable (common/recording RecordingEnd)
+  std::string drone_id;          ///< the header's
+  std::string mode;              ///< the header's: restrictive | learned | unspecified
+  uint64_t seed = 0;             ///< the header's simulation seed
 };
 /// Reads one recording of a flight of `scenario` (validation uses its input box). @throws std::runtime_error if
 /// it cannot.
@@ -28,9 +33,12 @@ struct ExperimentReport {
 
 /// Computes an experiment's measures and draws its figures from the run directory alone (manifest.json, the
 /// scenario copy, the recordings; experiment_manifest.h) and writes summary.json, figures/ and index.html
-/// into it. Flights are analysed one at a time (a full canyon flight is ~15,000 steps).
-/// @throws util::InputError on a bad manifest or scenario; std::runtime_error if a recording cannot be read, a
-///         mode of the manifest has no flight with a readable state, or an output cannot be written.
+/// into it. Flights are analysed one at a time (a full canyon flight is ~15,000 steps). A flight whose
+/// recording cannot be read, holds no state, or whose header disagrees with the manifest (mode, seed) is listed
+/// in summary.json with `"usable": false` and the reason, and left out of the measures; a recording that ends
+/// truncated or has corrupt records is used and flagged (`recording_end`, `corrupt_records`).
+/// @throws util::InputError on a bad manifest or scenario; std::runtime_error if no flight is usable or an
+///         output cannot be written.
 ExperimentReport WriteExperimentReport(const std::string& run_dir, const RecordingLoader& load);
 
 /// The keys of summary.json that are measurements of the machine (compute time, latency), not of the flight:

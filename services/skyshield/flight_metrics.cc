@@ -46,6 +46,7 @@ FlightMetrics ComputeFlightMetrics(const std::vector<TimedSample>& samples, int 
       m.replaced += c->source == loop::CommandSource::kBackup;
       m.learned_bounds += c->bounds_kind == loop::BoundsKind::kLearned;
     } else if (const auto* t = std::get_if<loop::TruthSample>(&timed.sample)) {
+      ++m.truth_samples;
       m.collided = m.collided || t->collided;
       m.min_clearance_m = std::min(m.min_clearance_m, t->min_clearance_m);
       true_position[t->state_seq] = t->true_position_m;
@@ -65,6 +66,7 @@ FlightMetrics ComputeFlightMetrics(const std::vector<TimedSample>& samples, int 
     ++tracked;
   }
   m.tracking_error_m = tracked > 0 ? std::sqrt(squares / static_cast<double>(tracked)) : 0.0;
+  m.tracked_steps = tracked;
   const FlightTimings timings = CollectFlightTimings(samples);
   m.verify_time_us_p50 = util::NearestRankPercentile(timings.verify_time_us, 50);
   m.verify_time_us_p99 = util::NearestRankPercentile(timings.verify_time_us, 99);

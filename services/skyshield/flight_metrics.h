@@ -15,9 +15,11 @@ struct FlightMetrics {
   uint64_t steps = 0;                ///< states seen
   bool completed = false;            ///< a goal with plan_complete arrived and the drone did not collide
   bool collided = false;
-  double min_clearance_m = 0.0;      ///< smallest footprint-to-wall clearance of any step (truth)
+  double min_clearance_m = 0.0;      ///< smallest footprint-to-wall clearance of any step (truth); 0 without truth
+  uint64_t truth_samples = 0;        ///< truth samples seen (0: a hardware flight, or none recorded)
   double duration_s = 0.0;           ///< simulated time of the last state
-  double tracking_error_m = 0.0;     ///< RMS ‖p_true − p_goal‖ over the traverse (plan indices 1 … last − 1)
+  double tracking_error_m = 0.0;     ///< RMS ‖p_true − p_goal‖ over the traverse (plan indices 1 … last − 1); 0 if none
+  uint64_t tracked_steps = 0;        ///< steps the tracking error is over
   uint64_t commands = 0;
   uint64_t safe = 0;                 ///< commands whose verdict was safe (the policy's action applied)
   uint64_t replaced = 0;             ///< commands that carried the backup

@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "config/scenario_loader.h"
 #include "exit_codes.h"
 #include "loop/loop_validation.h"
 #include "recording/recording_reader.h"
@@ -35,8 +36,15 @@ std::optional<std::string> Check(const LoopSample& sample, const std::string& dr
 LoadedRecording LoadRecordingForReport(const std::string& path, const config::Scenario& scenario) {
   const recording::RecordingContents contents = recording::ReadRecording(path);
   LoadedRecording loaded;
-  std::vector<TimedSample> decoded;
-  std::string drone;
+  loaded.corrupt_records = contents.corrupt_records;
+  loaded.end = contents.end == recording::RecordingEnd::kTruncated    ? "truncated"
+               : contents.end == recording::RecordingEnd::kUnreadable ? "unreadable"
+                                                                       : "clean";
+  loaded.drone_id = contents.header.drone_id();
+  loaded.mode = contents.header.mode() == recording::proto::SHIELD_MODE_RESTRICTIVE ? "restrictive"
+                : contents.header.mode() == recording::proto::SHIELD_MODE_LEARNED   ? "learned"
+                                                                                     : "unspecified";
+  loaded.seed = contents.header.seed();
   for (const auto& recorded : contents.samples) {
     std::string error;
     auto sample = DecodeRecordedSample(recorded, &error);
@@ -44,17 +52,12 @@ LoadedRecording LoadRecordingForReport(const std::string& path, const config::Sc
       ++loaded.undecodable;
       continue;
     }
-    if (drone.empty()) {
-      if (const auto* s = std::get_if<loop::StateSample>(&*sample)) drone = s->drone_id;
-    }
-    decoded.push_back(TimedSample{std::move(*sample), recorded.receive_time_ns()});
-  }
-  for (TimedSample& timed : decoded) {
-    if (Check(timed.sample, drone, scenario)) {
+    // The header names the run's drone; samples of any other drone on the domain are not this flight's.
+    if (Check(*sample, loaded.drone_id, scenario)) {
       ++loaded.rejected;
       continue;
     }
-    loaded.samples.push_back(std::move(timed));
+    loaded.samples.push_back(TimedSample{std::move(*sample), recorded.receive_time_ns()});
   }
   return loaded;
 }
@@ -66,6 +69,9 @@ int RunReportCommand(const std::string& run_dir, std::ostream& out, std::ostream
         << run_dir << "/index.html)\n";
     return kExitOk;
   } catch (const util::InputError& e) {
+    err << "skyshield report: " << run_dir << ": " << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const config::ScenarioSyntaxError& e) {
     err << "skyshield report: " << run_dir << ": " << e.what() << '\n';
     return kExitBadInput;
   } catch (const std::exception& e) {

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -86,6 +87,23 @@ TEST_F(ExperimentCommandTest, ShortExperimentWritesACompleteRunAndTheSameSeedGiv
   fs::remove(fs::path(a) / "index.html");
   ASSERT_EQ(RunSkyshield("report " + a, a + ".report.log"), 0) << Slurp(a + ".report.log");
   EXPECT_EQ(testing::CheckRunDirectory(a), summary_a);
+}
+
+TEST_F(ExperimentCommandTest, ADomainWhereAnotherStackFliesIsRefused) {
+  // A real-time flight of the small canyon (about 25 s) on the same domain, in the background.
+  const std::string up_log = (root_ / "up.log").string();
+  ASSERT_EQ(std::system((kSkyshield + " up --real-time --scenario " + kSmallCanyon + " --domain " + std::to_string(lease_.id()) +
+                         " --log-dir " + (root_ / "up-logs").string() + " >" + up_log + " 2>&1 & echo $! >" +
+                         (root_ / "up.pid").string())
+                            .c_str()),
+            0);
+  std::this_thread::sleep_for(std::chrono::seconds(3));  // the stack is up and the gateway publishing
+  int code = -1;
+  const std::string out = Experiment("foreign", &code);
+  EXPECT_EQ(code, 2) << Slurp(out + ".log");
+  EXPECT_NE(Slurp(out + ".log").find("another stack"), std::string::npos) << Slurp(out + ".log");
+  EXPECT_FALSE(fs::exists(fs::path(out) / "manifest.json"));
+  std::system(("kill $(cat " + (root_ / "up.pid").string() + ") 2>/dev/null; sleep 1").c_str());
 }
 
 TEST_F(ExperimentCommandTest, BadInputIsExitTwoWithAClearMessage) {

@@ -63,15 +63,22 @@ TEST(ExperimentManifestTest, RefusesMalformedFieldsNamingThem) {
   EXPECT_EQ(FieldOfError(with([](auto& j) { j.erase("created_utc"); })), "created_utc");
   EXPECT_EQ(FieldOfError(with([](auto& j) { j["scenario_name"] = 3; })), "scenario_name");
   EXPECT_EQ(FieldOfError(nlohmann::json::array()), "<root>");
+  EXPECT_EQ(FieldOfError(with([](auto& j) { j["flights"][1]["mode"] = "restrictive"; })), "flights[1]");  // two restrictive 0
+  EXPECT_EQ(FieldOfError(with([](auto& j) {
+              j["flights"][1]["index"] = 1;
+              j["flights"][1]["recording"] = j["flights"][0]["recording"];
+            })),
+            "flights[1].recording");
 }
 
 TEST(ExperimentManifestTest, ReadManifestThrowsOnAMissingOrNonJsonFile) {
+  // Both are bad input (exit 2 for `skyshield report`): the directory is not a run directory.
   const std::string dir = ::testing::TempDir() + "/manifest_bad";
   std::filesystem::create_directories(dir);
   std::filesystem::remove(dir + "/manifest.json");
-  EXPECT_THROW(ReadManifest(dir), std::runtime_error);
+  EXPECT_THROW(ReadManifest(dir), util::InputError);
   std::ofstream(dir + "/manifest.json") << "{ not json";
-  EXPECT_THROW(ReadManifest(dir), std::runtime_error);
+  EXPECT_THROW(ReadManifest(dir), util::InputError);
   EXPECT_THROW(WriteManifest(dir + "/no/such/dir", AManifest()), std::runtime_error);
 }
 

@@ -23,8 +23,12 @@ namespace fs = std::filesystem;
 using testing::MakeSyntheticFlight;
 using testing::SyntheticFlightSpec;
 
-void WriteRecording(const std::string& path, const std::vector<TimedSample>& samples) {
-  recording::RecordingWriter writer(path, recording::proto::RecordingHeader{});
+void WriteRecording(const std::string& path, const std::vector<TimedSample>& samples, const std::string& mode, uint64_t seed = 1) {
+  recording::proto::RecordingHeader header;
+  header.set_drone_id("cf1");
+  header.set_seed(seed);
+  header.set_mode(mode == "restrictive" ? recording::proto::SHIELD_MODE_RESTRICTIVE : recording::proto::SHIELD_MODE_LEARNED);
+  recording::RecordingWriter writer(path, header);
   for (const TimedSample& t : samples) writer.Append(EncodeRecordedSample(t.sample, t.receive_time_ns));
   writer.Close();
 }
@@ -41,8 +45,8 @@ std::string MakeRunDirectory(const std::string& name) {
   restrictive.trained = [](int) { return false; };
   learned.safe = [](int k) { return k % 2 == 0; };
   learned.trained = [](int k) { return k % 2 == 1; };
-  WriteRecording((dir / "recordings/restrictive-1.skyrec").string(), MakeSyntheticFlight(restrictive, scenario));
-  WriteRecording((dir / "recordings/learned-1.skyrec").string(), MakeSyntheticFlight(learned, scenario));
+  WriteRecording((dir / "recordings/restrictive-1.skyrec").string(), MakeSyntheticFlight(restrictive, scenario), "restrictive");
+  WriteRecording((dir / "recordings/learned-1.skyrec").string(), MakeSyntheticFlight(learned, scenario), "learned");
   ExperimentManifest manifest;
   manifest.scenario_name = scenario.name;
   manifest.created_utc = "2026-12-12T10:00:00Z";
@@ -89,7 +93,7 @@ TEST(ExperimentReportTest, TheLoaderCountsAndDropsInvalidSamples) {
       ++poisoned;
     }
   }
-  WriteRecording(dir + "/recordings/learned-1.skyrec", samples);
+  WriteRecording(dir + "/recordings/learned-1.skyrec", samples, "learned");
   const LoadedRecording loaded = LoadRecordingForReport(dir + "/recordings/learned-1.skyrec", scenario);
   EXPECT_EQ(loaded.rejected, static_cast<uint64_t>(poisoned));
   EXPECT_EQ(loaded.undecodable, 0u);
@@ -98,17 +102,62 @@ TEST(ExperimentReportTest, TheLoaderCountsAndDropsInvalidSamples) {
   EXPECT_EQ(summary["modes"]["learned"]["verdicts"].get<int>(), 100 - poisoned);
 }
 
+TEST(ExperimentReportTest, AnUnusableFlightIsListedAndLeftOutTheOthersAreReported) {
+  const std::string dir = MakeRunDirectory("report_unusable");
+  fs::remove(dir + "/recordings/learned-1.skyrec");
+  const nlohmann::json summary = WriteExperimentReport(dir, LoadRecordingForReport).summary;
+  testing::CheckRunDirectory(dir);
+  EXPECT_TRUE(summary["modes"].contains("restrictive"));
+  EXPECT_FALSE(summary["modes"].contains("learned"));
+  ASSERT_EQ(summary["flights"].size(), 2u);
+  EXPECT_FALSE(summary["flights"][1]["usable"].get<bool>());
+  EXPECT_NE(summary["flights"][1]["problem"].get<std::string>().find("learned-1.skyrec"), std::string::npos);
+}
+
+TEST(ExperimentReportTest, ARecordingWhoseHeaderDisagreesWithTheManifestIsNotUsed) {
+  const std::string dir = MakeRunDirectory("report_swapped");
+  const config::Scenario scenario = testing::SmallCanyon();
+  // The learned slot holds a restrictive flight (e.g. a recording copied over the wrong one).
+  WriteRecording(dir + "/recordings/learned-1.skyrec", MakeSyntheticFlight(SyntheticFlightSpec{}, scenario), "restrictive");
+  nlohmann::json summary = WriteExperimentReport(dir, LoadRecordingForReport).summary;
+  EXPECT_FALSE(summary["flights"][1]["usable"].get<bool>());
+  EXPECT_NE(summary["flights"][1]["problem"].get<std::string>().find("mode restrictive"), std::string::npos);
+  WriteRecording(dir + "/recordings/learned-1.skyrec", MakeSyntheticFlight(SyntheticFlightSpec{}, scenario), "learned", 2);
+  summary = WriteExperimentReport(dir, LoadRecordingForReport).summary;
+  EXPECT_NE(summary["flights"][1]["problem"].get<std::string>().find("seed 2"), std::string::npos);
+}
+
+TEST(ExperimentReportTest, SamplesOfAnotherDroneAreRejectedNotMixedIn) {
+  const std::string dir = MakeRunDirectory("report_foreign");
+  const config::Scenario scenario = testing::SmallCanyon();
+  SyntheticFlightSpec other;
+  other.drone_id = "cf9";
+  other.safe = [](int) { return false; };
+  std::vector<TimedSample> samples = MakeSyntheticFlight(other, scenario);  // cf9 first, then cf1
+  const std::vector<TimedSample> mine = MakeSyntheticFlight(SyntheticFlightSpec{}, scenario);
+  samples.insert(samples.end(), mine.begin(), mine.end());
+  WriteRecording(dir + "/recordings/learned-1.skyrec", samples, "learned");
+  const LoadedRecording loaded = LoadRecordingForReport(dir + "/recordings/learned-1.skyrec", scenario);
+  EXPECT_EQ(loaded.rejected, samples.size() - mine.size());
+  const nlohmann::json summary = WriteExperimentReport(dir, LoadRecordingForReport).summary;
+  EXPECT_DOUBLE_EQ(summary["modes"]["learned"]["canyon_safe_ratio"].get<double>(), 1.0);  // cf1's verdicts only
+}
+
 TEST(ExperimentReportTest, BadRunDirectoriesAreClearErrors) {
   const std::string dir = MakeRunDirectory("report_bad");
   fs::remove(dir + "/recordings/learned-1.skyrec");
-  EXPECT_THROW(WriteExperimentReport(dir, LoadRecordingForReport), std::runtime_error);
+  fs::remove(dir + "/recordings/restrictive-1.skyrec");
+  EXPECT_THROW(WriteExperimentReport(dir, LoadRecordingForReport), std::runtime_error);  // no usable flight
   std::ostringstream out, err;
   EXPECT_EQ(RunReportCommand(dir, out, err), 1);
-  EXPECT_NE(err.str().find("learned-1.skyrec"), std::string::npos) << err.str();
+  EXPECT_NE(err.str().find("no usable flight"), std::string::npos) << err.str();
   fs::remove(dir + "/manifest.json");
-  EXPECT_EQ(RunReportCommand(dir, out, err), 1);
+  EXPECT_EQ(RunReportCommand(dir, out, err), 2);  // not a run directory
   std::ofstream(dir + "/manifest.json") << R"({"format_version": 1})";
-  EXPECT_EQ(RunReportCommand(dir, out, err), 2);  // a manifest without its fields: bad input
+  EXPECT_EQ(RunReportCommand(dir, out, err), 2);  // a manifest without its fields
+  const std::string broken = MakeRunDirectory("report_bad_scenario");
+  std::ofstream(broken + "/scenario.textproto") << "shield { horizon_steps: ";
+  EXPECT_EQ(RunReportCommand(broken, out, err), 2);  // a scenario copy that does not parse
 }
 
 TEST(ExperimentPageTest, EscapesEverythingItQuotes) {
