@@ -14,6 +14,10 @@ RecordingStopRule::RecordingStopRule(Options options, Clock::time_point start) :
     throw std::invalid_argument("RecordingStopRule: complete_grace must be >= 0, got " +
                                 std::to_string(std::chrono::duration<double>(options_.complete_grace).count()) + " s");
   }
+  if (options_.finished_grace.count() < 0) {
+    throw std::invalid_argument("RecordingStopRule: finished_grace must be >= 0, got " +
+                                std::to_string(std::chrono::duration<double>(options_.finished_grace).count()) + " s");
+  }
 }
 
 void RecordingStopRule::OnGoal(const loop::GoalSample& goal, Clock::time_point now) {
@@ -21,16 +25,16 @@ void RecordingStopRule::OnGoal(const loop::GoalSample& goal, Clock::time_point n
   plan_complete_at_ = now;
 }
 
-void RecordingStopRule::OnHealth(const loop::HealthReport& health, Clock::time_point) {
-  if (health.drone_id != options_.drone_id || health.service != "drone_gateway") return;
+void RecordingStopRule::OnHealth(const loop::HealthReport& health, Clock::time_point now) {
+  if (health.drone_id != options_.drone_id || health.service != "drone_gateway" || gateway_finished_at_) return;
   if (health.status == loop::HealthStatus::kStopping || health.detail.find("finished=") != std::string::npos) {
-    gateway_finished_ = true;
+    gateway_finished_at_ = now;
   }
 }
 
 std::optional<std::string> RecordingStopRule::StopReason(Clock::time_point now) const {
   if (options_.until_complete) {
-    if (gateway_finished_) return std::string("gateway_finished");
+    if (gateway_finished_at_ && now - *gateway_finished_at_ >= options_.finished_grace) return std::string("gateway_finished");
     if (plan_complete_at_ && now - *plan_complete_at_ >= options_.complete_grace) return std::string("plan_complete");
   }
   if (options_.duration && now - start_ >= *options_.duration) return std::string("duration");
@@ -40,6 +44,7 @@ std::optional<std::string> RecordingStopRule::StopReason(Clock::time_point now) 
 RecordingStopRule::Clock::time_point RecordingStopRule::NextDeadline() const {
   Clock::time_point next = Clock::time_point::max();
   if (options_.until_complete && plan_complete_at_) next = std::min(next, *plan_complete_at_ + options_.complete_grace);
+  if (options_.until_complete && gateway_finished_at_) next = std::min(next, *gateway_finished_at_ + options_.finished_grace);
   if (options_.duration) next = std::min(next, start_ + *options_.duration);
   return next;
 }

@@ -70,19 +70,25 @@ TEST(RecordingStopRuleTest, OtherDronesDoNotStopTheRecording) {
   EXPECT_FALSE(rule.StopReason(t0 + 1h).has_value());
 }
 
-TEST(RecordingStopRuleTest, GatewayFinishedStopsAtOnce) {
+TEST(RecordingStopRuleTest, GatewayFinishedStopsAfterTheFinishedGrace) {
   RecordingStopRule rule(UntilComplete(), t0);
   rule.OnHealth(GatewayHealth("cf1", "step=10 missed_deadlines=0"), t0);
   rule.OnHealth(GatewayHealth("cf1", "finished=plan_complete", loop::HealthStatus::kOk, "safety_verifier"), t0);
   EXPECT_FALSE(rule.StopReason(t0).has_value());
   rule.OnHealth(GatewayHealth("cf1", "step=900 missed_deadlines=0 finished=collided"), t0 + 1s);
-  EXPECT_EQ(rule.StopReason(t0 + 1s), "gateway_finished");
+  // The last state and command may still be on their way (other writers): 300 ms of grace.
+  EXPECT_FALSE(rule.StopReason(t0 + 1s).has_value());
+  EXPECT_EQ(rule.NextDeadline(), t0 + 1s + 300ms);
+  EXPECT_FALSE(rule.StopReason(t0 + 1s + 299ms).has_value());
+  // A later report does not move the deadline.
+  rule.OnHealth(GatewayHealth("cf1", "", loop::HealthStatus::kStopping), t0 + 1s + 200ms);
+  EXPECT_EQ(rule.StopReason(t0 + 1s + 300ms), "gateway_finished");
 }
 
 TEST(RecordingStopRuleTest, GatewayStoppingStops) {
   RecordingStopRule rule(UntilComplete(), t0);
   rule.OnHealth(GatewayHealth("cf1", "", loop::HealthStatus::kStopping), t0);
-  EXPECT_EQ(rule.StopReason(t0), "gateway_finished");
+  EXPECT_EQ(rule.StopReason(t0 + 300ms), "gateway_finished");
 }
 
 TEST(RecordingStopRuleTest, NonPositiveDurationThrows) {
@@ -94,6 +100,9 @@ TEST(RecordingStopRuleTest, NonPositiveDurationThrows) {
 TEST(RecordingStopRuleTest, NegativeGraceThrows) {
   RecordingStopRule::Options o = UntilComplete();
   o.complete_grace = -1s;
+  EXPECT_THROW(RecordingStopRule(o, t0), std::invalid_argument);
+  o = UntilComplete();
+  o.finished_grace = -1ms;
   EXPECT_THROW(RecordingStopRule(o, t0), std::invalid_argument);
 }
 
