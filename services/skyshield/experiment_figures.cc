@@ -50,17 +50,10 @@ void DrawRegionAndFootprints(plot::Axes& axes, const XyRegion& region, const std
 
 /// The grid's cells over [x_min, x_max] × [y_min, y_max] (whole cells), NaN where nothing was recorded.
 plot::HeatGrid ToHeatGrid(const SafeRatioGrid& grid, double x_min, double x_max, double y_min, double y_max) {
-  plot::HeatGrid h;
   const double c = grid.cell_m();
   const int ix0 = grid.CellIndex(x_min), ix1 = grid.CellIndex(x_max);
   const int iy0 = grid.CellIndex(y_min), iy1 = grid.CellIndex(y_max);
-  h.x0 = ix0 * c;
-  h.y0 = iy0 * c;
-  h.cell_w = c;
-  h.cell_h = c;
-  h.nx = ix1 - ix0 + 1;
-  h.ny = iy1 - iy0 + 1;
-  h.values.assign(static_cast<size_t>(h.nx) * static_cast<size_t>(h.ny), kNaN);
+  plot::HeatGrid h = plot::HeatGrid::Empty(ix0 * c, iy0 * c, c, c, ix1 - ix0 + 1, iy1 - iy0 + 1);
   for (const auto& [index, cell] : grid.cells()) {
     const int ix = index.first - ix0, iy = index.second - iy0;
     if (ix < 0 || iy < 0 || ix >= h.nx || iy >= h.ny) continue;
