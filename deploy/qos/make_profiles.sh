@@ -34,15 +34,15 @@ topic_profiles() {
       echo "    </$tag>"
     done
   done <<'TABLE'
-state RELIABLE VOLATILE 1 40000000
+state RELIABLE TRANSIENT_LOCAL 1 40000000
 goal RELIABLE TRANSIENT_LOCAL 1 - 64
-action_proposal RELIABLE VOLATILE 1 -
-disturbance_bounds RELIABLE VOLATILE 1 -
-command RELIABLE VOLATILE 1 -
+action_proposal RELIABLE TRANSIENT_LOCAL 1 -
+disturbance_bounds RELIABLE TRANSIENT_LOCAL 1 -
+command RELIABLE TRANSIENT_LOCAL 1 -
 world RELIABLE TRANSIENT_LOCAL 1 -
-truth RELIABLE VOLATILE 1 -
+truth RELIABLE TRANSIENT_LOCAL 1 -
 health BEST_EFFORT VOLATILE 1 -
-record RELIABLE VOLATILE 200 -
+record RELIABLE TRANSIENT_LOCAL 200 -
 record_durable RELIABLE TRANSIENT_LOCAL 200 -
 TABLE
 # goal: the writer keeps the last 64 goals for late joiners (a recorder that matched after take-off still gets

@@ -1,5 +1,6 @@
 #include "drone_gateway_core.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace skyshield::drone_gateway {
@@ -68,11 +69,13 @@ void DroneGatewayCore::OnGoal(const loop::GoalSample& goal) {
     rejections_.Count("goal", *reason);
     return;
   }
-  plan_complete_ = plan_complete_ || goal.plan_complete;
+  latest_goal_seq_ = std::max(latest_goal_seq_.value_or(0), goal.seq);
+  if (goal.plan_complete) plan_complete_seq_ = std::min(plan_complete_seq_.value_or(goal.seq), goal.seq);
 }
 
 bool DroneGatewayCore::ReadyToAdvance(Clock::time_point now) const {
-  if (command_) return true;
+  const bool goal_ready = !config_.lockstep_wait_for_goal || (latest_goal_seq_ && *latest_goal_seq_ >= step_ + 1);
+  if (command_ && goal_ready) return true;
   return published_ && now - published_at_ >= config_.lockstep_command_timeout;
 }
 
@@ -108,7 +111,7 @@ bool DroneGatewayCore::finished() const { return !finish_reason().empty(); }
 
 std::string DroneGatewayCore::finish_reason() const {
   if (backend_->collided()) return "collided";
-  if (config_.stop_when_plan_complete && plan_complete_) return "plan_complete";
+  if (config_.stop_when_plan_complete && plan_complete_seq_ && step_ >= *plan_complete_seq_) return "plan_complete";
   if (config_.max_steps > 0 && step_ >= config_.max_steps) return "max_steps";
   return "";
 }

@@ -28,8 +28,14 @@ struct DroneGatewayConfig {
   std::chrono::milliseconds lockstep_command_timeout{2000};
   /// Stop after this many steps (0: no limit).
   uint64_t max_steps = 0;
-  /// Stop once the mission reports the plan complete.
+  /// Stop once the mission reports the plan complete: after publishing the state whose seq is that of the
+  /// first goal with plan_complete (the goal's seq is the first state it applies to).
   bool stop_when_plan_complete = true;
+  /// Lockstep: advance from step k only once the goal for k+1 (a goal with seq ≥ k+1) has arrived too, or the
+  /// command timeout passed. The mission publishes goal(k+1) right after state(k), so this costs nothing, and it
+  /// makes the last step deterministic: without it, whether the plan_complete goal arrived before the gateway
+  /// checked decided whether the flight ended at one step or the next. Off for a stack without a mission.
+  bool lockstep_wait_for_goal = false;
 
   /// @throws std::invalid_argument on bad values.
   void Validate() const;
@@ -91,7 +97,8 @@ class DroneGatewayCore {
   std::optional<dynamics::State> hold_goal_;    ///< latched while consecutive fail-safes fly
   dynamics::Input last_applied_ = dynamics::Input::Zero();
   loop::CommandSource last_source_ = loop::CommandSource::kNone;
-  bool plan_complete_ = false;
+  std::optional<uint64_t> plan_complete_seq_;  ///< seq of the first plan_complete goal
+  std::optional<uint64_t> latest_goal_seq_;
 
   DroneGatewayCounters counters_;
   loop::RejectionCounter rejections_;

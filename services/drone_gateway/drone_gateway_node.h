@@ -23,10 +23,12 @@ struct DroneGatewayNodeOptions {
   std::vector<std::string> wait_for_services = {"mission", "disturbance_predictor", "policy", "safety_verifier"};
   std::chrono::milliseconds match_timeout{15000};
   /// Then wait this long before state(0). Readiness reports that a service's *readers* matched their writers;
-  /// the writers' side of the same match can follow a few ms later, and a volatile sample written before it is
-  /// lost for that reader (seen here as a step-0 `disturbance_bounds` missing at the verifier or the recorder
-  /// in about 1 of 10 lockstep flights). The settle time lets every writer of the loop finish matching.
-  std::chrono::milliseconds startup_settle{300};
+  /// the writers' side of the same match can follow a few ms later, and a sample written before it would be
+  /// lost for that reader if the topic were VOLATILE (seen as a step-0 `disturbance_bounds` missing at the
+  /// verifier or the recorder in about 1 of 10 lockstep flights). The project's QoS files make the loop topics
+  /// TRANSIENT_LOCAL with a history of 1, so a late match still delivers the last sample and no settle is
+  /// needed; the option is for QoS files without that history.
+  std::chrono::milliseconds startup_settle{0};
 };
 
 /// Wires DroneGatewayCore to DDS: publishes `state` and (simulation) `truth`, reads `command` and `goal`.

@@ -1,5 +1,6 @@
 // drone_gateway: owns the drone (the simulated Crazyflie by default), publishes `state` and `truth`, applies
 // `command` or its own fail-safe (DESIGN §1–2).
+#include <algorithm>
 #include <cmath>
 
 #include "config/scenario_loader.h"
@@ -38,6 +39,10 @@ int Main(int argc, char** argv) {
     config.dt_s = scenario.control_period_s;
     config.lqr = scenario.lqr;
     config.lockstep_command_timeout = std::chrono::milliseconds(command_timeout_ms);
+    // A stack of this project always has a mission (it publishes a goal every step); a test stack without one
+    // passes --wait-for none and flies on the command timeout's terms as before.
+    config.lockstep_wait_for_goal = !(wait_for.size() == 1 && wait_for[0] == "none") &&
+                                    std::find(wait_for.begin(), wait_for.end(), "mission") != wait_for.end();
     config.max_steps = static_cast<uint64_t>(std::ceil(scenario.max_duration_s / scenario.control_period_s));
     const Eigen::Vector3d start(scenario.flight_plan.start_xy_m.x(), scenario.flight_plan.start_xy_m.y(),
                                 scenario.sim.world.floor_z_m() + scenario.sim.drone.footprint_half_extents_m.z());

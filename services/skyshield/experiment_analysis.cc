@@ -48,7 +48,9 @@ FlightAnalysis AnalyzeFlight(const FlightRun& run, const std::vector<TimedSample
   const sim::DisturbanceEnvelope& envelope = scenario.worst_case_envelope;
   uint64_t last_version = 0;
   for (const FlightStep& step : trace.steps) {
-    if (step.command && step.command->proposal_received && a.grid.Add(step.x(0), step.x(1), step.command->safe)) {
+    // A verdict counts once a later state followed it (the last state's command is never applied, and whether
+    // it was recorded depends on timing); step.w exists exactly then.
+    if (step.w && step.command && step.command->proposal_received && a.grid.Add(step.x(0), step.x(1), step.command->safe)) {
       ++a.verdicts;
       a.safe_verdicts += step.command->safe ? 1 : 0;
     }
@@ -57,7 +59,7 @@ FlightAnalysis AnalyzeFlight(const FlightRun& run, const std::vector<TimedSample
       if (step.bounds->kind == loop::BoundsKind::kLearned) a.learned_coverage.Add(*step.w, step.bounds->lower, step.bounds->upper);
     }
     if (step.w) a.worst_case_coverage.Add(*step.w, envelope.lower, envelope.upper);
-    if (step.proposal) {
+    if (step.proposal && step.w) {  // the same rule: the last state's proposal may or may not be recorded
       a.training_steps = static_cast<int64_t>(step.proposal->policy_version);
       a.skipped_training_steps = static_cast<int64_t>(step.proposal->skipped_training_steps);
       a.training_steps_over_time.t_s.push_back(step.sim_time_s);

@@ -40,7 +40,7 @@ struct FlightAnalysis {
   SafeRatioGrid::RegionRatio canyon;         ///< grid restricted to the evaluation region
   int64_t verdicts = 0;                       ///< verdicts on proposals (all of the flight)
   int64_t safe_verdicts = 0;
-  int64_t training_steps = 0;                 ///< the policy's count at its last proposal
+  int64_t training_steps = 0;                 ///< the policy's count at its proposal for the last state but one
   int64_t skipped_training_steps = 0;
   /// Measured w_k against the bounds used for step k (all kinds), and against the worst-case envelope.
   learning::CoverageCounts coverage;

@@ -32,6 +32,10 @@ FlightMetrics ComputeFlightMetrics(const std::vector<TimedSample>& samples, int 
   std::map<uint64_t, loop::GoalSample> goals;
   std::map<uint64_t, Eigen::Vector3d> true_position;
   bool plan_complete = false;
+  uint64_t last_state_seq = 0;
+  for (const TimedSample& timed : samples) {
+    if (const auto* s = std::get_if<loop::StateSample>(&timed.sample)) last_state_seq = std::max(last_state_seq, s->seq);
+  }
   for (const TimedSample& timed : samples) {
     if (const auto* s = std::get_if<loop::StateSample>(&timed.sample)) {
       ++m.steps;
@@ -41,6 +45,9 @@ FlightMetrics ComputeFlightMetrics(const std::vector<TimedSample>& samples, int 
       goals[g->seq] = *g;
       plan_complete = plan_complete || g->plan_complete;
     } else if (const auto* c = std::get_if<loop::CommandSample>(&timed.sample)) {
+      // The command for the last state is never applied (the gateway has stopped) and whether it was
+      // recorded at all depends on timing: only commands that a later state followed count.
+      if (c->state_seq >= last_state_seq) continue;
       ++m.commands;
       m.safe += c->safe;
       m.replaced += c->source == loop::CommandSource::kBackup;

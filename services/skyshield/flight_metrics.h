@@ -20,7 +20,7 @@ struct FlightMetrics {
   double duration_s = 0.0;           ///< simulated time of the last state
   double tracking_error_m = 0.0;     ///< RMS ‖p_true − p_goal‖ over the traverse (plan indices 1 … last − 1); 0 if none
   uint64_t tracked_steps = 0;        ///< steps the tracking error is over
-  uint64_t commands = 0;
+  uint64_t commands = 0;            ///< commands a later state followed (the last state's command is never applied)
   uint64_t safe = 0;                 ///< commands whose verdict was safe (the policy's action applied)
   uint64_t replaced = 0;             ///< commands that carried the backup
   uint64_t failsafe_steps = 0;       ///< steps the gateway flew with its own fail-safe

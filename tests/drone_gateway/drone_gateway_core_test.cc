@@ -138,6 +138,48 @@ TEST_F(GatewayTest, FinishesOnPlanCompleteCollisionOrMaxSteps) {
   EXPECT_EQ(core_->finish_reason(), "collided");
 }
 
+loop::GoalSample Goal(uint64_t seq, bool plan_complete = false) {
+  loop::GoalSample g;
+  g.drone_id = "cf1";
+  g.seq = seq;
+  g.goal << 0.0, 0.0, 0.5, 0.0, 0.0, 0.0;
+  g.plan_complete = plan_complete;
+  return g;
+}
+
+TEST_F(GatewayTest, PlanCompleteTakesEffectAtTheGoalsSeq) {
+  core_->OnGoal(Goal(3, true));  // early: it applies from state 3 on
+  for (uint64_t k = 0; k < 3; ++k) {
+    EXPECT_FALSE(core_->finished()) << k;
+    core_->MarkPublished(t0_);
+    core_->OnCommand(Command(k), t0_);
+    core_->Advance(t0_);
+  }
+  EXPECT_EQ(core_->step(), 3u);
+  EXPECT_EQ(core_->finish_reason(), "plan_complete");
+}
+
+TEST(DroneGatewayLockstep, WaitsForTheNextGoalAsWellAsTheCommand) {
+  DroneGatewayConfig config;
+  config.lockstep_wait_for_goal = true;
+  config.lockstep_command_timeout = 500ms;
+  DroneGatewayCore core(config, std::make_unique<LinearBackend>());
+  const Clock::time_point t0 = Clock::now();
+  core.MarkPublished(t0);
+  core.OnCommand(Command(0), t0);
+  EXPECT_FALSE(core.ReadyToAdvance(t0 + 1ms));  // goal(1) not there yet
+  core.OnGoal(Goal(0));
+  EXPECT_FALSE(core.ReadyToAdvance(t0 + 1ms));  // the goal in force at 0 is not the one for 1
+  core.OnGoal(Goal(1));
+  EXPECT_TRUE(core.ReadyToAdvance(t0 + 1ms));
+  core.Advance(t0 + 1ms);
+  // No goal(2) ever: the command timeout still advances (with the command that arrived).
+  core.MarkPublished(t0 + 2ms);
+  core.OnCommand(Command(1), t0 + 2ms);
+  EXPECT_FALSE(core.ReadyToAdvance(t0 + 100ms));
+  EXPECT_TRUE(core.ReadyToAdvance(t0 + 502ms));
+}
+
 TEST(DroneGatewayConfig, ValidatePreconditionsThrow) {
   DroneGatewayConfig config;
   config.dt_s = -1.0;

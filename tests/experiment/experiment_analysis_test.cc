@@ -100,13 +100,14 @@ TEST_F(ExperimentAnalysisTest, FlightMeasuresByHand) {
   EXPECT_EQ(a.canyon.nonempty_cells, 25);
   EXPECT_EQ(a.canyon.verdicts, 50);
   EXPECT_NEAR(a.canyon.mean_ratio, (20 * 0.5 + 5 * 0.0) / 25.0, 1e-12);
-  EXPECT_EQ(a.verdicts, 100);
-  // Steps 1 … 99: trained at odd k (50 of them), skipped at even k (49).
-  EXPECT_EQ(a.training_steps, 50);
+  // The last state's command and proposal do not count (never applied; recorded or not by timing): 99 verdicts.
+  EXPECT_EQ(a.verdicts, 99);
+  // Proposals 1 … 98: trained at odd k (49 of them), skipped at even k (49).
+  EXPECT_EQ(a.training_steps, 49);
   EXPECT_EQ(a.skipped_training_steps, 49);
-  ASSERT_EQ(a.training_loss.value.size(), 50u);
-  EXPECT_DOUBLE_EQ(a.training_loss.value.back(), 1.0 / 50.0);
-  EXPECT_EQ(a.training_steps_over_time.value.size(), 100u);
+  ASSERT_EQ(a.training_loss.value.size(), 49u);
+  EXPECT_DOUBLE_EQ(a.training_loss.value.back(), 1.0 / 49.0);
+  EXPECT_EQ(a.training_steps_over_time.value.size(), 99u);
   // w_49 and w_50 leave ±0.01 in vy (the kick): 97 of 99 inside; the worst-case envelope holds them.
   EXPECT_EQ(a.coverage.steps, 99);
   EXPECT_EQ(a.coverage.inside_all, 97);
@@ -128,7 +129,7 @@ TEST_F(ExperimentAnalysisTest, ModeSummaryPoolsTheFlightsInOneGrid) {
   // Each region cell: 2 safe (flight a) + 1 unsafe (flight b) → 2/3.
   EXPECT_EQ(m.canyon.nonempty_cells, 25);
   EXPECT_NEAR(m.canyon.mean_ratio, 2.0 / 3.0, 1e-12);
-  EXPECT_EQ(m.verdicts, 200);
+  EXPECT_EQ(m.verdicts, 198);
   EXPECT_NEAR(m.safe_share, 0.5, 1e-12);
   EXPECT_EQ(m.training_steps, a.training_steps + b.training_steps);
   EXPECT_EQ(m.collisions, 0);

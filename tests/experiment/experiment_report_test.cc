@@ -62,9 +62,9 @@ TEST(ExperimentReportTest, WritesACompleteValidRunDirectoryFromRecordingsAlone) 
   EXPECT_EQ(summary, report.summary);
   EXPECT_DOUBLE_EQ(summary["modes"]["restrictive"]["canyon_safe_ratio"].get<double>(), 0.0);
   EXPECT_DOUBLE_EQ(summary["modes"]["learned"]["canyon_safe_ratio"].get<double>(), 0.5);
-  EXPECT_EQ(summary["modes"]["learned"]["training_steps"].get<int>(), 50);
+  EXPECT_EQ(summary["modes"]["learned"]["training_steps"].get<int>(), 49);
   EXPECT_EQ(summary["modes"]["restrictive"]["training_steps"].get<int>(), 0);
-  EXPECT_EQ(summary["modes"]["restrictive"]["skipped_training_steps"].get<int>(), 99);
+  EXPECT_EQ(summary["modes"]["restrictive"]["skipped_training_steps"].get<int>(), 98);
   EXPECT_TRUE(summary["comparison"]["learned_over_restrictive"].is_null());  // restrictive 0: no ratio
   EXPECT_EQ(summary["flights"].size(), 2u);
   EXPECT_EQ(summary["flights"][0]["rejected_samples"].get<int>(), 0);
@@ -99,7 +99,7 @@ TEST(ExperimentReportTest, TheLoaderCountsAndDropsInvalidSamples) {
   EXPECT_EQ(loaded.undecodable, 0u);
   const nlohmann::json summary = WriteExperimentReport(dir, LoadRecordingForReport).summary;
   EXPECT_EQ(summary["flights"][1]["rejected_samples"].get<int>(), poisoned);
-  EXPECT_EQ(summary["modes"]["learned"]["verdicts"].get<int>(), 100 - poisoned);
+  EXPECT_EQ(summary["modes"]["learned"]["verdicts"].get<int>(), 99 - poisoned);
 }
 
 TEST(ExperimentReportTest, AnUnusableFlightIsListedAndLeftOutTheOthersAreReported) {
