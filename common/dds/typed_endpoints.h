@@ -48,6 +48,15 @@ class TypedWriter {
     return status.current_count;
   }
 
+  /// Blocks until every matched reliable reader acknowledged every sample written, or the timeout passes
+  /// (DataWriter::wait_for_acknowledgments). A process about to exit calls it for its last samples: once the
+  /// writer is gone, a sample whose first transmission was lost can no longer be repaired.
+  bool WaitForAcknowledgments(std::chrono::milliseconds timeout) const {
+    const eprosima::fastrtps::Duration_t max_wait(static_cast<int32_t>(timeout.count() / 1000),
+                                                  static_cast<uint32_t>((timeout.count() % 1000) * 1000000));
+    return writer_->wait_for_acknowledgments(max_wait) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+  }
+
   /// Polls until at least `count` readers matched or the timeout passes.
   bool WaitForReaders(int count, std::chrono::milliseconds timeout) const {
     const auto deadline = std::chrono::steady_clock::now() + timeout;

@@ -62,6 +62,10 @@ int DroneGatewayNode::Run() {
   health_.MarkReady();  // flying: the gateway's health now reports its real status
   PublishState();
   loop_.Run();
+  // The last state and truth reach every reader (the recorder included) before the writers go away.
+  if (!state_writer_.WaitForAcknowledgments(std::chrono::seconds(1)) || !truth_writer_.WaitForAcknowledgments(std::chrono::seconds(1))) {
+    spdlog::warn("not every reader acknowledged the last state within 1 s");
+  }
   const auto& c = core_.counters();
   spdlog::info("drone gateway stopped after {} steps ({}): {} commands applied, {} fail-safe steps, {} rejected; loop latency p50 {:.0f} us p99 {:.0f} us",
                c.steps, core_.finished() ? core_.finish_reason() : "stopped", c.applied_commands, c.failsafes,

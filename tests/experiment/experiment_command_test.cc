@@ -79,7 +79,12 @@ TEST_F(ExperimentCommandTest, ShortExperimentWritesACompleteRunAndTheSameSeedGiv
   const std::string b = Experiment("b", &code);
   ASSERT_EQ(code, 0) << Slurp(b + ".log");
   const nlohmann::json summary_b = testing::CheckRunDirectory(b);
-  EXPECT_EQ(WithoutMachineDependentKeys(summary_a), WithoutMachineDependentKeys(summary_b));
+  const nlohmann::json flat_a = WithoutMachineDependentKeys(summary_a).flatten();
+  const nlohmann::json flat_b = WithoutMachineDependentKeys(summary_b).flatten();
+  for (const auto& [key, value] : flat_a.items()) {
+    EXPECT_EQ(value, flat_b.value(key, nlohmann::json())) << key;
+  }
+  EXPECT_EQ(flat_a.size(), flat_b.size());
 
   // `skyshield report` regenerates everything from the run directory alone: the same summary, timing included.
   fs::remove(fs::path(a) / "summary.json");
