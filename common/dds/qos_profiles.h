@@ -22,7 +22,8 @@ inline constexpr const char* kParticipantProfile = "skyshield_participant";
 /// "<topic>_writer" / "<topic>_reader": the per-topic profiles (DESIGN §2 table).
 std::string WriterProfile(const std::string& topic);
 std::string ReaderProfile(const std::string& topic);
-/// Deep-history readers for `skyshield record`: VOLATILE for volatile topics, TRANSIENT_LOCAL for goal/world.
+/// Deep-history readers for `skyshield record` (both TRANSIENT_LOCAL, as every topic but health now is; the
+/// durable one is kept for goal and world by name).
 inline constexpr const char* kRecordReaderProfile = "record_reader";
 inline constexpr const char* kRecordDurableReaderProfile = "record_durable_reader";
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <functional>
 #include <memory>
@@ -52,8 +53,8 @@ class TypedWriter {
   /// (DataWriter::wait_for_acknowledgments). A process about to exit calls it for its last samples: once the
   /// writer is gone, a sample whose first transmission was lost can no longer be repaired.
   bool WaitForAcknowledgments(std::chrono::milliseconds timeout) const {
-    const eprosima::fastrtps::Duration_t max_wait(static_cast<int32_t>(timeout.count() / 1000),
-                                                  static_cast<uint32_t>((timeout.count() % 1000) * 1000000));
+    const auto ms = std::max<std::chrono::milliseconds::rep>(0, timeout.count());
+    const eprosima::fastrtps::Duration_t max_wait(static_cast<int32_t>(ms / 1000), static_cast<uint32_t>((ms % 1000) * 1000000));
     return writer_->wait_for_acknowledgments(max_wait) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
   }
 

@@ -69,6 +69,12 @@ void DroneGatewayCore::OnGoal(const loop::GoalSample& goal) {
     rejections_.Count("goal", *reason);
     return;
   }
+  // The mission answers state(k) with goal(k+1): a goal beyond that is another flight's (e.g. the durable
+  // history of a mission that flew before this gateway started) and must not end or pace this one.
+  if (goal.seq > step_ + 1) {
+    rejections_.Count("goal", "goal for a future step " + std::to_string(goal.seq) + " at step " + std::to_string(step_));
+    return;
+  }
   latest_goal_seq_ = std::max(latest_goal_seq_.value_or(0), goal.seq);
   if (goal.plan_complete) plan_complete_seq_ = std::min(plan_complete_seq_.value_or(goal.seq), goal.seq);
 }

@@ -23,6 +23,7 @@ DroneGatewayNode::DroneGatewayNode(const dds::Participant::Options& participant,
                    [this](msg::Goal&& m) {
                      loop_.Post([this, s = dds::Decode(m)] {
                        core_.OnGoal(s);
+                       if (lockstep_) StepLockstep();  // the goal may be the last input step k waited for
                        StopIfFinished();
                      });
                    }),
@@ -63,7 +64,9 @@ int DroneGatewayNode::Run() {
   PublishState();
   loop_.Run();
   // The last state and truth reach every reader (the recorder included) before the writers go away.
-  if (!state_writer_.WaitForAcknowledgments(std::chrono::seconds(1)) || !truth_writer_.WaitForAcknowledgments(std::chrono::seconds(1))) {
+  const bool state_acknowledged = state_writer_.WaitForAcknowledgments(std::chrono::seconds(1));
+  const bool truth_acknowledged = truth_writer_.WaitForAcknowledgments(std::chrono::seconds(1));
+  if (!state_acknowledged || !truth_acknowledged) {
     spdlog::warn("not every reader acknowledged the last state within 1 s");
   }
   const auto& c = core_.counters();

@@ -11,8 +11,9 @@
 
 namespace skyshield::cli {
 
-/// One reader per topic of the system, for the tools that watch everything (`skyshield record`, `top`): volatile
-/// topics with the record profile, goal and world durable (so their last samples before the tool joined arrive),
+/// One reader per topic of the system, for the tools that watch everything (`skyshield record`, `top`): the loop
+/// topics with the record profile, goal and world with the durable one (TRANSIENT_LOCAL both: the last samples
+/// published before the tool joined arrive),
 /// health with its own BEST_EFFORT profile (a RELIABLE reader would never match its writers). Every sample goes
 /// to `handler.OnMessage<PubSubType>(topic, message)`, on a Fast DDS thread.
 template <typename Handler>

@@ -250,6 +250,7 @@ int RunExperiment(const ExperimentOptions& options, std::ostream& out, std::ostr
       stack_options.rt_priority = options.rt_priority;
       stack_options.log_dir = (run_dir / "logs" / name).string();
       stack_options.record_path = (run_dir / run.recording).string();
+      stack_options.extra_state_readers = options.progress ? 1 : 0;  // the progress monitor's
       progress.BeginFlight(mode, i + 1, flights, number, total, run.seed, plan_length);
       const FlightOutcome outcome = FlyOnce(stack_options, options, qos_path, flight_timeout, progress, out);
       if (!outcome.services_ok) {

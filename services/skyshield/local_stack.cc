@@ -68,19 +68,29 @@ std::vector<std::string> LocalStack::ServiceArgs(const std::string& name) const 
   const auto has_extra = [&](const char* flag) {
     return extra != options_.extra_args.end() && std::find(extra->second.begin(), extra->second.end(), flag) != extra->second.end();
   };
-  // With a recorder, state(0) also waits for it (its readiness and its state reader), so that the recording
-  // holds the flight from its first step.
-  if (name == "drone_gateway" && !options_.record_path.empty() && !has_extra("--wait-for") && !has_extra("--wait-readers")) {
-    std::vector<std::string> wait_for;
+  // With a recorder, state(0) also waits for it (its readiness and its state reader), then 200 ms more: its
+  // readiness proves its readers matched, and a writer's side of the match (which decides whether a sample
+  // reaches it) can trail by a few ms, while a history of 1 keeps only the newest sample of a topic.
+  if (name == "drone_gateway") {
+    std::vector<std::string> services;
     for (const std::string& service : options_.services) {
-      if (service != "drone_gateway") wait_for.push_back(service);
+      if (service != "drone_gateway") services.push_back(service);
     }
-    args.push_back("--wait-readers");
-    args.push_back(std::to_string(wait_for.size() + 1));
-    std::string joined = "record";
-    for (const std::string& service : wait_for) joined += "," + service;
-    args.push_back("--wait-for");
-    args.push_back(joined);
+    const bool recording = !options_.record_path.empty();
+    if (!has_extra("--wait-readers")) {
+      args.push_back("--wait-readers");
+      args.push_back(std::to_string(services.size() + (recording ? 1 : 0) + static_cast<size_t>(std::max(0, options_.extra_state_readers))));
+    }
+    if (recording && !has_extra("--wait-for")) {
+      std::string joined = "record";
+      for (const std::string& service : services) joined += "," + service;
+      args.push_back("--wait-for");
+      args.push_back(joined);
+    }
+    if (recording && !has_extra("--startup-settle-ms")) {
+      args.push_back("--startup-settle-ms");
+      args.push_back("200");
+    }
   }
   if (extra != options_.extra_args.end()) args.insert(args.end(), extra->second.begin(), extra->second.end());
   return args;

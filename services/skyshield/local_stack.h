@@ -26,6 +26,9 @@ struct LocalStackOptions {
   std::string record_path;        ///< if set, `skyshield record` runs beside the services into this file
   std::string bin_dir;            ///< where the service executables are; empty: next to this executable
   std::vector<std::string> services = {"mission", "disturbance_predictor", "policy", "safety_verifier", "drone_gateway"};
+  /// State readers outside the stack that the gateway should wait for too (e.g. the experiment's progress
+  /// monitor), on top of the services' and the recorder's.
+  int extra_state_readers = 0;
   /// Extra arguments per service name (e.g. {"drone_gateway", {"--command-timeout-ms", "20"}}).
   std::map<std::string, std::vector<std::string>> extra_args;
 };

@@ -148,8 +148,9 @@ loop::GoalSample Goal(uint64_t seq, bool plan_complete = false) {
 }
 
 TEST_F(GatewayTest, PlanCompleteTakesEffectAtTheGoalsSeq) {
-  core_->OnGoal(Goal(3, true));  // early: it applies from state 3 on
   for (uint64_t k = 0; k < 3; ++k) {
+    EXPECT_FALSE(core_->finished()) << k;
+    core_->OnGoal(Goal(k + 1, k + 1 == 3));  // the mission's answer to state(k); the last applies from state 3 on
     EXPECT_FALSE(core_->finished()) << k;
     core_->MarkPublished(t0_);
     core_->OnCommand(Command(k), t0_);
@@ -157,6 +158,20 @@ TEST_F(GatewayTest, PlanCompleteTakesEffectAtTheGoalsSeq) {
   }
   EXPECT_EQ(core_->step(), 3u);
   EXPECT_EQ(core_->finish_reason(), "plan_complete");
+}
+
+TEST_F(GatewayTest, AGoalBeyondTheNextStepIsAnotherFlightsAndRejected) {
+  // E.g. the durable goal history of a mission that flew before this gateway started: plan_complete at 500.
+  core_->OnGoal(Goal(500, true));
+  EXPECT_EQ(core_->rejections().count("goal"), 1u);
+  core_->OnGoal(Goal(1));  // goal(k+1) for state 0: in order
+  EXPECT_EQ(core_->rejections().count("goal"), 1u);
+  for (uint64_t k = 0; k < 3; ++k) {
+    core_->MarkPublished(t0_);
+    core_->OnCommand(Command(k), t0_);
+    core_->Advance(t0_);
+  }
+  EXPECT_FALSE(core_->finished());
 }
 
 TEST(DroneGatewayLockstep, WaitsForTheNextGoalAsWellAsTheCommand) {
