@@ -44,13 +44,17 @@ FlightAnalysis AnalyzeFlight(const FlightRun& run, const std::vector<TimedSample
                              const config::Scenario& scenario) {
   FlightAnalysis a;
   a.run = run;
-  a.metrics = ComputeFlightMetrics(samples, mission::FlightPlan(scenario.flight_plan).plan_length());
+  FlightTimings timings;
+  a.metrics = ComputeFlightMetrics(samples, mission::FlightPlan(scenario.flight_plan).plan_length(), &timings);
+  a.verify_time_us = std::move(timings.verify_time_us);
+  a.loop_latency_ms = std::move(timings.loop_latency_ms);
   const sim::DisturbanceEnvelope& envelope = scenario.worst_case_envelope;
   uint64_t last_version = 0;
   for (const FlightStep& step : trace.steps) {
-    // A verdict counts once a later state followed it (the last state's command is never applied, and whether
-    // it was recorded depends on timing); step.w exists exactly then.
-    if (step.w && step.command && step.command->proposal_received && a.grid.Add(step.x(0), step.x(1), step.command->safe)) {
+    // A verdict counts once a later state followed it, as in ComputeFlightMetrics: the last state's command is
+    // never applied, and whether it was recorded depends on timing.
+    const bool followed = step.seq < trace.steps.back().seq;
+    if (followed && step.command && step.command->proposal_received && a.grid.Add(step.x(0), step.x(1), step.command->safe)) {
       ++a.verdicts;
       a.safe_verdicts += step.command->safe ? 1 : 0;
     }
@@ -59,7 +63,7 @@ FlightAnalysis AnalyzeFlight(const FlightRun& run, const std::vector<TimedSample
       if (step.bounds->kind == loop::BoundsKind::kLearned) a.learned_coverage.Add(*step.w, step.bounds->lower, step.bounds->upper);
     }
     if (step.w) a.worst_case_coverage.Add(*step.w, envelope.lower, envelope.upper);
-    if (step.proposal && step.w) {  // the same rule: the last state's proposal may or may not be recorded
+    if (step.proposal && followed) {  // the same rule: the last state's proposal may or may not be recorded
       a.training_steps = static_cast<int64_t>(step.proposal->policy_version);
       a.skipped_training_steps = static_cast<int64_t>(step.proposal->skipped_training_steps);
       a.training_steps_over_time.t_s.push_back(step.sim_time_s);
@@ -72,9 +76,6 @@ FlightAnalysis AnalyzeFlight(const FlightRun& run, const std::vector<TimedSample
       }
     }
   }
-  FlightTimings timings = CollectFlightTimings(samples);
-  a.verify_time_us = std::move(timings.verify_time_us);
-  a.loop_latency_ms = std::move(timings.loop_latency_ms);
   a.canyon = a.grid.InRegion(EvaluationRegionOf(scenario));
   return a;
 }

@@ -23,6 +23,7 @@
 #include "experiment_progress.h"
 #include "local_stack.h"
 #include "mission/flight_plan.h"
+#include "recording_codec.h"
 #include "report_command.h"
 #include "util/input_error.h"
 
@@ -273,7 +274,7 @@ int RunExperiment(const ExperimentOptions& options, std::ostream& out, std::ostr
   }
   ExperimentReport report;
   try {
-    report = WriteExperimentReport(run_dir.string(), LoadRecordingForReport);
+    report = WriteExperimentReport(run_dir.string(), LoadValidatedRecording);
   } catch (const std::exception& e) {
     err << "skyshield experiment: report: " << e.what() << '\n';
     return kExitFailure;

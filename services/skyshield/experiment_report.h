@@ -11,17 +11,6 @@
 
 namespace skyshield::cli {
 
-/// One recording's samples that decoded and passed validation, in receive order, and what was dropped.
-struct LoadedRecording {
-  std::vector<TimedSample> samples;
-  uint64_t undecodable = 0;      ///< bytes that are not a sample of their topic
-  uint64_t rejected = 0;         ///< decoded samples that failed validation (loop::Check*) or of another drone
-  uint64_t corrupt_records = 0;  ///< records that failed their CRC or did not parse (skipped by the reader)
-  std::string end = "clean";     ///< clean | truncated | unreadable (common/recording RecordingEnd)
-  std::string drone_id;          ///< the header's
-  std::string mode;              ///< the header's: restrictive | learned | unspecified
-  uint64_t seed = 0;             ///< the header's simulation seed
-};
 /// Reads one recording of a flight of `scenario` (validation uses its input box). @throws std::runtime_error if
 /// it cannot.
 using RecordingLoader = std::function<LoadedRecording(const std::string& path, const config::Scenario& scenario)>;

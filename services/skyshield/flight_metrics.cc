@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <utility>
 
 #include "util/latency_stats.h"
 
@@ -26,7 +27,7 @@ FlightTimings CollectFlightTimings(const std::vector<TimedSample>& samples) {
   return t;
 }
 
-FlightMetrics ComputeFlightMetrics(const std::vector<TimedSample>& samples, int plan_length) {
+FlightMetrics ComputeFlightMetrics(const std::vector<TimedSample>& samples, int plan_length, FlightTimings* timings_out) {
   FlightMetrics m;
   m.min_clearance_m = std::numeric_limits<double>::infinity();
   std::map<uint64_t, loop::GoalSample> goals;
@@ -74,11 +75,12 @@ FlightMetrics ComputeFlightMetrics(const std::vector<TimedSample>& samples, int 
   }
   m.tracking_error_m = tracked > 0 ? std::sqrt(squares / static_cast<double>(tracked)) : 0.0;
   m.tracked_steps = tracked;
-  const FlightTimings timings = CollectFlightTimings(samples);
+  FlightTimings timings = CollectFlightTimings(samples);
   m.verify_time_us_p50 = util::NearestRankPercentile(timings.verify_time_us, 50);
   m.verify_time_us_p99 = util::NearestRankPercentile(timings.verify_time_us, 99);
   m.loop_latency_ms_p50 = util::NearestRankPercentile(timings.loop_latency_ms, 50);
   m.loop_latency_ms_p99 = util::NearestRankPercentile(timings.loop_latency_ms, 99);
+  if (timings_out != nullptr) *timings_out = std::move(timings);
   return m;
 }
 

@@ -42,7 +42,8 @@ FlightTimings CollectFlightTimings(const std::vector<TimedSample>& samples);
 /// @param samples      the flight's samples of one drone, in receive order.
 /// @param plan_length  goals of the flight plan (take-off, traverse goals, landing): the traverse is
 ///                     plan indices 1 … plan_length − 2.
-FlightMetrics ComputeFlightMetrics(const std::vector<TimedSample>& samples, int plan_length);
+/// @param timings      if given, receives the per-command timings the percentiles were computed from.
+FlightMetrics ComputeFlightMetrics(const std::vector<TimedSample>& samples, int plan_length, FlightTimings* timings = nullptr);
 
 nlohmann::json FlightMetricsToJson(const FlightMetrics& metrics);
 

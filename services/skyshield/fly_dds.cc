@@ -11,7 +11,6 @@
 #include "flight_metrics.h"
 #include "local_stack.h"
 #include "mission/flight_plan.h"
-#include "recording/recording_reader.h"
 #include "recording_codec.h"
 #include "util/input_error.h"
 
@@ -67,18 +66,14 @@ int RunFlyThroughServices(const FlyCommandOptions& options, std::ostream& out, s
   services_ok = services_ok && gateway_finished;
   for (const auto& exit : stack.Stop()) services_ok = services_ok && exit.status == 0;
 
-  recording::RecordingContents contents;
+  LoadedRecording loaded;
   try {
-    contents = recording::ReadRecording(recording_path);
+    loaded = LoadValidatedRecording(recording_path, scenario);
   } catch (const std::exception& e) {
     err << "skyshield fly: no readable recording: " << e.what() << " (logs in " << stack.log_dir() << ")\n";
     return kExitFailure;
   }
-  std::vector<TimedSample> samples;
-  for (const auto& recorded_sample : contents.samples) {
-    std::string error;
-    if (auto sample = DecodeRecordedSample(recorded_sample, &error)) samples.push_back(TimedSample{std::move(*sample), recorded_sample.receive_time_ns()});
-  }
+  const std::vector<TimedSample>& samples = loaded.samples;
   const FlightMetrics metrics = ComputeFlightMetrics(samples, mission::FlightPlan(scenario.flight_plan).plan_length());
   nlohmann::json summary = FlightMetricsToJson(metrics);
   summary["scenario"] = scenario.name;
@@ -91,6 +86,8 @@ int RunFlyThroughServices(const FlyCommandOptions& options, std::ostream& out, s
   summary["wall_time_s"] = wall_s;
   summary["steps_per_s"] = wall_s > 0.0 ? static_cast<double>(metrics.steps) / wall_s : 0.0;
   summary["recording"] = recording_path;
+  summary["rejected_samples"] = loaded.rejected;
+  summary["undecodable_samples"] = loaded.undecodable;
   summary["log_dir"] = stack.log_dir();
   out << summary.dump() << '\n';
   return metrics.completed && services_ok ? kExitOk : kExitFailure;

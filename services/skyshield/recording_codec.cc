@@ -3,6 +3,8 @@
 #include "dds/codec.h"
 #include "dds/health_publisher.h"
 #include "dds/qos_profiles.h"
+#include "loop/loop_validation.h"
+#include "recording/recording_reader.h"
 #include "recording/recording_format.h"
 
 namespace skyshield::cli {
@@ -111,6 +113,57 @@ std::optional<LoopSample> DecodeRecordedSample(const recording::proto::RecordedS
   if (topic == dds::kWorldTopic) return DecodeAs<msg::WorldPubSubType>(sample, error);
   if (topic == dds::kTruthTopic) return DecodeAs<msg::TruthPubSubType>(sample, error);
   return DecodeAs<msg::HealthPubSubType>(sample, error);
+}
+
+namespace {
+
+std::optional<std::string> Check(const LoopSample& sample, const std::string& drone, const config::Scenario& scenario) {
+  return std::visit(
+      [&](const auto& s) -> std::optional<std::string> {
+        using T = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<T, loop::StateSample>) return loop::CheckState(s, drone);
+        if constexpr (std::is_same_v<T, loop::GoalSample>) return loop::CheckGoal(s, drone);
+        if constexpr (std::is_same_v<T, loop::ProposalSample>) return loop::CheckProposal(s, drone);
+        if constexpr (std::is_same_v<T, loop::BoundsSample>) return loop::CheckBounds(s, drone);
+        if constexpr (std::is_same_v<T, loop::CommandSample>) {
+          return loop::CheckCommand(s, drone, scenario.quadrotor.InputLower(), scenario.quadrotor.InputUpper());
+        }
+        if constexpr (std::is_same_v<T, loop::WorldSample>) return loop::CheckWorld(s, drone);
+        if constexpr (std::is_same_v<T, loop::TruthSample>) return loop::CheckTruth(s, drone);
+        return std::nullopt;  // health: counters and text, not used for measures
+      },
+      sample);
+}
+
+}  // namespace
+
+LoadedRecording LoadValidatedRecording(const std::string& path, const config::Scenario& scenario) {
+  const recording::RecordingContents contents = recording::ReadRecording(path);
+  LoadedRecording loaded;
+  loaded.corrupt_records = contents.corrupt_records;
+  loaded.end = contents.end == recording::RecordingEnd::kTruncated    ? "truncated"
+               : contents.end == recording::RecordingEnd::kUnreadable ? "unreadable"
+                                                                       : "clean";
+  loaded.drone_id = contents.header.drone_id();
+  loaded.mode = contents.header.mode() == recording::proto::SHIELD_MODE_RESTRICTIVE ? "restrictive"
+                : contents.header.mode() == recording::proto::SHIELD_MODE_LEARNED   ? "learned"
+                                                                                     : "unspecified";
+  loaded.seed = contents.header.seed();
+  for (const auto& recorded : contents.samples) {
+    std::string error;
+    auto sample = DecodeRecordedSample(recorded, &error);
+    if (!sample) {
+      ++loaded.undecodable;
+      continue;
+    }
+    // The header names the run's drone; samples of any other drone on the domain are not this flight's.
+    if (Check(*sample, loaded.drone_id, scenario)) {
+      ++loaded.rejected;
+      continue;
+    }
+    loaded.samples.push_back(TimedSample{std::move(*sample), recorded.receive_time_ns()});
+  }
+  return loaded;
 }
 
 }  // namespace skyshield::cli

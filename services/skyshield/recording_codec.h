@@ -9,6 +9,7 @@
 
 #include "dds/msg/skyshieldPubSubTypes.h"
 #include "recording/proto/recording.pb.h"
+#include "config/scenario.h"
 #include "recording_samples.h"
 
 // Between a recording's samples (common/recording: topic, type name, opaque CDR bytes) and the DDS-free
@@ -65,5 +66,12 @@ recording::proto::RecordedSample EncodeRecordedSample(const LoopSample& sample, 
 /// a type name that is not the topic's, or CDR bytes that do not deserialize. Decoding never validates:
 /// pass the result through loop::Check* (the services' cores do) before trusting it.
 std::optional<LoopSample> DecodeRecordedSample(const recording::proto::RecordedSample& sample, std::string* error);
+
+/// Reads a recording of a flight of `scenario` for the tools that compute measures from it (`skyshield fly
+/// --stack dds`, `report`, `experiment`): every sample decoded (DecodeRecordedSample) and validated as the
+/// services validate it (loop::Check*, the drone the header names, the scenario's input box); what fails is
+/// counted, not used.
+/// @throws std::runtime_error if the file cannot be read as a recording.
+LoadedRecording LoadValidatedRecording(const std::string& path, const config::Scenario& scenario);
 
 }  // namespace skyshield::cli

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "loop/loop_messages.h"
 
@@ -27,6 +28,17 @@ struct TimedSample {
   int64_t receive_time_ns = 0;
 };
 
+/// One recording's samples that decoded and passed validation, in receive order, and what was dropped.
+struct LoadedRecording {
+  std::vector<TimedSample> samples;
+  uint64_t undecodable = 0;      ///< bytes that are not a sample of their topic
+  uint64_t rejected = 0;         ///< decoded samples that failed validation (loop::Check*) or of another drone
+  uint64_t corrupt_records = 0;  ///< records that failed their CRC or did not parse (skipped by the reader)
+  std::string end = "clean";     ///< clean | truncated | unreadable (common/recording RecordingEnd)
+  std::string drone_id;          ///< the header's
+  std::string mode;              ///< the header's: restrictive | learned | unspecified
+  uint64_t seed = 0;             ///< the header's simulation seed
+};
 /// The topic a sample travels on (the names of common/dds/qos_profiles.h: "state", "goal", "action_proposal",
 /// "disturbance_bounds", "command", "world", "truth", "health").
 const char* TopicOf(const LoopSample& sample);

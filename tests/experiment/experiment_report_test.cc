@@ -57,7 +57,7 @@ std::string MakeRunDirectory(const std::string& name) {
 
 TEST(ExperimentReportTest, WritesACompleteValidRunDirectoryFromRecordingsAlone) {
   const std::string dir = MakeRunDirectory("report_complete");
-  const ExperimentReport report = WriteExperimentReport(dir, LoadRecordingForReport);
+  const ExperimentReport report = WriteExperimentReport(dir, LoadValidatedRecording);
   const nlohmann::json summary = testing::CheckRunDirectory(dir);
   EXPECT_EQ(summary, report.summary);
   EXPECT_DOUBLE_EQ(summary["modes"]["restrictive"]["canyon_safe_ratio"].get<double>(), 0.0);
@@ -74,10 +74,10 @@ TEST(ExperimentReportTest, WritesACompleteValidRunDirectoryFromRecordingsAlone) 
 
 TEST(ExperimentReportTest, RegeneratingGivesTheSameSummaryAndPage) {
   const std::string dir = MakeRunDirectory("report_twice");
-  const ExperimentReport first = WriteExperimentReport(dir, LoadRecordingForReport);
+  const ExperimentReport first = WriteExperimentReport(dir, LoadValidatedRecording);
   std::ifstream page_in(dir + "/index.html");
   const std::string page((std::istreambuf_iterator<char>(page_in)), {});
-  const ExperimentReport second = WriteExperimentReport(dir, LoadRecordingForReport);
+  const ExperimentReport second = WriteExperimentReport(dir, LoadValidatedRecording);
   EXPECT_EQ(first.summary, second.summary);
   EXPECT_EQ(RenderExperimentPage(second.summary), page);
 }
@@ -94,10 +94,10 @@ TEST(ExperimentReportTest, TheLoaderCountsAndDropsInvalidSamples) {
     }
   }
   WriteRecording(dir + "/recordings/learned-1.skyrec", samples, "learned");
-  const LoadedRecording loaded = LoadRecordingForReport(dir + "/recordings/learned-1.skyrec", scenario);
+  const LoadedRecording loaded = LoadValidatedRecording(dir + "/recordings/learned-1.skyrec", scenario);
   EXPECT_EQ(loaded.rejected, static_cast<uint64_t>(poisoned));
   EXPECT_EQ(loaded.undecodable, 0u);
-  const nlohmann::json summary = WriteExperimentReport(dir, LoadRecordingForReport).summary;
+  const nlohmann::json summary = WriteExperimentReport(dir, LoadValidatedRecording).summary;
   EXPECT_EQ(summary["flights"][1]["rejected_samples"].get<int>(), poisoned);
   EXPECT_EQ(summary["modes"]["learned"]["verdicts"].get<int>(), 99 - poisoned);
 }
@@ -105,7 +105,7 @@ TEST(ExperimentReportTest, TheLoaderCountsAndDropsInvalidSamples) {
 TEST(ExperimentReportTest, AnUnusableFlightIsListedAndLeftOutTheOthersAreReported) {
   const std::string dir = MakeRunDirectory("report_unusable");
   fs::remove(dir + "/recordings/learned-1.skyrec");
-  const nlohmann::json summary = WriteExperimentReport(dir, LoadRecordingForReport).summary;
+  const nlohmann::json summary = WriteExperimentReport(dir, LoadValidatedRecording).summary;
   testing::CheckRunDirectory(dir);
   EXPECT_TRUE(summary["modes"].contains("restrictive"));
   EXPECT_FALSE(summary["modes"].contains("learned"));
@@ -119,11 +119,11 @@ TEST(ExperimentReportTest, ARecordingWhoseHeaderDisagreesWithTheManifestIsNotUse
   const config::Scenario scenario = testing::SmallCanyon();
   // The learned slot holds a restrictive flight (e.g. a recording copied over the wrong one).
   WriteRecording(dir + "/recordings/learned-1.skyrec", MakeSyntheticFlight(SyntheticFlightSpec{}, scenario), "restrictive");
-  nlohmann::json summary = WriteExperimentReport(dir, LoadRecordingForReport).summary;
+  nlohmann::json summary = WriteExperimentReport(dir, LoadValidatedRecording).summary;
   EXPECT_FALSE(summary["flights"][1]["usable"].get<bool>());
   EXPECT_NE(summary["flights"][1]["problem"].get<std::string>().find("mode restrictive"), std::string::npos);
   WriteRecording(dir + "/recordings/learned-1.skyrec", MakeSyntheticFlight(SyntheticFlightSpec{}, scenario), "learned", 2);
-  summary = WriteExperimentReport(dir, LoadRecordingForReport).summary;
+  summary = WriteExperimentReport(dir, LoadValidatedRecording).summary;
   EXPECT_NE(summary["flights"][1]["problem"].get<std::string>().find("seed 2"), std::string::npos);
 }
 
@@ -137,9 +137,9 @@ TEST(ExperimentReportTest, SamplesOfAnotherDroneAreRejectedNotMixedIn) {
   const std::vector<TimedSample> mine = MakeSyntheticFlight(SyntheticFlightSpec{}, scenario);
   samples.insert(samples.end(), mine.begin(), mine.end());
   WriteRecording(dir + "/recordings/learned-1.skyrec", samples, "learned");
-  const LoadedRecording loaded = LoadRecordingForReport(dir + "/recordings/learned-1.skyrec", scenario);
+  const LoadedRecording loaded = LoadValidatedRecording(dir + "/recordings/learned-1.skyrec", scenario);
   EXPECT_EQ(loaded.rejected, samples.size() - mine.size());
-  const nlohmann::json summary = WriteExperimentReport(dir, LoadRecordingForReport).summary;
+  const nlohmann::json summary = WriteExperimentReport(dir, LoadValidatedRecording).summary;
   EXPECT_DOUBLE_EQ(summary["modes"]["learned"]["canyon_safe_ratio"].get<double>(), 1.0);  // cf1's verdicts only
 }
 
@@ -147,7 +147,7 @@ TEST(ExperimentReportTest, BadRunDirectoriesAreClearErrors) {
   const std::string dir = MakeRunDirectory("report_bad");
   fs::remove(dir + "/recordings/learned-1.skyrec");
   fs::remove(dir + "/recordings/restrictive-1.skyrec");
-  EXPECT_THROW(WriteExperimentReport(dir, LoadRecordingForReport), std::runtime_error);  // no usable flight
+  EXPECT_THROW(WriteExperimentReport(dir, LoadValidatedRecording), std::runtime_error);  // no usable flight
   std::ostringstream out, err;
   EXPECT_EQ(RunReportCommand(dir, out, err), 1);
   EXPECT_NE(err.str().find("no usable flight"), std::string::npos) << err.str();
@@ -163,7 +163,7 @@ TEST(ExperimentReportTest, BadRunDirectoriesAreClearErrors) {
 TEST(ExperimentPageTest, EscapesEverythingItQuotes) {
   EXPECT_EQ(HtmlEscape("<a href=\"x\">&'</a>"), "&lt;a href=&quot;x&quot;&gt;&amp;&#39;&lt;/a&gt;");
   const std::string dir = MakeRunDirectory("report_escape");
-  nlohmann::json summary = WriteExperimentReport(dir, LoadRecordingForReport).summary;
+  nlohmann::json summary = WriteExperimentReport(dir, LoadValidatedRecording).summary;
   summary["scenario"] = "<script>alert(1)</script>";
   const std::string page = RenderExperimentPage(summary);
   EXPECT_EQ(page.find("<script>"), std::string::npos);
