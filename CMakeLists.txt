@@ -13,8 +13,18 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(SKYSHIELD_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
+# Warnings are errors in every build, so that the main job and the test command share one build tree (a
+# different flag would change the cache and rebuild everything). -DSKYSHIELD_WERROR=OFF for experiments.
+option(SKYSHIELD_WERROR "Treat compiler warnings as errors" ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
+# ccache (Debian package, installed by deploy/setup.sh) makes rebuilds and fresh clones on the same machine fast.
+find_program(SKYSHIELD_CCACHE ccache)
+if(SKYSHIELD_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  # Paths relative to the source tree, so that two checkouts of the project share cache entries.
+  set(launcher env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} ${SKYSHIELD_CCACHE})
+  set(CMAKE_C_COMPILER_LAUNCHER ${launcher})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${launcher})
+endif()
 if(SKYSHIELD_WERROR)
   add_compile_options(-Werror)
 endif()

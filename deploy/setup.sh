@@ -5,6 +5,7 @@ set -euo pipefail
 
 PACKAGES=(
   build-essential cmake pkg-config          # compiler and build
+  ccache                                    # compiler cache: rebuilds and fresh clones on one machine
   libeigen3-dev                             # linear algebra (zonotopes, dynamics, learners)
   libprotobuf-dev protobuf-compiler         # scenario files, recordings, checkpoints
   libspdlog-dev libfmt-dev                  # logging
