@@ -1,7 +1,9 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "control/lqr_backup_controller.h"
@@ -27,6 +29,8 @@ enum class ShieldMode {
 
 /// "restrictive" or "learned".
 const char* ShieldModeName(ShieldMode mode);
+/// Inverse of ShieldModeName: kRestrictive for "restrictive", kLearned for "learned", nothing otherwise.
+std::optional<ShieldMode> ShieldModeFromName(std::string_view name);
 
 struct ScenarioSeeds {
   std::uint64_t simulation = 1;

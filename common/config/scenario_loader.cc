@@ -14,6 +14,7 @@
 
 #include "util/input_error.h"
 #include "util/json_fields.h"
+#include "util/math_constants.h"
 
 namespace skyshield::config {
 namespace {
@@ -22,7 +23,7 @@ using util::IndexPath;
 using util::InputError;
 using util::JoinPath;
 
-constexpr double kPi = 3.14159265358979323846;
+using util::kPi;
 // The RK4 integration must run at >= 500 Hz (DESIGN §6).
 constexpr double kMaxSubstepS = 1.0 / 500.0;
 
@@ -594,6 +595,12 @@ void ReadEnvelope(const proto::Scenario& s, bool require_envelope, Scenario* out
 
 const char* ShieldModeName(ShieldMode mode) {
   return mode == ShieldMode::kRestrictive ? "restrictive" : "learned";
+}
+
+std::optional<ShieldMode> ShieldModeFromName(std::string_view name) {
+  if (name == "restrictive") return ShieldMode::kRestrictive;
+  if (name == "learned") return ShieldMode::kLearned;
+  return std::nullopt;
 }
 
 sim::FlightSetup Scenario::MakeFlightSetup() const {

@@ -245,7 +245,7 @@ int RunExperiment(const ExperimentOptions& options, std::ostream& out, std::ostr
       stack_options.scenario_path = (run_dir / "scenario.textproto").string();
       stack_options.domain_id = options.domain_id;
       stack_options.qos = options.qos;
-      stack_options.mode = mode;
+      stack_options.mode = *config::ShieldModeFromName(mode);
       stack_options.seed = run.seed;
       stack_options.lockstep = !options.real_time;
       stack_options.rt_priority = options.rt_priority;

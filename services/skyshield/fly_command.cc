@@ -10,6 +10,7 @@
 #include "config/scenario_loader.h"
 #include "exit_codes.h"
 #include "fly_dds.h"
+#include "mode_option.h"
 #include "sim/closed_loop_flight.h"
 #include "util/input_error.h"
 
@@ -202,9 +203,7 @@ void AddFlyCommand(CLI::App& app) {
   fly->add_option("--stack", options->stack, "inprocess, or dds: through the five services (skyshield up)")
       ->check(CLI::IsMember({"inprocess", "dds"}))
       ->capture_default_str();
-  fly->add_option("--mode", options->mode, "--stack dds: learned or restrictive shield")
-      ->check(CLI::IsMember({"learned", "restrictive"}))
-      ->capture_default_str();
+  AddShieldModeOption(*fly, options->mode, "--stack dds: learned or restrictive shield; default: the scenario's mode");
   fly->add_option("--domain", options->domain_id, "--stack dds: DDS domain id")->check(CLI::Range(0, 232))->capture_default_str();
   fly->add_flag("--real-time", options->real_time, "--stack dds: 50 Hz wall clock instead of lockstep");
   fly->add_option("--rt-priority", options->rt_priority, "--stack dds: run the services SCHED_FIFO at this priority (root)")

@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include "config/scenario.h"
+
 namespace skyshield::cli {
 
 /// Options of `skyshield fly`.
@@ -24,7 +26,7 @@ struct FlyCommandOptions {
   /// "inprocess" (the simulation and the controller in this process) or "dds" (through the five services).
   std::string stack = "inprocess";
   /// --stack dds: shield mode, DDS domain, timing, recording and logs.
-  std::string mode = "learned";
+  std::optional<config::ShieldMode> mode;  ///< unset: the scenario's mode
   int domain_id = 0;
   bool real_time = false;
   int rt_priority = 0;
@@ -49,3 +51,4 @@ int RunFlyCommand(const FlyCommandOptions& options, std::ostream& out, std::ostr
 void AddFlyCommand(CLI::App& app);
 
 }  // namespace skyshield::cli
+

@@ -27,7 +27,7 @@ int RunFlyThroughServices(const FlyCommandOptions& options, std::ostream& out, s
   LocalStackOptions stack_options;
   stack_options.scenario_path = options.scenario_path;
   stack_options.domain_id = options.domain_id;
-  stack_options.mode = options.mode;
+  stack_options.mode = options.mode ? *options.mode : scenario.mode;
   stack_options.seed = options.seed;
   stack_options.lockstep = !options.real_time;
   stack_options.rt_priority = options.rt_priority;
@@ -78,7 +78,7 @@ int RunFlyThroughServices(const FlyCommandOptions& options, std::ostream& out, s
   nlohmann::json summary = FlightMetricsToJson(metrics);
   summary["scenario"] = scenario.name;
   summary["stack"] = "dds";
-  summary["mode"] = options.mode;
+  summary["mode"] = config::ShieldModeName(stack_options.mode);
   summary["timing"] = options.real_time ? "real_time" : "lockstep";
   summary["seed"] = options.seed ? *options.seed : scenario.seeds.simulation;
   summary["services_ok"] = services_ok;

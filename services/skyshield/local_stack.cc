@@ -36,9 +36,6 @@ std::string ServiceExecutable(const std::string& name, const std::string& bin_di
 }
 
 LocalStack::LocalStack(LocalStackOptions options) : options_(std::move(options)) {
-  if (options_.mode != "learned" && options_.mode != "restrictive") {
-    throw std::invalid_argument("mode must be learned or restrictive, got '" + options_.mode + "'");
-  }
   if (options_.log_dir.empty()) {
     std::string pattern = (std::filesystem::temp_directory_path() / "skyshield-up-XXXXXX").string();
     if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("cannot create a log directory");
@@ -55,7 +52,9 @@ std::vector<std::string> LocalStack::ServiceArgs(const std::string& name) const 
   std::vector<std::string> args = {"--scenario", options_.scenario_path, "--drone-id", options_.drone_id,
                                    "--domain", std::to_string(options_.domain_id), "--qos", options_.qos,
                                    "--log-level", options_.log_level, options_.lockstep ? "--lockstep" : "--real-time"};
-  if (name == "disturbance_predictor" && options_.mode == "restrictive") args.push_back("--restrictive");
+  if (name == "disturbance_predictor") {
+    args.push_back(options_.mode == config::ShieldMode::kRestrictive ? "--restrictive" : "--learned");
+  }
   if (options_.rt_priority > 0) {
     args.push_back("--rt-priority");
     args.push_back(std::to_string(options_.rt_priority));
@@ -112,7 +111,7 @@ void LocalStack::Start() {
     spec.executable = ServiceExecutable("skyshield", options_.bin_dir);
     spec.args = {"record", "--scenario", options_.scenario_path, "--out", options_.record_path, "--domain",
                  std::to_string(options_.domain_id), "--drone-id", options_.drone_id, "--qos", options_.qos,
-                 "--mode", options_.mode, "--until-complete", options_.lockstep ? "--lockstep" : "--real-time",
+                 "--mode", config::ShieldModeName(options_.mode), "--until-complete", options_.lockstep ? "--lockstep" : "--real-time",
                  "--announce-ready"};
     if (options_.seed) {
       spec.args.push_back("--seed");

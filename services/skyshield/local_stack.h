@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "config/scenario.h"
 #include "util/process_supervisor.h"
 
 namespace skyshield::cli {
@@ -17,7 +18,9 @@ struct LocalStackOptions {
   std::string drone_id = "cf1";
   int domain_id = 0;
   std::string qos = "default";
-  std::string mode = "learned";   ///< learned | restrictive (the predictor's --restrictive)
+  /// The shield mode flown: every mode-dependent service gets it explicitly (the predictor --learned or
+  /// --restrictive, the recorder --mode), whatever the scenario file says.
+  config::ShieldMode mode = config::ShieldMode::kLearned;
   std::optional<uint64_t> seed;   ///< simulation seed (gateway) and policy seeds offset; default: the scenario's
   bool lockstep = true;
   int rt_priority = 0;            ///< > 0: the services run SCHED_FIFO at this priority (--rt-priority)

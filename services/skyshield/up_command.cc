@@ -7,7 +7,9 @@
 #include <nlohmann/json.hpp>
 
 #include "exit_codes.h"
+#include "config/scenario_loader.h"
 #include "local_stack.h"
+#include "mode_option.h"
 #include "util/signal_stop.h"
 
 namespace skyshield::cli {
@@ -15,6 +17,7 @@ namespace {
 
 struct UpOptions {
   LocalStackOptions stack;
+  std::optional<config::ShieldMode> mode;  ///< unset: the scenario's
   int64_t seed = -1;
   double timeout_s = 3600.0;
 };
@@ -22,6 +25,12 @@ struct UpOptions {
 int RunUp(const UpOptions& options) {
   LocalStackOptions stack_options = options.stack;
   if (options.seed >= 0) stack_options.seed = static_cast<uint64_t>(options.seed);
+  try {
+    stack_options.mode = options.mode ? *options.mode : config::LoadScenarioFile(stack_options.scenario_path).mode;
+  } catch (const std::exception& e) {
+    std::cerr << "skyshield up: " << e.what() << '\n';
+    return kExitBadInput;
+  }
   static std::atomic<bool> interrupted{false};
   util::StopOnTerminationSignals([](int) { interrupted = true; });
 
@@ -74,8 +83,7 @@ void AddUpCommand(CLI::App& app) {
   auto options = std::make_shared<UpOptions>();
   CLI::App* up = app.add_subcommand("up", "Start the five services of one drone locally and supervise them");
   up->add_option("--scenario", options->stack.scenario_path, "scenario file")->required()->check(CLI::ExistingFile);
-  up->add_option("--mode", options->stack.mode, "learned (DLU bounds) or restrictive (worst case)")
-      ->check(CLI::IsMember({"learned", "restrictive"}))->capture_default_str();
+  AddShieldModeOption(*up, options->mode, "learned (DLU bounds) or restrictive (worst case); default: the scenario's mode");
   up->add_option("--seed", options->seed, "simulation seed (default: the scenario's)")->check(CLI::Range(int64_t{0}, INT64_MAX));
   up->add_option("--domain", options->stack.domain_id, "DDS domain id")->check(CLI::Range(0, 232))->capture_default_str();
   up->add_option("--drone-id", options->stack.drone_id, "drone id")->capture_default_str();

@@ -71,6 +71,16 @@ void ExpectSyntaxError(const std::string& text, int line, const std::string& pro
   }
 }
 
+TEST(ShieldModeTest, NamesRoundTripAndOthersAreRefused) {
+  for (ShieldMode mode : {ShieldMode::kRestrictive, ShieldMode::kLearned}) {
+    EXPECT_EQ(ShieldModeFromName(ShieldModeName(mode)), mode);
+  }
+  EXPECT_STREQ(ShieldModeName(ShieldMode::kRestrictive), "restrictive");
+  EXPECT_FALSE(ShieldModeFromName("Learned").has_value());
+  EXPECT_FALSE(ShieldModeFromName("").has_value());
+  EXPECT_FALSE(ShieldModeFromName("SHIELD_MODE_LEARNED").has_value());
+}
+
 TEST(ScenarioLoaderTest, ShippedScenariosLoadAndAreConsistent) {
   for (const char* file : {"canyon.textproto", "canyon_small.textproto"}) {
     const Scenario s = LoadScenarioFile(kScenarios + file);

@@ -1,0 +1,13 @@
+#include "mode_option.h"
+
+namespace skyshield::cli {
+
+CLI::Option* AddShieldModeOption(CLI::App& command, std::optional<config::ShieldMode>& mode, const std::string& help) {
+  return command
+      .add_option_function<std::string>(
+          "--mode", [&mode](const std::string& name) { mode = config::ShieldModeFromName(name); }, help)
+      ->check(CLI::IsMember({"learned", "restrictive"}))
+      ->type_name("learned|restrictive");
+}
+
+}  // namespace skyshield::cli
