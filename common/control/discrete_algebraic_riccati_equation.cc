@@ -17,6 +17,8 @@
 // the symplectic pencil, linear in the critical case): Lin & Xu (2006), SIAM J. Matrix Anal.
 // Appl. 28(1), 26–39.
 
+#include "util/shape_text.h"
+
 namespace skyshield::control {
 namespace {
 
@@ -50,11 +52,11 @@ Eigen::MatrixXd DiscreteAlgebraicRiccatiEquation(const Eigen::Ref<const Eigen::M
   const Eigen::Index n = A.rows();
   const Eigen::Index m = B.cols();
   if (n == 0 || A.cols() != n) {
-    throw std::invalid_argument(Arg("A must be square and non-empty, got ") + ShapeString(A));
+    throw std::invalid_argument(Arg("A must be square and non-empty, got ") + util::ShapeText(A));
   }
   if (m == 0 || B.rows() != n) {
     throw std::invalid_argument(Arg("B must be ") + std::to_string(n) + " x m with m >= 1, got " +
-                                ShapeString(B));
+                                util::ShapeText(B));
   }
   RequireShape(Q, n, n, Arg("Q"));
   RequireShape(R, m, m, Arg("R"));

@@ -6,6 +6,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "util/shape_text.h"
+
 namespace skyshield::control {
 namespace {
 
@@ -22,15 +24,11 @@ std::string Number(double value) {
 
 }  // namespace
 
-std::string ShapeString(const Eigen::Ref<const Eigen::MatrixXd>& m) {
-  return std::to_string(m.rows()) + " x " + std::to_string(m.cols());
-}
-
 void RequireShape(const Eigen::Ref<const Eigen::MatrixXd>& m, Eigen::Index rows, Eigen::Index cols,
                   const std::string& what) {
   if (m.rows() != rows || m.cols() != cols) {
     throw std::invalid_argument(what + " must be " + std::to_string(rows) + " x " +
-                                std::to_string(cols) + ", got " + ShapeString(m));
+                                std::to_string(cols) + ", got " + util::ShapeText(m));
   }
 }
 
@@ -42,7 +40,7 @@ void RequireFinite(const Eigen::Ref<const Eigen::MatrixXd>& m, const std::string
 
 void RequireSymmetric(const Eigen::Ref<const Eigen::MatrixXd>& m, const std::string& what) {
   if (m.rows() != m.cols()) {
-    throw std::invalid_argument(what + " must be square, got " + ShapeString(m));
+    throw std::invalid_argument(what + " must be square, got " + util::ShapeText(m));
   }
   const double asymmetry = (m - m.transpose()).norm();
   if (asymmetry > kSymmetryTolerance * std::max(1.0, m.norm())) {

@@ -9,9 +9,6 @@
 
 namespace skyshield::control {
 
-/// "r x c" for messages.
-std::string ShapeString(const Eigen::Ref<const Eigen::MatrixXd>& m);
-
 /// @throws std::invalid_argument if m is not rows × cols.
 void RequireShape(const Eigen::Ref<const Eigen::MatrixXd>& m, Eigen::Index rows, Eigen::Index cols,
                   const std::string& what);

@@ -4,4 +4,4 @@ skyshield_add_library(dynamics
     quadrotor_params.cc
     nonlinear_model.cc
     linear_model.cc
-  DEPS Eigen3::Eigen)
+  DEPS Eigen3::Eigen skyshield::util)

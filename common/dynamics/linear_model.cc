@@ -6,19 +6,17 @@
 
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "util/shape_text.h"
+
 namespace skyshield::dynamics {
 namespace {
 
-std::string Shape(const Eigen::MatrixXd& m) {
-  return std::to_string(m.rows()) + " x " + std::to_string(m.cols());
-}
-
 void RequireDroneShape(const DiscreteLinearModel& m, const char* caller) {
   if (m.A_d.rows() != kStateSize || m.A_d.cols() != kStateSize) {
-    throw std::invalid_argument(std::string(caller) + ": A_d must be 6 x 6, got " + Shape(m.A_d));
+    throw std::invalid_argument(std::string(caller) + ": A_d must be 6 x 6, got " + util::ShapeText(m.A_d));
   }
   if (m.B_d.rows() != kStateSize || m.B_d.cols() != kInputSize) {
-    throw std::invalid_argument(std::string(caller) + ": B_d must be 6 x 3, got " + Shape(m.B_d));
+    throw std::invalid_argument(std::string(caller) + ": B_d must be 6 x 3, got " + util::ShapeText(m.B_d));
   }
   if (!m.A_d.allFinite() || !m.B_d.allFinite()) {
     throw std::invalid_argument(std::string(caller) + ": A_d or B_d has a non-finite entry");
@@ -55,11 +53,11 @@ DiscreteLinearModel DiscretizeZeroOrderHold(const ContinuousLinearModel& m, doub
   const Eigen::Index k = m.B.cols();
   if (n == 0 || m.A.cols() != n) {
     throw std::invalid_argument("DiscretizeZeroOrderHold: A must be square and non-empty, got " +
-                                Shape(m.A));
+                                util::ShapeText(m.A));
   }
   if (k == 0 || m.B.rows() != n) {
     throw std::invalid_argument("DiscretizeZeroOrderHold: B must be " + std::to_string(n) +
-                                " x k with k >= 1, got " + Shape(m.B));
+                                " x k with k >= 1, got " + util::ShapeText(m.B));
   }
   if (!m.A.allFinite() || !m.B.allFinite()) {
     throw std::invalid_argument("DiscretizeZeroOrderHold: A or B has a non-finite entry");

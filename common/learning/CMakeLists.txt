@@ -14,7 +14,7 @@ skyshield_add_library(learning
     learning_controller.cc
     policy_checkpoint.cc
     dlu_replay.cc
-  DEPS Eigen3::Eigen protobuf::libprotobuf nlohmann_json::nlohmann_json)
+  DEPS Eigen3::Eigen protobuf::libprotobuf nlohmann_json::nlohmann_json skyshield::util)
 
 # The checkpoint schema is compiled into the build tree: <build>/generated/learning/proto/, so the
 # header is included as "learning/proto/policy_checkpoint.pb.h". APPEND_PATH makes protoc see the

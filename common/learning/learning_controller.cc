@@ -5,19 +5,15 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "util/math_constants.h"
+
+#include "util/shape_text.h"
+
 namespace skyshield::learning {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using util::kPi;
 
-std::string Shape(const std::vector<int>& sizes) {
-  std::string s = "[";
-  for (size_t i = 0; i < sizes.size(); ++i) {
-    if (i > 0) s += ", ";
-    s += std::to_string(sizes[i]);
-  }
-  return s + "]";
-}
 
 }  // namespace
 
@@ -93,8 +89,8 @@ LearnerState LearningController::ExportState() const {
 void LearningController::ImportState(const LearnerState& state) {
   if (state.layer_sizes != policy_.layer_sizes()) {
     throw std::invalid_argument("LearningController::ImportState: layer sizes " +
-                                Shape(state.layer_sizes) + " differ from this policy's " +
-                                Shape(policy_.layer_sizes()));
+                                util::ShapeText(state.layer_sizes) + " differ from this policy's " +
+                                util::ShapeText(policy_.layer_sizes()));
   }
   if (state.action_center != config_.policy.action_center ||
       state.action_half_range != config_.policy.action_half_range) {

@@ -8,6 +8,8 @@
 
 #include "learning/proto/policy_checkpoint.pb.h"
 
+#include "util/shape_text.h"
+
 namespace skyshield::learning {
 namespace {
 
@@ -36,14 +38,6 @@ void FromVector(const Eigen::Ref<const Eigen::VectorXd>& v, Repeated* r) {
   for (Eigen::Index i = 0; i < v.size(); ++i) r->Add(v(i));
 }
 
-std::string Shape(const std::vector<int>& sizes) {
-  std::string s = "[";
-  for (size_t i = 0; i < sizes.size(); ++i) {
-    if (i > 0) s += ", ";
-    s += std::to_string(sizes[i]);
-  }
-  return s + "]";
-}
 
 }  // namespace
 
@@ -106,7 +100,7 @@ LearnerState DecodePolicyCheckpoint(const std::string& bytes) {
   }
   if (s.layer_sizes.size() < 2) {
     throw CheckpointError("policy checkpoint: needs at least 2 layer sizes, got " +
-                          Shape(s.layer_sizes));
+                          util::ShapeText(s.layer_sizes));
   }
   // Expected parameter count from the shapes: Σ (in·out + out) + output width (log σ).
   std::int64_t expected = s.layer_sizes.back();
@@ -116,7 +110,7 @@ LearnerState DecodePolicyCheckpoint(const std::string& bytes) {
   }
   if (ckpt.parameters_size() != expected || ckpt.adam().first_moment_size() != expected ||
       ckpt.adam().second_moment_size() != expected) {
-    throw CheckpointError("policy checkpoint: layer sizes " + Shape(s.layer_sizes) + " need " +
+    throw CheckpointError("policy checkpoint: layer sizes " + util::ShapeText(s.layer_sizes) + " need " +
                           std::to_string(expected) + " parameters, found " +
                           std::to_string(ckpt.parameters_size()) + " (moments " +
                           std::to_string(ckpt.adam().first_moment_size()) + ", " +

@@ -7,6 +7,8 @@
 #include "plot/text.h"
 #include "plot/viridis_table.h"
 
+#include "util/math_constants.h"
+
 namespace skyshield::plot {
 
 void DrawColorbar(cairo_t* cr, const HeatmapItem& heat, const PanelLayout& layout) {
@@ -46,7 +48,7 @@ void DrawColorbar(cairo_t* cr, const HeatmapItem& heat, const PanelLayout& layou
   if (!heat.colorbar_label.empty()) {
     const double x = bar.right() + PanelMetrics::kTickLength + PanelMetrics::kTickGap + widest + PanelMetrics::kLabelGap;
     DrawText(cr, heat.colorbar_label, x, bar.y + 0.5 * bar.height, FontSizes::kAxisLabel, false, ink,
-             HAlign::kCenter, VAlign::kTop, -0.5 * 3.14159265358979323846);
+             HAlign::kCenter, VAlign::kTop, -0.5 * util::kPi);
   }
   cairo_restore(cr);
 }

@@ -8,12 +8,13 @@
 
 #include "plot/polyline_decimation.h"
 #include "plot/text.h"
+#include "util/math_constants.h"
 
 namespace skyshield::plot {
 namespace {
 
 constexpr double kGuardPx = 4096.0;
-constexpr double kPi = 3.14159265358979323846;
+using util::kPi;
 constexpr std::size_t kRoundJoinMaxSegments = 2000;
 
 struct Box {

@@ -6,11 +6,12 @@
 #include "plot/item_drawing.h"
 #include "plot/legend.h"
 #include "plot/text.h"
+#include "util/math_constants.h"
 
 namespace skyshield::plot {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using util::kPi;
 const Color kInk{0.15, 0.15, 0.15, 1};
 const Color kGrid{0.88, 0.88, 0.88, 1};
 const Color kFrame{0.35, 0.35, 0.35, 1};

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "util/shape_text.h"
+
 namespace skyshield::control {
 namespace {
 
@@ -13,7 +15,7 @@ using Eigen::MatrixXd;
 TEST(MatrixChecksTest, RequireShape) {
   EXPECT_NO_THROW(RequireShape(MatrixXd::Zero(2, 3), 2, 3, "M"));
   EXPECT_THROW(RequireShape(MatrixXd::Zero(3, 2), 2, 3, "M"), std::invalid_argument);
-  EXPECT_EQ(ShapeString(MatrixXd::Zero(3, 2)), "3 x 2");
+  EXPECT_EQ(util::ShapeText(MatrixXd::Zero(3, 2)), "3 x 2");
 }
 
 TEST(MatrixChecksTest, RequireFinite) {

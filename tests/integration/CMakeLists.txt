@@ -18,3 +18,20 @@ target_include_directories(rogue_participant_integration_test PRIVATE ${CMAKE_CU
 target_compile_definitions(rogue_participant_integration_test PRIVATE
   SKYSHIELD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKYSHIELD_SERVICES_DIR="${PROJECT_BINARY_DIR}/services")
 add_dependencies(rogue_participant_integration_test drone_gateway safety_verifier policy disturbance_predictor mission skyshield)
+
+skyshield_add_test(mode_flown_integration_test
+  SOURCES mode_flown_test.cc
+  DEPS skyshield::recording nlohmann_json::nlohmann_json
+  LABEL integration
+  TIMEOUT 600)
+target_include_directories(mode_flown_integration_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(mode_flown_integration_test PRIVATE
+  SKYSHIELD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKYSHIELD_SERVICES_DIR="${PROJECT_BINARY_DIR}/services")
+add_dependencies(mode_flown_integration_test drone_gateway safety_verifier policy disturbance_predictor mission skyshield)
+
+# Nothing leaves the machine: a whole flight with the default profile moves no network card's counter (in a
+# network namespace of the test's own; skipped without root).
+add_test(NAME loopback_only_integration_test
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/loopback_only_test.sh $<TARGET_FILE:skyshield> ${PROJECT_SOURCE_DIR})
+set_tests_properties(loopback_only_integration_test PROPERTIES LABELS integration TIMEOUT 600 RUN_SERIAL TRUE
+                     SKIP_RETURN_CODE 77)
