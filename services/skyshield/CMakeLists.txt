@@ -6,6 +6,7 @@ target_link_libraries(skyshield_cli PUBLIC skyshield::config skyshield::shield s
 
 add_executable(skyshield main.cc verify_command.cc dlu_command.cc up_command.cc)
 target_link_libraries(skyshield PRIVATE skyshield_cli skyshield::learning CLI11::CLI11)
+target_compile_definitions(skyshield PRIVATE SKYSHIELD_VERSION="${PROJECT_VERSION}")
 
 # Recording, replay and top: the DDS-free parts (replay against the verifier core, top's aggregation and
 # rendering, record's stop rule), testable alone …

@@ -1,6 +1,8 @@
 #include "fly_command.h"
 
+#include <climits>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -199,7 +201,8 @@ void AddFlyCommand(CLI::App& app) {
   fly->add_option("--controller", options->controller, "controller: lqr")
       ->check(CLI::IsMember({"lqr"}))
       ->capture_default_str();
-  fly->add_option("--seed", options->seed, "simulation seed (default: the scenario's)");
+  fly->add_option("--seed", options->seed, "simulation seed, a whole number >= 0 (default: the scenario's)")
+      ->check(CLI::Range(std::uint64_t{0}, static_cast<std::uint64_t>(INT64_MAX)));
   fly->add_option("--stack", options->stack, "inprocess, or dds: through the five services (skyshield up)")
       ->check(CLI::IsMember({"inprocess", "dds"}))
       ->capture_default_str();

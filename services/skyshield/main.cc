@@ -1,5 +1,8 @@
 // skyshield: the operator's command-line tool. main only parses arguments and dispatches; each subcommand
 // lives in its own <name>_command.cc.
+#include <iostream>
+#include <string>
+
 #include <CLI/CLI.hpp>
 
 #include "dlu_command.h"
@@ -13,8 +16,13 @@
 #include "up_command.h"
 #include "verify_command.h"
 
+#ifndef SKYSHIELD_VERSION
+#define SKYSHIELD_VERSION "unknown"
+#endif
+
 int main(int argc, char** argv) {
   CLI::App app{"Skyshield: shielded online learning of a drone position controller"};
+  app.set_version_flag("--version", SKYSHIELD_VERSION);
   app.require_subcommand(1);
   skyshield::cli::AddVerifyCommand(app);
   skyshield::cli::AddDluCommand(app);
@@ -25,6 +33,21 @@ int main(int argc, char** argv) {
   skyshield::cli::AddFlyCommand(app);
   skyshield::cli::AddExperimentCommand(app);
   skyshield::cli::AddReportCommand(app);
+  // A first word that is no option and no command is named, with the commands there are (CLI11 alone would
+  // only say that a command is required).
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string word = argv[1];
+    std::string names;
+    bool known = false;
+    for (const CLI::App* command : app.get_subcommands({})) {
+      known = known || command->check_name(word);
+      names += (names.empty() ? "" : ", ") + command->get_name();
+    }
+    if (!known) {
+      std::cerr << "skyshield: unknown command '" << word << "' (commands: " << names << "; see skyshield --help)\n";
+      return skyshield::cli::kExitBadInput;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {
