@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "util/file_checks.h"
 #include "util/input_error.h"
 #include "util/json_fields.h"
 #include "util/math_constants.h"
@@ -734,11 +735,12 @@ Scenario ParseScenario(const std::string& text, const std::string& source_name,
 }
 
 Scenario LoadScenarioFile(const std::string& path, bool require_envelope) {
+  util::RequireReadableFile(path);
   std::ifstream file(path);
-  if (!file) throw InputError(path, "cannot open the scenario file");
+  if (!file) throw InputError::ForFile(path, "cannot open the scenario file");
   std::stringstream text;
   text << file.rdbuf();
-  if (file.bad()) throw InputError(path, "cannot read the scenario file");
+  if (file.bad()) throw InputError::ForFile(path, "cannot read the scenario file");
   return ParseScenario(text.str(), path, require_envelope);
 }
 

@@ -5,15 +5,25 @@
 
 namespace skyshield::util {
 
-/// Bad data at a boundary (a config file, a JSON case, a CSV line, a CLI argument): names the field, e.g.
-/// `field 'state[3]': expected a finite number, got "nan"`. Tools map it to exit code 2.
+/// Bad data at a boundary (a config file, a JSON case, a CSV line, a CLI argument). Tools map it to exit
+/// code 2. Two spellings: a field of structured input names the field, e.g.
+/// `field 'state[3]': expected a finite number, got "nan"`; a whole file names the file, e.g.
+/// `/tmp/run: is a directory` (a file is not a field).
 class InputError : public std::runtime_error {
  public:
   InputError(const std::string& field, const std::string& problem)
       : std::runtime_error("field '" + field + "': " + problem), field_(field) {}
   const std::string& field() const { return field_; }
 
+  /// An error about the file or stream `path` as a whole: "<path>: <problem>".
+  static InputError ForFile(const std::string& path, const std::string& problem) {
+    return InputError(path, problem, FileTag{});
+  }
+
  private:
+  struct FileTag {};
+  InputError(const std::string& path, const std::string& problem, FileTag)
+      : std::runtime_error(path + ": " + problem), field_(path) {}
   std::string field_;
 };
 

@@ -14,6 +14,19 @@ std::string Describe(const nlohmann::json& value) {
 
 }  // namespace
 
+std::string DescribeJsonSyntaxError(const nlohmann::json::parse_error& e) {
+  std::string message = e.what();
+  // "[json.exception.parse_error.101] parse error at line 1, column 2: ..." or "... parse error: ...".
+  const std::string at = "parse error at ";
+  if (const size_t i = message.find(at); i != std::string::npos) return "not valid JSON at " + message.substr(i + at.size());
+  const std::string plain = "parse error: ";
+  if (const size_t i = message.find(plain); i != std::string::npos) return "not valid JSON: " + message.substr(i + plain.size());
+  if (const size_t i = message.find("] "); message.rfind("[json.exception.", 0) == 0 && i != std::string::npos) {
+    return "not valid JSON: " + message.substr(i + 2);
+  }
+  return "not valid JSON: " + message;
+}
+
 std::string JoinPath(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
 
 std::string IndexPath(const std::string& path, size_t index) { return path + "[" + std::to_string(index) + "]"; }

@@ -29,6 +29,11 @@ long long RequireIntegerInRange(const nlohmann::json& value, long long min, long
 /// An array of exactly `size` finite numbers. @throws InputError otherwise.
 Eigen::VectorXd RequireFiniteVector(const nlohmann::json& value, int size, const std::string& path);
 
+/// A JSON syntax error in the project's words: "not valid JSON at line 1, column 2: syntax error while
+/// parsing object key - invalid literal; ..." (nlohmann's "[json.exception.parse_error.101] parse error"
+/// prefix removed, so no library text reaches the user unframed).
+std::string DescribeJsonSyntaxError(const nlohmann::json::parse_error& e);
+
 /// Joins a path and a member: JoinPath("params", "dt_s") == "params.dt_s", JoinPath("", "state") == "state".
 std::string JoinPath(const std::string& path, const std::string& key);
 /// "state[3]".

@@ -4,11 +4,15 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
 #include "exit_codes.h"
 #include "learning/dlu_replay.h"
+#include "util/file_checks.h"
+#include "util/input_error.h"
+#include "util/json_fields.h"
 
 namespace skyshield::cli {
 namespace {
@@ -27,17 +31,18 @@ int RunDluCommand(const DluCommandOptions& options, std::istream& in, std::ostre
   learning::DluReplayConfig config;
   try {
     if (!options.config_path.empty()) {
-      std::ifstream file(options.config_path);
-      if (!file) {
-        err << "skyshield dlu: cannot open config '" << options.config_path << "'\n";
+      try {
+        util::RequireReadableFile(options.config_path);
+      } catch (const util::InputError& e) {
+        err << "skyshield dlu: --config " << e.what() << '\n';
         return kExitBadInput;
       }
+      std::ifstream file(options.config_path);
       nlohmann::json j;
       try {
         j = nlohmann::json::parse(file);
       } catch (const nlohmann::json::parse_error& e) {
-        err << "skyshield dlu: " << options.config_path << ": not valid JSON: " << e.what()
-            << '\n';
+        err << "skyshield dlu: " << options.config_path << ": " << util::DescribeJsonSyntaxError(e) << '\n';
         return kExitBadInput;
       }
       config = learning::ParseDluReplayConfigJson(j, config);
@@ -70,18 +75,27 @@ int RunDluCommand(const DluCommandOptions& options, std::istream& in, std::ostre
   std::ifstream file;
   std::istream* source = &in;
   if (options.input != "-") {
-    file.open(options.input);
-    if (!file) {
-      err << "skyshield dlu: cannot open '" << options.input << "'\n";
+    try {
+      util::RequireReadableFile(options.input);
+    } catch (const util::InputError& e) {
+      err << "skyshield dlu: " << e.what() << '\n';
       return kExitBadInput;
     }
+    file.open(options.input);
     source = &file;
+  } else if (&in == &std::cin && isatty(STDIN_FILENO)) {
+    err << "skyshield dlu: reading the CSV from standard input (end with Ctrl-D; --input FILE reads a file, see "
+           "--help)\n";
   }
   learning::DluRecording recording;
   try {
     recording = learning::ParseDluCsv(*source);
   } catch (const learning::CsvFormatError& e) {
     err << "skyshield dlu: " << name << ": " << e.what() << '\n';
+    return kExitBadInput;
+  }
+  if (recording.states.empty()) {
+    err << "skyshield dlu: " << name << ": no data rows (the CSV is empty or has only a header)\n";
     return kExitBadInput;
   }
   try {

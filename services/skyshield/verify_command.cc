@@ -5,11 +5,14 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
 #include "exit_codes.h"
+#include "util/file_checks.h"
 #include "util/input_error.h"
+#include "util/json_fields.h"
 #include "verify_case.h"
 
 namespace skyshield::cli {
@@ -29,7 +32,7 @@ bool EvaluateText(const std::string& text, const std::string& where, bool batch)
     std::cout << EvaluateVerifyCase(ParseVerifyCase(document)).dump() << '\n';
     return true;
   } catch (const nlohmann::json::parse_error& e) {
-    error = "not valid JSON: " + std::string(e.what());
+    error = util::DescribeJsonSyntaxError(e);
   } catch (const util::InputError& e) {
     error = e.what();
   } catch (const std::exception& e) {
@@ -44,12 +47,17 @@ int RunVerify(const VerifyOptions& options) {
   std::ifstream file;
   std::istream* in = &std::cin;
   if (options.input != "-") {
-    file.open(options.input);
-    if (!file) {
-      std::cerr << "skyshield verify: cannot open '" << options.input << "'\n";
+    try {
+      util::RequireReadableFile(options.input);
+    } catch (const util::InputError& e) {
+      std::cerr << "skyshield verify: " << e.what() << '\n';
       return kExitBadInput;
     }
+    file.open(options.input);
     in = &file;
+  } else if (isatty(STDIN_FILENO)) {
+    std::cerr << "skyshield verify: reading " << (options.batch ? "JSON lines" : "a JSON case")
+              << " from standard input (end with Ctrl-D; a file name reads that file, see --help)\n";
   }
   const std::string name = options.input == "-" ? "<stdin>" : options.input;
   if (!options.batch) {
@@ -71,7 +79,7 @@ int RunVerify(const VerifyOptions& options) {
 void AddVerifyCommand(CLI::App& app) {
   auto options = std::make_shared<VerifyOptions>();
   CLI::App* verify = app.add_subcommand("verify", "Check one state-action pair (or JSON lines) with the shield offline");
-  verify->add_option("input", options->input, "JSON case file, '-' for stdin")->capture_default_str();
+  verify->add_option("input", options->input, "JSON case file; '-' or none: standard input")->capture_default_str();
   verify->add_flag("--batch", options->batch, "input is JSON lines, one case per line, one verdict per line");
   verify->callback([options]() { throw CLI::RuntimeError(RunVerify(*options)); });
 }

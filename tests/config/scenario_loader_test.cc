@@ -136,6 +136,16 @@ TEST(ScenarioLoaderTest, FileThatCannotBeReadNamesThePath) {
     ADD_FAILURE();
   } catch (const util::InputError& e) {
     EXPECT_EQ(e.field(), kScenarios + "does_not_exist.textproto");
+    EXPECT_STREQ(e.what(), (kScenarios + "does_not_exist.textproto: does not exist").c_str());
+  }
+}
+
+TEST(ScenarioLoaderTest, ADirectoryIsNamedAsOne) {
+  try {
+    LoadScenarioFile(kScenarios);
+    ADD_FAILURE();
+  } catch (const util::InputError& e) {
+    EXPECT_STREQ(e.what(), (kScenarios + ": is a directory").c_str());
   }
 }
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -83,6 +84,15 @@ TEST(ModeFlown, WithoutModeTheScenariosModeIsFlownAndReported) {
   EXPECT_EQ(f.summary.value("mode", ""), "restrictive");
   EXPECT_EQ(f.header_mode, "restrictive");
   EXPECT_EQ(f.summary.value("learned_bounds_steps", -1), 0) << f.summary.dump();
+  // The keys README "skyshield fly" lists for --stack dds, no more, no fewer.
+  const std::set<std::string> documented = {
+      "scenario", "stack", "mode", "timing", "seed", "steps", "completed", "collided", "min_clearance_m", "duration_s",
+      "tracking_error_m", "commands", "safe", "replaced", "safe_share", "failsafe_steps", "learned_bounds_steps",
+      "verify_time_us_p50", "verify_time_us_p99", "loop_latency_ms_p50", "loop_latency_ms_p99", "services_ok",
+      "wall_time_s", "steps_per_s", "recording", "rejected_samples", "undecodable_samples", "log_dir"};
+  std::set<std::string> keys;
+  for (const auto& item : f.summary.items()) keys.insert(item.key());
+  EXPECT_EQ(keys, documented);
 }
 
 }  // namespace

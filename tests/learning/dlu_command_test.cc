@@ -76,8 +76,30 @@ TEST(DluCommandTest, BadConfigurationAndMissingFilesGiveExitTwo) {
   EXPECT_EQ(RunDluCommand(o, empty, out, err), 2);
   EXPECT_NE(err.str().find("k_sigmaa"), std::string::npos) << err.str();
   std::ofstream(cfg) << "{not json";
+  err.str("");
   EXPECT_EQ(RunDluCommand(o, empty, out, err), 2);
+  // The project's words, not the JSON library's.
+  EXPECT_EQ(err.str().find("json.exception"), std::string::npos) << err.str();
+  EXPECT_NE(err.str().find(cfg + ": not valid JSON at line 1, column 3"), std::string::npos) << err.str();
   std::remove(cfg.c_str());
+}
+
+TEST(DluCommandTest, AnEmptyCsvADirectoryAndAMissingFileAreNamedAsSuch) {
+  std::ostringstream out, err;
+  std::istringstream empty("");
+  EXPECT_EQ(RunDluCommand(DluCommandOptions{}, empty, out, err), 2);
+  EXPECT_EQ(err.str(), "skyshield dlu: <stdin>: no data rows (the CSV is empty or has only a header)\n");
+  EXPECT_TRUE(out.str().empty());
+  DluCommandOptions o;
+  o.input = ::testing::TempDir();
+  err.str("");
+  std::istringstream unused("");
+  EXPECT_EQ(RunDluCommand(o, unused, out, err), 2);
+  EXPECT_EQ(err.str(), "skyshield dlu: " + o.input + ": is a directory\n");
+  o.input = "/nonexistent/flight.csv";
+  err.str("");
+  EXPECT_EQ(RunDluCommand(o, unused, out, err), 2);
+  EXPECT_EQ(err.str(), "skyshield dlu: /nonexistent/flight.csv: does not exist\n");
 }
 
 TEST(DluCommandTest, SubcommandParsesOptionsAndConfigFileWithFlagsOverriding) {

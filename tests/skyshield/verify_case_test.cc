@@ -138,14 +138,20 @@ TEST(VerifyCommand, PrintsOneVerdictAndExitsZero) {
 TEST(VerifyCommand, MalformedInputIsAOneLineErrorWithExitCodeTwo) {
   const CommandResult not_json = RunCli("verify -", "{\"state\": [1, 2,");
   EXPECT_EQ(not_json.exit_code, 2);
-  EXPECT_THAT(not_json.out, ::testing::HasSubstr("not valid JSON"));
+  EXPECT_THAT(not_json.out, ::testing::HasSubstr("<stdin>: not valid JSON at line 1, column 16"));
+  EXPECT_THAT(not_json.out, ::testing::Not(::testing::HasSubstr("json.exception")));  // no library text
   EXPECT_EQ(std::count(not_json.out.begin(), not_json.out.end(), '\n'), 1);
   json c = MinimalCase();
   c["disturbance"]["upper"] = "wide";
   const CommandResult bad_field = RunCli("verify", c.dump());
   EXPECT_EQ(bad_field.exit_code, 2);
   EXPECT_THAT(bad_field.out, ::testing::HasSubstr("field 'disturbance.upper'"));
-  EXPECT_EQ(RunCli("verify /nonexistent/case.json", "").exit_code, 2);
+  const CommandResult missing = RunCli("verify /nonexistent/case.json", "");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_EQ(missing.out, "skyshield verify: /nonexistent/case.json: does not exist\n");
+  const CommandResult directory = RunCli("verify " + ::testing::TempDir(), "");
+  EXPECT_EQ(directory.exit_code, 2);
+  EXPECT_EQ(directory.out, "skyshield verify: " + ::testing::TempDir() + ": is a directory\n");
   EXPECT_EQ(RunCli("verify", R"({"state": [1e999, 0, 1, 0, 0, 0]})").exit_code, 2);  // overflows to infinity
   EXPECT_EQ(RunCli("verify --no-such-flag", "").exit_code, 2);
 }
