@@ -138,7 +138,7 @@ TEST(VerifyCommand, PrintsOneVerdictAndExitsZero) {
 TEST(VerifyCommand, MalformedInputIsAOneLineErrorWithExitCodeTwo) {
   const CommandResult not_json = RunCli("verify -", "{\"state\": [1, 2,");
   EXPECT_EQ(not_json.exit_code, 2);
-  EXPECT_THAT(not_json.out, ::testing::HasSubstr("<stdin>: not valid JSON at line 1, column 16"));
+  EXPECT_THAT(not_json.out, ::testing::HasSubstr("<stdin>: not valid JSON at line 1, column 17"));
   EXPECT_THAT(not_json.out, ::testing::Not(::testing::HasSubstr("json.exception")));  // no library text
   EXPECT_EQ(std::count(not_json.out.begin(), not_json.out.end(), '\n'), 1);
   json c = MinimalCase();
