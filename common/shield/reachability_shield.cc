@@ -1,10 +1,13 @@
 #include "shield/reachability_shield.h"
 
+#include <algorithm>
+#include <cmath>
 #include <exception>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <variant>
 
 #include <Eigen/LU>
 
@@ -29,16 +32,25 @@ Box SelectBox(const Box& box, const std::vector<int>& idx) {
   return Box(Select(box.lower(), idx), Select(box.upper(), idx));
 }
 
-/// Exact containment of one block's sets; 2-D blocks take the allocation-light facet-normal test.
-bool BlockContained(const Zonotope& inner, const Zonotope& outer) {
-  if (inner.dimension() == 2) {
-    return zonotope::IsSubset2D(inner.center(), inner.generators(), outer.center(), outer.generators()).contained;
-  }
-  return zonotope::IsSubset(inner, outer).contained;
+/// Throws what the Zonotope constructor throws for a non-finite <c, G> (same message), else nothing. The sets
+/// in scratch space skip that constructor; this keeps the fail-closed reasons as they were.
+void RequireFiniteZonotope(const Eigen::Ref<const Eigen::VectorXd>& c, const Eigen::Ref<const Eigen::MatrixXd>& G) {
+  if (!c.allFinite() || !G.allFinite()) Zonotope(Eigen::VectorXd(c), Eigen::MatrixXd(G));
 }
 
-/// Cheap necessary condition for inner ⊆ outer: the interval hulls nest.
-bool HullsNest(const Box& inner, const Box& outer) { return outer.ContainsBox(inner); }
+/// Throws what the Box constructor throws for non-finite corners (same message), else nothing.
+void RequireFiniteBox(const Eigen::Ref<const Eigen::VectorXd>& lower, const Eigen::Ref<const Eigen::VectorXd>& upper) {
+  if (!lower.allFinite() || !upper.allFinite()) Box(Eigen::VectorXd(lower), Eigen::VectorXd(upper));
+}
+
+/// The interval hull c ± Σ_j |g_j| of <c, G> (as Zonotope::IntervalHull), into lower and upper.
+void IntervalHullInto(const Eigen::VectorXd& c, const Eigen::MatrixXd& G, Eigen::VectorXd& radius,
+                      Eigen::VectorXd& lower, Eigen::VectorXd& upper) {
+  radius = G.cwiseAbs().rowwise().sum();
+  lower = c - radius;
+  upper = c + radius;
+  RequireFiniteBox(lower, upper);
+}
 
 }  // namespace
 
@@ -78,6 +90,7 @@ ReachabilityShield::ReachabilityShield(Eigen::MatrixXd A_d, Eigen::MatrixXd B_d,
     }
     if (model.positions.size() > 1) positions_separable_ = false;
     model.recoverable_sets.emplace(model.A, model.B, model.U, params_.horizon_steps);
+    scratch_.push_back(AllocateScratch(model, params_.horizon_steps));
     block_models_.push_back(std::move(model));
   }
 }
@@ -94,11 +107,38 @@ SafetyVerdict ReachabilityShield::Evaluate(const Eigen::Ref<const Eigen::VectorX
   }
 }
 
-SafetyVerdict ReachabilityShield::EvaluateUnchecked(const Eigen::Ref<const Eigen::VectorXd>& x,
-                                                    const Eigen::Ref<const Eigen::VectorXd>& delta_u,
-                                                    const Box& W) const {
+ReachabilityShield::BlockScratch ReachabilityShield::AllocateScratch(const BlockModel& model, int horizon_steps) {
+  // Sizes for a W and a T ⊖ D_k without zero-width intervals (the usual case); other patterns resize once.
+  const auto n_b = static_cast<Eigen::Index>(model.block.states.size());
+  const auto N = static_cast<size_t>(horizon_steps);
+  BlockScratch s;
+  for (Eigen::VectorXd* v : {&s.x, &s.W_lower, &s.W_upper, &s.W_center, &s.W_radius, &s.T_center, &s.T_radius,
+                             &s.drift, &s.mapped_center, &s.hull_radius, &s.Z_hull_lower, &s.Z_hull_upper}) {
+    v->resize(n_b);
+  }
+  s.delta_u = Eigen::VectorXd::Zero(model.B.cols());
+  s.W_generators.resize(n_b, n_b);
+  s.Z_center.assign(N + 1, Eigen::VectorXd(n_b));
+  s.Z_generators.resize(N + 1);
+  for (size_t k = 0; k <= N; ++k) s.Z_generators[k].resize(n_b, static_cast<Eigen::Index>(k) * n_b);
+  s.Omega_nonempty.assign(N + 1, 0);
+  s.Omega.resize(N + 1);
+  s.Omega_hull_lower.assign(N + 1, Eigen::VectorXd(n_b));
+  s.Omega_hull_upper.assign(N + 1, Eigen::VectorXd(n_b));
+  for (size_t j = 0; j <= N; ++j) {
+    InnerRecoverableSetBuilder::SetStorage& omega = s.Omega[j];
+    omega.center.resize(n_b);
+    omega.shrunk_radius.resize(n_b);
+    omega.shrunk_center.resize(n_b);
+    omega.generators.resize(n_b, n_b + model.recoverable_sets->num_input_generators(static_cast<int>(j)));
+  }
+  return s;
+}
+
+std::optional<SafetyVerdict> ReachabilityShield::RejectInvalidInput(const Eigen::Ref<const Eigen::VectorXd>& x,
+                                                                    const Eigen::Ref<const Eigen::VectorXd>& delta_u,
+                                                                    const Box& W) const {
   const int n = state_dim();
-  const int N = params_.horizon_steps;
   if (x.size() != n || !x.allFinite()) {
     return SafetyVerdict::Unsafe(SafetyReason::kInvalidInput, "state must have " + std::to_string(n) + " finite entries");
   }
@@ -112,106 +152,205 @@ SafetyVerdict ReachabilityShield::EvaluateUnchecked(const Eigen::Ref<const Eigen
   if (!params_.deviation_input_box.Contains(delta_u)) {
     return SafetyVerdict::Unsafe(SafetyReason::kInputOutsideU, "proposed action is outside the input set U");
   }
+  return std::nullopt;
+}
 
-  // Per block: Z_0..Z_N with the action held, and Ω_0..Ω_N of T(x) (DESIGN §3).
-  const size_t num_blocks = block_models_.size();
-  std::vector<std::vector<Zonotope>> Z(num_blocks);
-  std::vector<std::vector<std::optional<Zonotope>>> Omega(num_blocks);
-  std::vector<std::vector<std::optional<Box>>> Omega_hull(num_blocks);
-  for (size_t b = 0; b < num_blocks; ++b) {
-    const BlockModel& model = block_models_[b];
-    const Eigen::VectorXd x_b = Select(x, model.block.states);
-    const Eigen::VectorXd du_b =
-        model.block.inputs.empty() ? Eigen::VectorXd::Zero(1) : Select(delta_u, model.block.inputs);
-    const Box W_b = SelectBox(W, model.block.states);
-    const Eigen::VectorXd half_widths = Select(params_.target_half_widths, model.block.states);
-    const Box T_b(x_b - half_widths, x_b + half_widths);
-    Z[b] = ForwardReachableSetsHeldInput(model.A, model.B, x_b, du_b, W_b, N);
-    Omega[b] = model.recoverable_sets->Build(T_b, W_b);
-    for (const auto& omega : Omega[b]) {
-      Omega_hull[b].push_back(omega ? std::optional<Box>(omega->IntervalHull()) : std::nullopt);
+void ReachabilityShield::PropagateForwardSets(size_t b, const Eigen::Ref<const Eigen::VectorXd>& x,
+                                              const Eigen::Ref<const Eigen::VectorXd>& delta_u, const Box& W) const {
+  const BlockModel& model = block_models_[b];
+  BlockScratch& s = scratch_[b];
+  const std::vector<int>& states = model.block.states;
+  const std::vector<int>& inputs = model.block.inputs;
+  for (size_t i = 0; i < states.size(); ++i) {
+    const auto li = static_cast<Eigen::Index>(i);
+    s.x(li) = x(states[i]);
+    s.W_lower(li) = W.lower()(states[i]);
+    s.W_upper(li) = W.upper()(states[i]);
+  }
+  for (size_t i = 0; i < inputs.size(); ++i) s.delta_u(static_cast<Eigen::Index>(i)) = delta_u(inputs[i]);
+  s.W_center = 0.5 * (s.W_lower + s.W_upper);                 // Box::center()
+  s.W_radius = (0.5 * (s.W_upper - s.W_lower)).cwiseMax(0.0);  // Box::radius()
+
+  // T(x) = [x − h, x + h], as the Box the recoverability sets are built from.
+  const auto n_b = static_cast<Eigen::Index>(states.size());
+  Eigen::Index w = 0;  // W ⊕ −c(W) as a zonotope: the non-zero half-widths (Zonotope::FromBox of [−r, r]).
+  for (Eigen::Index i = 0; i < n_b; ++i) {
+    const double h = params_.target_half_widths(states[static_cast<size_t>(i)]);
+    const double lower = s.x(i) - h;
+    const double upper = s.x(i) + h;
+    if (!std::isfinite(lower) || !std::isfinite(upper)) {
+      const Eigen::VectorXd half_widths = params_.target_half_widths(states);
+      RequireFiniteBox(s.x - half_widths, s.x + half_widths);
     }
+    s.T_center(i) = 0.5 * (lower + upper);
+    s.T_radius(i) = std::max(0.5 * (upper - lower), 0.0);
+    w += 0.5 * (s.W_radius(i) - (-s.W_radius(i))) > 0.0;
+  }
+  if (s.W_generators.cols() != w) s.W_generators.resize(n_b, w);
+  s.W_generators.setZero();
+  for (Eigen::Index i = 0, col = 0; i < n_b; ++i) {
+    const double r = std::max(0.5 * (s.W_radius(i) - (-s.W_radius(i))), 0.0);
+    if (r > 0.0) s.W_generators(i, col++) = r;
   }
 
-  const Eigen::Vector3d footprint = params_.footprint_half_extents_m;
-  int last_j = 0;  // recovery horizons of consecutive Z_k tend to be close: try the last one first.
+  // Paper eq. (12) with U = {δu}: Z_0 = {x}, Z_{k+1} = A_d Z_k ⊕ {B_d δu + c_W} ⊕ <0, diag(r_W)>.
+  s.drift.noalias() = model.B * s.delta_u;
+  s.drift += s.W_center;
+  s.Z_center[0] = s.x;
+  if (s.Z_generators[0].cols() != 0) s.Z_generators[0].resize(n_b, 0);
+  for (size_t k = 0; k < static_cast<size_t>(params_.horizon_steps); ++k) {
+    const Eigen::MatrixXd& G = s.Z_generators[k];
+    Eigen::MatrixXd& G_next = s.Z_generators[k + 1];
+    const Eigen::Index g = G.cols();
+    if (G_next.cols() != g + w) G_next.resize(n_b, g + w);
+    s.mapped_center.noalias() = model.A * s.Z_center[k];
+    G_next.leftCols(g).noalias() = model.A * G;
+    RequireFiniteZonotope(s.mapped_center, G_next.leftCols(g));  // Zonotope::LinearMap
+    if (!s.drift.allFinite()) throw std::invalid_argument("Zonotope::Translate: vector has a non-finite entry");
+    Eigen::VectorXd& c_next = s.Z_center[k + 1];
+    c_next = s.mapped_center + s.drift;
+    RequireFiniteZonotope(c_next, G_next.leftCols(g));  // Zonotope::Translate
+    c_next.array() += 0.0;                               // ⊕ W − c(W), whose centre is 0
+    G_next.rightCols(w) = s.W_generators;
+  }
+}
+
+void ReachabilityShield::BuildRecoverableSets(size_t b) const {
+  const BlockModel& model = block_models_[b];
+  BlockScratch& s = scratch_[b];
+  for (int j = 0; j <= params_.horizon_steps; ++j) {
+    const auto js = static_cast<size_t>(j);
+    InnerRecoverableSetBuilder::SetStorage& omega = s.Omega[js];
+    const bool nonempty = model.recoverable_sets->BuildOne(j, s.T_center, s.T_radius, s.W_center, s.W_radius, omega);
+    s.Omega_nonempty[js] = nonempty;
+    if (!nonempty) continue;
+    RequireFiniteZonotope(omega.center, omega.generators);
+    IntervalHullInto(omega.center, omega.generators, s.hull_radius, s.Omega_hull_lower[js], s.Omega_hull_upper[js]);
+  }
+}
+
+ReachabilityShield::PositionSet ReachabilityShield::PositionSetAt(int k) const {
+  const auto ks = static_cast<size_t>(k);
+  const Eigen::Vector3d& footprint = params_.footprint_half_extents_m;
+  if (positions_separable_) {
+    PositionBox box;
+    for (size_t b = 0; b < block_models_.size(); ++b) {
+      for (const auto& [axis, local] : block_models_[b].positions) {
+        const double c = scratch_[b].Z_center[ks](local);
+        const double r = scratch_[b].Z_generators[ks].row(local).cwiseAbs().sum();
+        box.lower(axis) = c - r - footprint(axis);
+        box.upper(axis) = c + r + footprint(axis);
+      }
+    }
+    RequireFiniteBox(box.lower, box.upper);
+    return box;
+  }
+  // Product over blocks of each block's projection onto its position coordinates.
+  Eigen::VectorXd center = Eigen::VectorXd::Zero(3);
+  Eigen::Index total = 0;
+  for (size_t b = 0; b < block_models_.size(); ++b) {
+    if (!block_models_[b].positions.empty()) total += scratch_[b].Z_generators[ks].cols();
+  }
+  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(3, total);
+  Eigen::Index col = 0;
+  for (size_t b = 0; b < block_models_.size(); ++b) {
+    if (block_models_[b].positions.empty()) continue;
+    const Eigen::MatrixXd& G_b = scratch_[b].Z_generators[ks];
+    const Eigen::Index g = G_b.cols();
+    for (const auto& [axis, local] : block_models_[b].positions) {
+      center(axis) = scratch_[b].Z_center[ks](local);
+      G.block(axis, col, 1, g) = G_b.row(local);
+    }
+    col += g;
+  }
+  return Zonotope(center, G).MinkowskiSum(Zonotope::FromBox(Box(-footprint, footprint)));
+}
+
+std::optional<int> ReachabilityShield::FirstObstacleTouched(const PositionSet& position) const {
+  for (size_t i = 0; i < params_.obstacles.size(); ++i) {
+    const zonotope::ConvexPrism& obstacle = params_.obstacles[i];
+    const zonotope::DisjointnessResult result =
+        std::holds_alternative<PositionBox>(position)
+            ? zonotope::AreDisjoint(std::get<PositionBox>(position).lower, std::get<PositionBox>(position).upper, obstacle)
+            : zonotope::AreDisjoint(std::get<Zonotope>(position), obstacle);
+    if (!result.disjoint) return static_cast<int>(i);
+  }
+  return std::nullopt;
+}
+
+bool ReachabilityShield::ContainedInOmega(int k, int j) const {
+  const auto ks = static_cast<size_t>(k);
+  const auto js = static_cast<size_t>(j);
+  // Necessary: Ω_j exists and its interval hull holds Z_k's (Box::ContainsBox), in every block.
+  for (const BlockScratch& s : scratch_) {
+    if (!s.Omega_nonempty[js]) return false;
+    if (!((s.Z_hull_lower.array() >= s.Omega_hull_lower[js].array()).all() &&
+          (s.Z_hull_upper.array() <= s.Omega_hull_upper[js].array()).all())) {
+      return false;
+    }
+  }
+  // Exact, block by block; 2-D blocks take the allocation-free facet-normal test.
+  for (const BlockScratch& s : scratch_) {
+    const Eigen::VectorXd& c = s.Z_center[ks];
+    const Eigen::MatrixXd& G = s.Z_generators[ks];
+    const InnerRecoverableSetBuilder::SetStorage& omega = s.Omega[js];
+    const bool contained = c.size() == 2
+                               ? zonotope::IsSubset2DContained(c, G, omega.center, omega.generators)
+                               : zonotope::IsSubset(Zonotope(c, G), Zonotope(omega.center, omega.generators)).contained;
+    if (!contained) return false;
+  }
+  return true;
+}
+
+bool ReachabilityShield::RecoverableAt(int k, int* last_j) const {
+  const auto ks = static_cast<size_t>(k);
+  for (BlockScratch& s : scratch_) {
+    IntervalHullInto(s.Z_center[ks], s.Z_generators[ks], s.hull_radius, s.Z_hull_lower, s.Z_hull_upper);
+  }
+  // Recovery horizons of consecutive Z_k tend to be close: try the last one first.
+  if (ContainedInOmega(k, *last_j)) return true;
+  for (int j = 0; j <= params_.horizon_steps; ++j) {
+    if (j != *last_j && ContainedInOmega(k, j)) {
+      *last_j = j;
+      return true;
+    }
+  }
+  return false;
+}
+
+SafetyVerdict ReachabilityShield::EvaluateUnchecked(const Eigen::Ref<const Eigen::VectorXd>& x,
+                                                    const Eigen::Ref<const Eigen::VectorXd>& delta_u,
+                                                    const Box& W) const {
+  if (std::optional<SafetyVerdict> rejected = RejectInvalidInput(x, delta_u, W)) return std::move(*rejected);
+  const int N = params_.horizon_steps;
+
+  // Per block: Z_0..Z_N with the action held, and Ω_0..Ω_N of T(x) (DESIGN §3).
+  for (size_t b = 0; b < block_models_.size(); ++b) {
+    PropagateForwardSets(b, x, delta_u, W);
+    BuildRecoverableSets(b);
+  }
+
+  int last_j = 0;
   for (int k = 0; k <= N; ++k) {
     const auto ks = static_cast<size_t>(k);
-    // (a) Obstacles: the position projection of Z_k, grown by the footprint.
-    for (size_t b = 0; b < num_blocks; ++b) {
-      if (!Z[b][ks].center().allFinite() || !Z[b][ks].generators().allFinite()) {
+    for (const BlockScratch& s : scratch_) {
+      if (!s.Z_center[ks].allFinite() || !s.Z_generators[ks].allFinite()) {
         return SafetyVerdict::Unsafe(SafetyReason::kInternalError, "non-finite reachable set", k);
       }
     }
+    // (a) Obstacles: the position projection of Z_k, grown by the footprint.
     if (!params_.obstacles.empty()) {
-      std::optional<Box> position_box;
-      std::optional<Zonotope> position_set;
-      if (positions_separable_) {
-        Eigen::VectorXd lower(3), upper(3);
-        for (size_t b = 0; b < num_blocks; ++b) {
-          for (const auto& [axis, local] : block_models_[b].positions) {
-            const double c = Z[b][ks].center()(local);
-            const double r = Z[b][ks].generators().row(local).cwiseAbs().sum();
-            lower(axis) = c - r - footprint(axis);
-            upper(axis) = c + r + footprint(axis);
-          }
-        }
-        position_box = Box(lower, upper);
-      } else {
-        // Product over blocks of each block's projection onto its position coordinates.
-        Eigen::VectorXd center = Eigen::VectorXd::Zero(3);
-        Eigen::Index total = 0;
-        for (size_t b = 0; b < num_blocks; ++b) {
-          if (!block_models_[b].positions.empty()) total += Z[b][ks].num_generators();
-        }
-        Eigen::MatrixXd G = Eigen::MatrixXd::Zero(3, total);
-        Eigen::Index col = 0;
-        for (size_t b = 0; b < num_blocks; ++b) {
-          if (block_models_[b].positions.empty()) continue;
-          const Eigen::Index g = Z[b][ks].num_generators();
-          for (const auto& [axis, local] : block_models_[b].positions) {
-            center(axis) = Z[b][ks].center()(local);
-            G.block(axis, col, 1, g) = Z[b][ks].generators().row(local);
-          }
-          col += g;
-        }
-        position_set = Zonotope(center, G).MinkowskiSum(Zonotope::FromBox(Box(-footprint, footprint)));
-      }
-      for (size_t i = 0; i < params_.obstacles.size(); ++i) {
-        const zonotope::DisjointnessResult result = position_box ? zonotope::AreDisjoint(*position_box, params_.obstacles[i])
-                                                                 : zonotope::AreDisjoint(*position_set, params_.obstacles[i]);
-        if (!result.disjoint) {
-          return SafetyVerdict::Unsafe(SafetyReason::kObstacle,
-                                       "reachable set at step " + std::to_string(k) + " touches obstacle " +
-                                           std::to_string(i),
-                                       k, static_cast<int>(i));
-        }
+      if (const std::optional<int> i = FirstObstacleTouched(PositionSetAt(k))) {
+        return SafetyVerdict::Unsafe(SafetyReason::kObstacle,
+                                     "reachable set at step " + std::to_string(k) + " touches obstacle " +
+                                         std::to_string(*i),
+                                     k, *i);
       }
     }
     if (k == 0) continue;  // Z_0 = {x} ⊆ T(x) = Ω_0 trivially.
 
     // (b) Recoverability: Z_k ⊆ Ω_j for one j in every block.
-    std::vector<Box> Z_hull;
-    Z_hull.reserve(num_blocks);
-    for (size_t b = 0; b < num_blocks; ++b) Z_hull.push_back(Z[b][ks].IntervalHull());
-    auto contained_in = [&](int j) {
-      const auto js = static_cast<size_t>(j);
-      for (size_t b = 0; b < num_blocks; ++b) {
-        if (!Omega[b][js] || !HullsNest(Z_hull[b], *Omega_hull[b][js])) return false;
-      }
-      for (size_t b = 0; b < num_blocks; ++b) {
-        if (!BlockContained(Z[b][ks], *Omega[b][js])) return false;
-      }
-      return true;
-    };
-    bool recoverable = contained_in(last_j);
-    for (int j = 0; j <= N && !recoverable; ++j) {
-      if (j != last_j && contained_in(j)) {
-        recoverable = true;
-        last_j = j;
-      }
-    }
-    if (!recoverable) {
+    if (!RecoverableAt(k, &last_j)) {
       return SafetyVerdict::Unsafe(SafetyReason::kNotRecoverable,
                                    "reachable set at step " + std::to_string(k) +
                                        " is contained in no recoverability set Omega_j, j <= " + std::to_string(N),

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <optional>
+#include <variant>
 #include <vector>
 
 #include <Eigen/Core>
@@ -9,6 +10,7 @@
 #include "shield/reachable_sets.h"
 #include "shield/safety_function.h"
 #include "shield/shield_params.h"
+#include "zonotope/zonotope.h"
 
 namespace skyshield::shield {
 
@@ -33,6 +35,13 @@ class ReachabilityShield final : public SafetyFunction {
   ///         params are invalid (ShieldParams::Validate).
   ReachabilityShield(Eigen::MatrixXd A_d, Eigen::MatrixXd B_d, ShieldParams params);
 
+  /// φ(x, δu) for the per-step disturbance box W. Never throws: an exception or a non-finite intermediate
+  /// value gives an unsafe verdict with reason kInternalError (fail closed).
+  ///
+  /// Allocation-free after the first call for the drone-like case (blocks of dimension ≤ 2, every position
+  /// coordinate in its own block) when the pattern of zero-width intervals of W and T ⊖ D_k repeats: the sets
+  /// live in scratch space owned by the object. Only an unsafe verdict's `detail` string is allocated. Not safe
+  /// to call concurrently on one object (the scratch space is shared); use one shield per thread.
   SafetyVerdict Evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Ref<const Eigen::VectorXd>& delta_u,
                          const zonotope::Box& W) const noexcept override;
 
@@ -51,6 +60,50 @@ class ReachabilityShield final : public SafetyFunction {
     std::optional<InnerRecoverableSetBuilder> recoverable_sets;  ///< Ω_k of this block, precomputed part.
   };
 
+  /// One block's sets for the decision under way, sized at construction and overwritten by every call.
+  struct BlockScratch {
+    Eigen::VectorXd x, delta_u;                   ///< the block's part of x and δu (δu = 0 if it has no input).
+    Eigen::VectorXd W_lower, W_upper, W_center, W_radius;
+    Eigen::VectorXd T_center, T_radius;           ///< of T(x) = [x − half-widths, x + half-widths].
+    Eigen::VectorXd drift;                        ///< B δu + c(W).
+    Eigen::MatrixXd W_generators;                 ///< diag of W's non-zero half-widths.
+    Eigen::VectorXd mapped_center;                ///< A c(Z_k), before the drift.
+    std::vector<Eigen::VectorXd> Z_center;        ///< c(Z_k), k = 0 … N.
+    std::vector<Eigen::MatrixXd> Z_generators;    ///< G(Z_k), k = 0 … N.
+    Eigen::VectorXd hull_radius;                  ///< interval-hull radius (scratch).
+    Eigen::VectorXd Z_hull_lower, Z_hull_upper;   ///< interval hull of Z_k for the step under test.
+    std::vector<char> Omega_nonempty;             ///< Ω_j exists (T ⊖ D_j non-empty), j = 0 … N.
+    std::vector<InnerRecoverableSetBuilder::SetStorage> Omega;
+    std::vector<Eigen::VectorXd> Omega_hull_lower, Omega_hull_upper;
+  };
+
+  /// The position projection of Z_k grown by the footprint: a box when the position coordinates are
+  /// separable (the drone), else a zonotope.
+  struct PositionBox {
+    Eigen::Vector3d lower, upper;
+  };
+  using PositionSet = std::variant<PositionBox, zonotope::Zonotope>;
+
+  /// Scratch space for one block at horizon N, sized for the usual case.
+  static BlockScratch AllocateScratch(const BlockModel& model, int horizon_steps);
+  /// The verdict for malformed input, or std::nullopt when x, δu and W can be evaluated.
+  std::optional<SafetyVerdict> RejectInvalidInput(const Eigen::Ref<const Eigen::VectorXd>& x,
+                                                  const Eigen::Ref<const Eigen::VectorXd>& delta_u,
+                                                  const zonotope::Box& W) const;
+  /// Paper eq. (12) per block: Z_0 … Z_N with the action held, into scratch_[b].
+  void PropagateForwardSets(size_t b, const Eigen::Ref<const Eigen::VectorXd>& x,
+                            const Eigen::Ref<const Eigen::VectorXd>& delta_u, const zonotope::Box& W) const;
+  /// Ω_0 … Ω_N of T(x) per block (InnerRecoverableSetBuilder) and their interval hulls, into scratch_[b].
+  void BuildRecoverableSets(size_t b) const;
+  /// The position set of step k (needs PropagateForwardSets for every block).
+  PositionSet PositionSetAt(int k) const;
+  /// Index of the first obstacle the position set touches, or std::nullopt (DESIGN §3, condition (a)).
+  std::optional<int> FirstObstacleTouched(const PositionSet& position) const;
+  /// Condition (b): Z_k ⊆ Ω_j in every block for one j; tries *last_j first and stores the j that served.
+  bool RecoverableAt(int k, int* last_j) const;
+  /// Z_k ⊆ Ω_j in every block: interval hulls first (cheap, necessary), then the exact block test.
+  bool ContainedInOmega(int k, int j) const;
+
   SafetyVerdict EvaluateUnchecked(const Eigen::Ref<const Eigen::VectorXd>& x,
                                   const Eigen::Ref<const Eigen::VectorXd>& delta_u, const zonotope::Box& W) const;
 
@@ -60,6 +113,7 @@ class ReachabilityShield final : public SafetyFunction {
   std::vector<StateBlock> blocks_;
   std::vector<BlockModel> block_models_;
   bool positions_separable_ = false;  ///< every position coordinate in its own block.
+  mutable std::vector<BlockScratch> scratch_;  ///< one per block, see Evaluate.
 };
 
 }  // namespace skyshield::shield

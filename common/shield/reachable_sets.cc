@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <Eigen/LU>
 
@@ -103,27 +104,47 @@ std::vector<std::optional<zonotope::Zonotope>> InnerRecoverableSetBuilder::Build
   const Eigen::VectorXd W_center = W.center(), W_radius = W.radius();
   std::vector<std::optional<zonotope::Zonotope>> Omega;
   Omega.reserve(static_cast<size_t>(horizon_steps_) + 1);
-  for (size_t k = 0; k <= static_cast<size_t>(horizon_steps_); ++k) {
-    // T ⊖ D_k, exact for a box minus a zonotope (zonotope::BoxMinusZonotope): centre shifted by −c(D_k),
-    // half-widths shrunk by D_k's interval-hull radius; empty if any half-width goes negative.
-    const Eigen::VectorXd shrunk_radius = T_radius - disturbance_abs_sum_[k] * W_radius;
-    if ((shrunk_radius.array() < 0.0).any()) {
+  SetStorage storage;
+  for (int k = 0; k <= horizon_steps_; ++k) {
+    if (!BuildOne(k, T_center, T_radius, W_center, W_radius, storage)) {
       Omega.push_back(std::nullopt);
       continue;
     }
-    const Eigen::VectorXd shrunk_center = T_center - disturbance_sum_[k] * W_center;
-    // Ω_k = A_d^{−k} (T ⊖ D_k) ⊕ A_d^{−k} (−E_k); the sign of generators does not matter.
-    int box_columns = 0;
-    for (int i = 0; i < n_; ++i) box_columns += shrunk_radius(i) > 0.0;
-    const Eigen::MatrixXd& E_generators = mapped_E_generators_[k];
-    Eigen::MatrixXd G(n_, box_columns + E_generators.cols());
-    for (int i = 0, col = 0; i < n_; ++i) {
-      if (shrunk_radius(i) > 0.0) G.col(col++) = A_inv_pow_[k].col(i) * shrunk_radius(i);
-    }
-    G.rightCols(E_generators.cols()) = E_generators;
-    Omega.emplace_back(zonotope::Zonotope(A_inv_pow_[k] * shrunk_center - mapped_E_center_[k], std::move(G)));
+    Omega.emplace_back(zonotope::Zonotope(std::move(storage.center), std::move(storage.generators)));
   }
   return Omega;
+}
+
+bool InnerRecoverableSetBuilder::BuildOne(int k, const Eigen::VectorXd& T_center, const Eigen::VectorXd& T_radius,
+                                          const Eigen::VectorXd& W_center, const Eigen::VectorXd& W_radius,
+                                          SetStorage& out) const {
+  constexpr const char* kWhere = "InnerRecoverableSets";
+  if (k < 0 || k > horizon_steps_) {
+    throw std::invalid_argument(std::string(kWhere) + ": step " + std::to_string(k) + " outside [0, " +
+                                std::to_string(horizon_steps_) + "]");
+  }
+  CheckDimension(static_cast<int>(T_center.size()), n_, kWhere, "T centre");
+  CheckDimension(static_cast<int>(T_radius.size()), n_, kWhere, "T radius");
+  CheckDimension(static_cast<int>(W_center.size()), n_, kWhere, "W centre");
+  CheckDimension(static_cast<int>(W_radius.size()), n_, kWhere, "W radius");
+  const auto ks = static_cast<size_t>(k);
+  // T ⊖ D_k, exact for a box minus a zonotope (zonotope::BoxMinusZonotope): centre shifted by −c(D_k),
+  // half-widths shrunk by D_k's interval-hull radius; empty if any half-width goes negative.
+  out.shrunk_radius.noalias() = T_radius - disturbance_abs_sum_[ks] * W_radius;
+  if ((out.shrunk_radius.array() < 0.0).any()) return false;
+  out.shrunk_center.noalias() = T_center - disturbance_sum_[ks] * W_center;
+  // Ω_k = A_d^{−k} (T ⊖ D_k) ⊕ A_d^{−k} (−E_k); the sign of generators does not matter.
+  int box_columns = 0;
+  for (int i = 0; i < n_; ++i) box_columns += out.shrunk_radius(i) > 0.0;
+  const Eigen::MatrixXd& E_generators = mapped_E_generators_[ks];
+  out.generators.resize(n_, box_columns + E_generators.cols());
+  for (int i = 0, col = 0; i < n_; ++i) {
+    if (out.shrunk_radius(i) > 0.0) out.generators.col(col++) = A_inv_pow_[ks].col(i) * out.shrunk_radius(i);
+  }
+  out.generators.rightCols(E_generators.cols()) = E_generators;
+  out.center.noalias() = A_inv_pow_[ks] * out.shrunk_center;
+  out.center -= mapped_E_center_[ks];
+  return true;
 }
 
 }  // namespace skyshield::shield

@@ -67,7 +67,27 @@ class InnerRecoverableSetBuilder {
   /// @throws std::invalid_argument if T or W does not have the model's dimension.
   std::vector<std::optional<zonotope::Zonotope>> Build(const zonotope::Box& T, const zonotope::Box& W) const;
 
+  /// Storage for one Ω_k written by BuildOne, reused across calls.
+  struct SetStorage {
+    Eigen::VectorXd center;         ///< c(Ω_k), size n.
+    Eigen::MatrixXd generators;     ///< G(Ω_k), n × (non-zero half-widths of T ⊖ D_k + columns of E_k).
+    Eigen::VectorXd shrunk_radius;  ///< half-widths of T ⊖ D_k (scratch).
+    Eigen::VectorXd shrunk_center;  ///< centre of T ⊖ D_k (scratch).
+  };
+
+  /// Ω_k alone, the step of Build for one k (bit for bit the same numbers), with T and W given by centre and
+  /// radius (Box::center(), Box::radius()). Allocates only when `out` does not yet have Ω_k's sizes.
+  /// @param k 0 … N.
+  /// @return false when T ⊖ D_k is empty (Build's std::nullopt); `out.center` and `out.generators` are then
+  ///         left as they were.
+  /// @throws std::invalid_argument if k is outside [0, N] or a vector does not have the model's dimension.
+  bool BuildOne(int k, const Eigen::VectorXd& T_center, const Eigen::VectorXd& T_radius,
+                const Eigen::VectorXd& W_center, const Eigen::VectorXd& W_radius, SetStorage& out) const;
+
   int horizon_steps() const { return horizon_steps_; }
+  int dimension() const { return n_; }
+  /// Number of generators of E_k (so Ω_k has at most n + this many).
+  int num_input_generators(int k) const { return static_cast<int>(mapped_E_generators_[static_cast<size_t>(k)].cols()); }
 
  private:
   int n_;

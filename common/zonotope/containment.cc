@@ -514,6 +514,18 @@ ContainmentResult IsSubset2D(const Eigen::Ref<const Eigen::Vector2d>& inner_cent
   return result;
 }
 
+bool IsSubset2DContained(const Eigen::Ref<const Eigen::Vector2d>& inner_center,
+                         const Eigen::Ref<const Eigen::Matrix2Xd>& inner_generators,
+                         const Eigen::Ref<const Eigen::Vector2d>& outer_center,
+                         const Eigen::Ref<const Eigen::Matrix2Xd>& outer_generators, double tol) {
+  RequireTolerance("IsSubset2D", tol);
+  // IsSubset2D reports "contained" exactly when the kernel does (its non-finite screen only runs on a "no").
+  return Check2D(inner_center[0], inner_center[1], inner_generators.data(), inner_generators.outerStride(),
+                 static_cast<int>(inner_generators.cols()), outer_center[0], outer_center[1], outer_generators.data(),
+                 outer_generators.outerStride(), static_cast<int>(outer_generators.cols()), tol, tol)
+      .contained;
+}
+
 std::vector<std::vector<int>> DecoupledBlocks(const Zonotope& a, const Zonotope& b, double tol) {
   if (a.dimension() != b.dimension()) {
     throw std::invalid_argument("DecoupledBlocks: dimensions differ, " + std::to_string(a.dimension()) + " vs " +

@@ -81,6 +81,14 @@ ContainmentResult IsSubset2D(const Eigen::Ref<const Eigen::Vector2d>& inner_cent
                              const Eigen::Ref<const Eigen::Vector2d>& outer_center,
                              const Eigen::Ref<const Eigen::Matrix2Xd>& outer_generators, double tol = 1e-9);
 
+/// The decision of IsSubset2D alone, IsSubset2D(...).contained, for a caller that needs no witness (the shield
+/// asks it ~100 times per decision). Never allocates.
+/// @throws std::invalid_argument if tol is negative or not finite.
+bool IsSubset2DContained(const Eigen::Ref<const Eigen::Vector2d>& inner_center,
+                         const Eigen::Ref<const Eigen::Matrix2Xd>& inner_generators,
+                         const Eigen::Ref<const Eigen::Vector2d>& outer_center,
+                         const Eigen::Ref<const Eigen::Matrix2Xd>& outer_generators, double tol = 1e-9);
+
 /// The finest partition of the coordinates {0, …, n−1} into blocks such that every generator of a and of b has
 /// non-zero entries (|entry| > tol) in one block only. Then a = ×_blocks a[block] and b likewise (a product of
 /// its projections), and a ⊆ b iff a[block] ⊆ b[block] for every block. Coordinates touched by no generator

@@ -92,11 +92,12 @@ DisjointnessResult AreDisjoint(const Zonotope& z3, const ConvexPrism& prism, dou
   return result;
 }
 
-DisjointnessResult AreDisjoint(const Box& box3, const ConvexPrism& prism, double tol) {
-  RequireArguments("AreDisjoint", box3.dimension(), tol);
+namespace {
+
+// The box–prism test on validated corners (see AreDisjoint(const Box&, ...)).
+DisjointnessResult AreDisjointBoxCorners(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const ConvexPrism& prism,
+                                         double tol) {
   DisjointnessResult result;
-  const Eigen::VectorXd& lo = box3.lower();
-  const Eigen::VectorXd& hi = box3.upper();
   auto separated_along = [&result](double x, double y, double z) {
     result.disjoint = true;
     result.separating_direction = Eigen::Vector3d(x, y, z);
@@ -171,9 +172,26 @@ DisjointnessResult AreDisjoint(const Box& box3, const ConvexPrism& prism, double
     mean /= static_cast<double>(size);
     const double z = 0.5 * (std::max(lo[2], prism.z_min_m()) + std::min(hi[2], prism.z_max_m()));
     const Eigen::Vector3d point(mean.x(), mean.y(), z);
-    if (prism.Contains(point) && box3.Contains(point)) result.common_point = point;
+    const bool in_box = (point.array() >= lo.array()).all() && (point.array() <= hi.array()).all();
+    if (prism.Contains(point) && in_box) result.common_point = point;
   }
   return result;
+}
+
+}  // namespace
+
+DisjointnessResult AreDisjoint(const Box& box3, const ConvexPrism& prism, double tol) {
+  RequireArguments("AreDisjoint", box3.dimension(), tol);
+  return AreDisjointBoxCorners(box3.lower(), box3.upper(), prism, tol);
+}
+
+DisjointnessResult AreDisjoint(const Eigen::Vector3d& lower, const Eigen::Vector3d& upper, const ConvexPrism& prism,
+                               double tol) {
+  RequireArguments("AreDisjoint", 3, tol);
+  if (!lower.allFinite() || !upper.allFinite() || (lower.array() > upper.array()).any()) {
+    throw std::invalid_argument("AreDisjoint: box corners must be finite with lower <= upper");
+  }
+  return AreDisjointBoxCorners(lower, upper, prism, tol);
 }
 
 std::optional<Eigen::Vector3d> FindCommonPoint(const Zonotope& z3, const ConvexPrism& prism, double tol) {

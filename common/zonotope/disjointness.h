@@ -44,6 +44,12 @@ DisjointnessResult AreDisjoint(const Zonotope& z3, const ConvexPrism& prism, dou
 /// @throws std::invalid_argument if tol is negative or not finite.
 DisjointnessResult AreDisjoint(const Box& box3, const ConvexPrism& prism, double tol = 1e-9);
 
+/// The box–prism test above for the box [lower, upper] given by its corners, with no allocation (the shield's
+/// obstacle test at every horizon step).
+/// @throws std::invalid_argument if a corner is not finite or lower_i > upper_i for some i.
+/// @throws std::invalid_argument if tol is negative or not finite.
+DisjointnessResult AreDisjoint(const Eigen::Vector3d& lower, const Eigen::Vector3d& upper, const ConvexPrism& prism,
+                               double tol = 1e-9);
 /// A point of Z ∩ P, by the LP "∃ξ: ‖ξ‖_∞ ≤ 1, c + Gξ ∈ P" (GLPK; the point is re-checked against P and Z with
 /// slack tol), or std::nullopt if none is found.
 /// @throws std::invalid_argument if z3 is not 3-D.
