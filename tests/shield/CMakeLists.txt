@@ -4,3 +4,7 @@ skyshield_add_test(shield_test
 skyshield_add_benchmark(shield_benchmark
   SOURCES shield_benchmark.cc
   DEPS skyshield::shield)
+# Replaces the global operator new to count allocations per decision: its own executable.
+skyshield_add_test(shield_allocation_test
+  SOURCES reachability_shield_allocation_test.cc
+  DEPS skyshield::shield)
