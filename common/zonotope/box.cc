@@ -34,6 +34,17 @@ Box::Box(Eigen::VectorXd lower, Eigen::VectorXd upper) : lower_(std::move(lower)
   }
 }
 
+void Box::Assign(const Eigen::Ref<const Eigen::VectorXd>& lower, const Eigen::Ref<const Eigen::VectorXd>& upper) {
+  const bool valid_in_place = lower.size() == lower_.size() && upper.size() == upper_.size() && lower.allFinite() &&
+                              upper.allFinite() && (lower.array() <= upper.array()).all();
+  if (!valid_in_place) {
+    *this = Box(lower, upper);  // a new dimension, or the constructor's exception
+    return;
+  }
+  lower_ = lower;
+  upper_ = upper;
+}
+
 Box Box::FromCenterRadius(const Eigen::VectorXd& center, const Eigen::VectorXd& radius) {
   if (center.size() != radius.size()) {
     throw std::invalid_argument("Box::FromCenterRadius: center has size " + std::to_string(center.size()) +

@@ -26,6 +26,11 @@ class Box {
   /// @throws std::invalid_argument if radius_i < 0 for some i.
   static Box FromCenterRadius(const Eigen::VectorXd& center, const Eigen::VectorXd& radius);
 
+  /// Sets the corners to lower and upper with the constructor's checks; reuses the storage (no allocation) when
+  /// the dimension is unchanged.
+  /// @throws std::invalid_argument as the constructor; the box is then left as it was.
+  void Assign(const Eigen::Ref<const Eigen::VectorXd>& lower, const Eigen::Ref<const Eigen::VectorXd>& upper);
+
   int dimension() const { return static_cast<int>(lower_.size()); }
   const Eigen::VectorXd& lower() const { return lower_; }
   const Eigen::VectorXd& upper() const { return upper_; }

@@ -124,73 +124,88 @@ std::optional<loop::CommandSample> SafetyVerifierCore::Poll(Clock::time_point no
   loop::StateSample state = std::move(*pending_);
   pending_.reset();
   pending_deadline_ = Clock::time_point::max();
-  return Decide(state, now);
+  return Decide(state);
 }
 
 Clock::time_point SafetyVerifierCore::NextDeadline() const { return pending_ ? pending_deadline_ : Clock::time_point::max(); }
 
-loop::CommandSample SafetyVerifierCore::Decide(const loop::StateSample& state, Clock::time_point now) {
-  (void)now;
+loop::CommandSample SafetyVerifierCore::Decide(const loop::StateSample& state) {
   loop::CommandSample command;
   command.drone_id = config_.drone_id;
   command.state_seq = state.seq;
+  const dynamics::State goal = GoalInForce(state.seq, state.x);
+  const DisturbanceChoice W_choice = SelectDisturbanceBox(state.seq);
+  command.bounds_kind = W_choice.kind;
+  const auto proposal_it = proposals_.find(state.seq);
+  command.proposal_received = proposal_it != proposals_.end();
+  CountInputs(state.seq, W_choice, command.proposal_received);
 
-  // The goal in force at step k: the newest with seq <= k; without any, hold the current position.
-  dynamics::State goal = state.x;
-  goal.tail<3>().setZero();
-  const auto goal_it = goals_.upper_bound(state.seq);
-  if (goal_it != goals_.begin()) goal = std::prev(goal_it)->second.goal;
+  const auto started = Clock::now();
+  ChooseCommand(state, goal, command.proposal_received ? &proposal_it->second : nullptr, command);
+  command.verify_time_us = std::chrono::duration<double, std::micro>(Clock::now() - started).count();
+  CountCommand(command);
+  // Inputs for steps up to k are no longer needed.
+  proposals_.erase(proposals_.begin(), proposals_.upper_bound(state.seq));
+  return command;
+}
 
-  // W: the bounds for this step, else the newest fresh ones, else the worst case (fail closed).
-  zonotope::Box W = config_.worst_case;
-  command.bounds_kind = loop::BoundsKind::kWorstCase;
-  const auto bounds_it = bounds_.upper_bound(state.seq);
-  bool have_bounds = false;
+dynamics::State SafetyVerifierCore::GoalInForce(uint64_t seq, const dynamics::State& x) const {
+  const auto goal_it = goals_.upper_bound(seq);
+  if (goal_it != goals_.begin()) return std::prev(goal_it)->second.goal;
+  dynamics::State hold = x;
+  hold.tail<3>().setZero();
+  return hold;
+}
+
+SafetyVerifierCore::DisturbanceChoice SafetyVerifierCore::SelectDisturbanceBox(uint64_t seq) {
+  const auto bounds_it = bounds_.upper_bound(seq);
   if (bounds_it != bounds_.begin()) {
     const loop::BoundsSample& b = std::prev(bounds_it)->second;
-    if (b.state_seq + config_.bounds_staleness_steps >= state.seq) {
-      W = zonotope::Box(b.lower, b.upper);
-      command.bounds_kind = b.kind;
-      have_bounds = true;
+    if (b.state_seq + config_.bounds_staleness_steps >= seq) {
+      W_.Assign(b.lower, b.upper);
+      return DisturbanceChoice{b.kind, true};
     }
   }
-  if (bounds_.count(state.seq) != 0) {
+  W_.Assign(config_.worst_case.lower(), config_.worst_case.upper());
+  return DisturbanceChoice{loop::BoundsKind::kWorstCase, false};
+}
+
+void SafetyVerifierCore::CountInputs(uint64_t seq, const DisturbanceChoice& W_choice, bool proposal_received) {
+  if (bounds_.count(seq) != 0) {
     bounds_missing_streak_ = 0;
   } else {
     ++bounds_missing_streak_;
   }
-  if (!have_bounds) ++counters_.worst_case_fallbacks;
-
-  const auto proposal_it = proposals_.find(state.seq);
-  command.proposal_received = proposal_it != proposals_.end();
-  if (command.proposal_received) {
+  if (!W_choice.fresh) ++counters_.worst_case_fallbacks;
+  if (proposal_received) {
     proposal_missing_streak_ = 0;
   } else {
     ++proposal_missing_streak_;
     ++counters_.missing_proposals;
   }
+}
 
-  const auto started = Clock::now();
-  if (shield_ == nullptr) {
-    // No world yet: obstacles unknown, nothing can be proven safe.
+void SafetyVerifierCore::ChooseCommand(const loop::StateSample& state, const dynamics::State& goal,
+                                       const loop::ProposalSample* proposal, loop::CommandSample& command) const {
+  // Without a world the obstacles are unknown, and without a proposal there is nothing to check: nothing can
+  // be proven safe, the backup flies.
+  const char* unverifiable = shield_ == nullptr ? "no_world" : proposal == nullptr ? "no_proposal" : nullptr;
+  if (unverifiable != nullptr) {
     command.u = backup_.Command(state.x, goal);
     command.source = loop::CommandSource::kBackup;
     command.safe = false;
-    command.reason = "no_world";
-  } else if (!command.proposal_received) {
-    command.u = backup_.Command(state.x, goal);
-    command.source = loop::CommandSource::kBackup;
-    command.safe = false;
-    command.reason = "no_proposal";
-  } else {
-    const shield::ShieldDecision decision = replacement_->Decide(state.x, goal, proposal_it->second.u, W);
-    command.u = decision.command;
-    command.source = decision.source == shield::CommandSource::kPolicy ? loop::CommandSource::kPolicy : loop::CommandSource::kBackup;
-    command.safe = decision.verdict.safe;
-    command.reason = shield::ToString(decision.verdict.reason);
-    command.verdict_step = decision.verdict.step;
+    command.reason = unverifiable;
+    return;
   }
-  command.verify_time_us = std::chrono::duration<double, std::micro>(Clock::now() - started).count();
+  const shield::ShieldDecision decision = replacement_->Decide(state.x, goal, proposal->u, W_);
+  command.u = decision.command;
+  command.source = decision.source == shield::CommandSource::kPolicy ? loop::CommandSource::kPolicy : loop::CommandSource::kBackup;
+  command.safe = decision.verdict.safe;
+  command.reason = shield::ToString(decision.verdict.reason);
+  command.verdict_step = decision.verdict.step;
+}
+
+void SafetyVerifierCore::CountCommand(const loop::CommandSample& command) {
   verify_time_us_.Add(command.verify_time_us);
   ++counters_.commands;
   if (command.safe) {
@@ -198,9 +213,6 @@ loop::CommandSample SafetyVerifierCore::Decide(const loop::StateSample& state, C
   } else {
     ++counters_.replaced;
   }
-  // Inputs for steps up to k are no longer needed.
-  proposals_.erase(proposals_.begin(), proposals_.upper_bound(state.seq));
-  return command;
 }
 
 }  // namespace skyshield::safety_verifier

@@ -86,7 +86,27 @@ class SafetyVerifierCore {
   const std::string& drone_id() const { return config_.drone_id; }
 
  private:
-  loop::CommandSample Decide(const loop::StateSample& state, Clock::time_point now);
+  /// The bounds chosen for a step: which kind they are, and whether fresh ones were found (else worst case).
+  struct DisturbanceChoice {
+    loop::BoundsKind kind = loop::BoundsKind::kWorstCase;
+    bool fresh = false;
+  };
+
+  /// Decides state(k): goal, W, the shield or the backup; updates streaks and counters.
+  loop::CommandSample Decide(const loop::StateSample& state);
+  /// The goal in force at step `seq`: the newest with seq' <= seq; without any, hover at x's position.
+  dynamics::State GoalInForce(uint64_t seq, const dynamics::State& x) const;
+  /// W for step `seq` into W_: the bounds for this step, else the newest fresh ones, else the worst case (fail
+  /// closed).
+  DisturbanceChoice SelectDisturbanceBox(uint64_t seq);
+  /// Consecutive-missing streaks (Ready) and the input counters for step `seq`.
+  void CountInputs(uint64_t seq, const DisturbanceChoice& W_choice, bool proposal_received);
+  /// The command: the proposal if the shield proves it safe, else the backup; the backup also when no world
+  /// or no proposal is there to check (reason "no_world", "no_proposal").
+  void ChooseCommand(const loop::StateSample& state, const dynamics::State& goal,
+                     const loop::ProposalSample* proposal, loop::CommandSample& command) const;
+  /// Verify-time statistics and the safe/replaced counters for one command.
+  void CountCommand(const loop::CommandSample& command);
   bool Ready(const loop::StateSample& state) const;
   template <typename Sample>
   static void Keep(std::map<uint64_t, Sample>& by_seq, uint64_t seq, const Sample& sample);
@@ -105,6 +125,7 @@ class SafetyVerifierCore {
   std::map<uint64_t, loop::GoalSample> goals_;
   int proposal_missing_streak_ = 0;
   int bounds_missing_streak_ = 0;
+  zonotope::Box W_{Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6)};  ///< the decision's W (storage reused)
 
   SafetyVerifierCounters counters_;
   loop::RejectionCounter rejections_;
