@@ -11,8 +11,10 @@
 #endif
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "zonotope/containment_internal.h"
 #include "zonotope/halfspace_representation.h"
@@ -244,117 +246,130 @@ class MaskBuffer {
   std::uint64_t* data_;
 };
 
-ContainmentResult IsSubsetAuto(const Zonotope& inner, const Zonotope& outer, double tol) {
+// Above kMaskDimension coordinates: union-find blocks (DecoupledBlocks) and projected sub-problems.
+ContainmentResult IsSubsetByProjectedBlocks(const Zonotope& inner, const Zonotope& outer, double tol) {
   const int n = inner.dimension();
-  const Eigen::MatrixXd& Gi = inner.generators();
-  const Eigen::MatrixXd& Go = outer.generators();
-  const Eigen::VectorXd& ci = inner.center();
-  const Eigen::VectorXd& co = outer.center();
+  bool all_exact = true;
+  for (const std::vector<int>& rows : DecoupledBlocks(inner, outer)) {
+    const BlockResult b = DecideProjected(inner, outer, rows, tol);
+    if (b.contained) continue;
+    if (b.exact) {
+      const Eigen::VectorXd d = b.direction.size() ? Lift(b.direction, rows.data(), n) : Eigen::VectorXd();
+      return Finish(false, true, d.size() ? &d : nullptr, inner);
+    }
+    all_exact = false;
+  }
+  return Finish(all_exact, all_exact, nullptr, inner);
+}
+
+// The row mask (bit r set iff the entry in row r is non-zero) of every column of Gi, then of Go, into mask.
+void ColumnRowMasks(const Eigen::MatrixXd& Gi, const Eigen::MatrixXd& Go, int n, std::uint64_t* mask) {
   const int mi = static_cast<int>(Gi.cols());
   const int mo = static_cast<int>(Go.cols());
+  const int total = n * std::max(mi, mo);
+  MaskBuffer words(static_cast<std::size_t>(total / 64 + 2));
+  NonZeroBits(Gi.data(), n * mi, words.data());
+  for (int j = 0; j < mi; ++j) mask[j] = ExtractBits(words.data(), j * n, n);
+  NonZeroBits(Go.data(), n * mo, words.data());
+  for (int j = 0; j < mo; ++j) mask[mi + j] = ExtractBits(words.data(), j * n, n);
+}
 
-  if (n == 2) {
-    const Result2D r = Check2D(ci[0], ci[1], Gi.data(), 2, mi, co[0], co[1], Go.data(), 2, mo, tol, tol);
-    const BlockResult b = From2D(r);
-    return Finish(b.contained, true, b.direction.size() ? &b.direction : nullptr, inner);
-  }
-
-  if (n > kMaskDimension) {
-    // General path: union-find blocks and projected sub-problems.
-    bool all_exact = true;
-    for (const std::vector<int>& rows : DecoupledBlocks(inner, outer)) {
-      const BlockResult b = DecideProjected(inner, outer, rows, tol);
-      if (b.contained) continue;
-      if (b.exact) {
-        const Eigen::VectorXd d = b.direction.size() ? Lift(b.direction, rows.data(), n) : Eigen::VectorXd();
-        return Finish(false, true, d.size() ? &d : nullptr, inner);
-      }
-      all_exact = false;
-    }
-    return Finish(all_exact, all_exact, nullptr, inner);
-  }
-
-  // Row masks of all columns (inner first), then the block partition.
-  MaskBuffer masks(static_cast<std::size_t>(mi + mo));
-  std::uint64_t* mask = masks.data();
-  {
-    const int total = n * std::max(mi, mo);
-    MaskBuffer words(static_cast<std::size_t>(total / 64 + 2));
-    NonZeroBits(Gi.data(), n * mi, words.data());
-    for (int j = 0; j < mi; ++j) mask[j] = ExtractBits(words.data(), j * n, n);
-    NonZeroBits(Go.data(), n * mo, words.data());
-    for (int j = 0; j < mo; ++j) mask[mi + j] = ExtractBits(words.data(), j * n, n);
-  }
-  std::array<std::uint64_t, kMaskDimension> blocks;
-  int num_blocks = 0;
-  std::uint64_t previous = 0;
-  for (int j = 0; j < mi + mo; ++j) {
-    if (mask[j] != previous) Absorb(mask[j], blocks.data(), num_blocks);
-    previous = mask[j];
-  }
-  std::uint64_t covered = 0;
-  for (int b = 0; b < num_blocks; ++b) covered |= blocks[b];
-  for (int r = 0; r < n; ++r) {
-    if (!(covered & (std::uint64_t{1} << r))) blocks[num_blocks++] = std::uint64_t{1} << r;
-  }
-
-  // Per block: size, first two rows; per row: its block.
+// The finest partition of the n ≤ kMaskDimension coordinates into blocks that no column straddles, with each
+// block's size and first two rows.
+struct RowBlocks {
+  std::array<std::uint64_t, kMaskDimension> mask;
+  int count = 0;
   std::array<int, kMaskDimension> size;
   std::array<int, kMaskDimension> row0;
-  std::array<int, kMaskDimension> row1;
-  std::array<int, kMaskDimension> block_of_row;
-  std::array<int, kMaskDimension> rows;
-  for (int b = 0; b < num_blocks; ++b) {
-    size[b] = MaskRows(blocks[b], rows.data());
-    row0[b] = rows[0];
-    row1[b] = size[b] > 1 ? rows[1] : rows[0];
-    for (int i = 0; i < size[b]; ++i) block_of_row[rows[i]] = b;
-  }
+  std::array<int, kMaskDimension> row1;  // row0 for a 1-D block
+};
 
-  // Gather the columns of each 2-D block into contiguous 2 × m buffers (one pass per block, the count kept in a
-  // register), blocks one after the other.
-  ScratchBuffer buffer_in(2 * static_cast<std::size_t>(mi + 1));
-  ScratchBuffer buffer_out(2 * static_cast<std::size_t>(mo + 1));
+RowBlocks PartitionRows(const std::uint64_t* column_mask, int columns, int n) {
+  RowBlocks blocks;
+  std::uint64_t previous = 0;
+  for (int j = 0; j < columns; ++j) {
+    if (column_mask[j] != previous) Absorb(column_mask[j], blocks.mask.data(), blocks.count);
+    previous = column_mask[j];
+  }
+  std::uint64_t covered = 0;
+  for (int b = 0; b < blocks.count; ++b) covered |= blocks.mask[b];
+  for (int r = 0; r < n; ++r) {
+    if (!(covered & (std::uint64_t{1} << r))) blocks.mask[blocks.count++] = std::uint64_t{1} << r;
+  }
+  std::array<int, kMaskDimension> rows;
+  for (int b = 0; b < blocks.count; ++b) {
+    blocks.size[b] = MaskRows(blocks.mask[b], rows.data());
+    blocks.row0[b] = rows[0];
+    blocks.row1[b] = blocks.size[b] > 1 ? rows[1] : rows[0];
+  }
+  return blocks;
+}
+
+// Where each 2-D block's columns start in the gathered buffers, and how many there are.
+struct GatheredColumns {
   std::array<int, kMaskDimension> start_in;
   std::array<int, kMaskDimension> start_out;
   std::array<int, kMaskDimension> count_in;
   std::array<int, kMaskDimension> count_out;
+};
+
+// Gathers the columns of each 2-D block into contiguous 2 × m buffers (one pass per block, the count kept in a
+// register), blocks one after the other. The buffers hold mi + 1 and mo + 1 columns.
+GatheredColumns GatherTwoDimensionalBlocks(const Eigen::MatrixXd& Gi, const Eigen::MatrixXd& Go,
+                                           const std::uint64_t* column_mask, const RowBlocks& blocks, int n,
+                                           double* buffer_in, double* buffer_out) {
+  const int mi = static_cast<int>(Gi.cols());
+  const int mo = static_cast<int>(Go.cols());
   // Branch-free: every column is written at the fill position, which advances only for the block's columns
   // (the buffers hold one spare column for the last write).
-  auto gather = [n](const Eigen::MatrixXd& G, const std::uint64_t* column_mask, int m, std::uint64_t block, int r0,
-                    int r1, double* out) {
+  auto gather = [n](const Eigen::MatrixXd& G, const std::uint64_t* mask, int m, std::uint64_t block, int r0, int r1,
+                    double* out) {
     int count = 0;
     const double* g = G.data();
     for (int j = 0; j < m; ++j, g += n) {
       out[2 * count] = g[r0];
       out[2 * count + 1] = g[r1];
-      count += (column_mask[j] & block) != 0 ? 1 : 0;
+      count += (mask[j] & block) != 0 ? 1 : 0;
     }
     return count;
   };
+  GatheredColumns gathered;
   int filled_in = 0;
   int filled_out = 0;
-  for (int b = 0; b < num_blocks; ++b) {
-    if (size[b] != 2) continue;
-    start_in[b] = filled_in;
-    start_out[b] = filled_out;
-    count_in[b] = gather(Gi, mask, mi, blocks[b], row0[b], row1[b], buffer_in.data() + 2 * filled_in);
-    count_out[b] = gather(Go, mask + mi, mo, blocks[b], row0[b], row1[b], buffer_out.data() + 2 * filled_out);
-    filled_in += count_in[b];
-    filled_out += count_out[b];
+  for (int b = 0; b < blocks.count; ++b) {
+    if (blocks.size[b] != 2) continue;
+    gathered.start_in[b] = filled_in;
+    gathered.start_out[b] = filled_out;
+    gathered.count_in[b] =
+        gather(Gi, column_mask, mi, blocks.mask[b], blocks.row0[b], blocks.row1[b], buffer_in + 2 * filled_in);
+    gathered.count_out[b] =
+        gather(Go, column_mask + mi, mo, blocks.mask[b], blocks.row0[b], blocks.row1[b], buffer_out + 2 * filled_out);
+    filled_in += gathered.count_in[b];
+    filled_out += gathered.count_out[b];
   }
+  return gathered;
+}
 
-  // Pass 1: the cheap exact blocks (1-D and 2-D) without allocation; pass 2: the larger ones.
-  for (int b = 0; b < num_blocks; ++b) {
-    if (size[b] > 2) continue;
+// Pass 1: the cheap exact blocks (1-D intervals, 2-D facet normals on the gathered columns), without
+// allocation. Returns the "not contained" answer of the first block that fails, or std::nullopt.
+std::optional<ContainmentResult> FailingSmallBlock(const Zonotope& inner, const Zonotope& outer, const RowBlocks& blocks,
+                                                   const GatheredColumns& gathered, const double* buffer_in,
+                                                   const double* buffer_out, double tol) {
+  const int n = inner.dimension();
+  const Eigen::MatrixXd& Gi = inner.generators();
+  const Eigen::MatrixXd& Go = outer.generators();
+  const Eigen::VectorXd& ci = inner.center();
+  const Eigen::VectorXd& co = outer.center();
+  for (int b = 0; b < blocks.count; ++b) {
+    if (blocks.size[b] > 2) continue;
     BlockResult result;
-    const int r0 = row0[b];
-    const int r1 = row1[b];
-    if (size[b] == 1) {
+    const int r0 = blocks.row0[b];
+    const int r1 = blocks.row1[b];
+    if (blocks.size[b] == 1) {
       result = Decide1D(ci[r0], Gi.row(r0).cwiseAbs().sum(), co[r0], Go.row(r0).cwiseAbs().sum(), tol);
     } else {
-      result = From2D(Check2D(ci[r0], ci[r1], buffer_in.data() + 2 * start_in[b], 2, count_in[b], co[r0], co[r1],
-                              buffer_out.data() + 2 * start_out[b], 2, count_out[b], tol, tol));
+      result = From2D(Check2D(ci[r0], ci[r1], buffer_in + 2 * gathered.start_in[b], 2, gathered.count_in[b], co[r0],
+                              co[r1], buffer_out + 2 * gathered.start_out[b], 2, gathered.count_out[b], tol, tol));
     }
     if (!result.contained) {
       const int block_rows[2] = {r0, r1};
@@ -362,11 +377,18 @@ ContainmentResult IsSubsetAuto(const Zonotope& inner, const Zonotope& outer, dou
       return Finish(false, true, d.size() ? &d : nullptr, inner);
     }
   }
+  return std::nullopt;
+}
+
+// Pass 2: the blocks above 2-D, by DecideProjected (halfspaces up to 3-D, the LP above).
+ContainmentResult DecideLargeBlocks(const Zonotope& inner, const Zonotope& outer, const RowBlocks& blocks, double tol) {
+  const int n = inner.dimension();
+  std::array<int, kMaskDimension> rows;
   bool all_exact = true;
-  for (int b = 0; b < num_blocks; ++b) {
-    if (size[b] <= 2) continue;
-    MaskRows(blocks[b], rows.data());
-    const std::vector<int> block_rows(rows.begin(), rows.begin() + size[b]);
+  for (int b = 0; b < blocks.count; ++b) {
+    if (blocks.size[b] <= 2) continue;
+    MaskRows(blocks.mask[b], rows.data());
+    const std::vector<int> block_rows(rows.begin(), rows.begin() + blocks.size[b]);
     const BlockResult result = DecideProjected(inner, outer, block_rows, tol);
     if (result.contained) continue;
     if (result.exact) {
@@ -376,6 +398,36 @@ ContainmentResult IsSubsetAuto(const Zonotope& inner, const Zonotope& outer, dou
     all_exact = false;
   }
   return Finish(all_exact, all_exact, nullptr, inner);
+}
+
+ContainmentResult IsSubsetAuto(const Zonotope& inner, const Zonotope& outer, double tol) {
+  const int n = inner.dimension();
+  const Eigen::MatrixXd& Gi = inner.generators();
+  const Eigen::MatrixXd& Go = outer.generators();
+  const int mi = static_cast<int>(Gi.cols());
+  const int mo = static_cast<int>(Go.cols());
+
+  if (n == 2) {
+    const Eigen::VectorXd& ci = inner.center();
+    const Eigen::VectorXd& co = outer.center();
+    const Result2D r = Check2D(ci[0], ci[1], Gi.data(), 2, mi, co[0], co[1], Go.data(), 2, mo, tol, tol);
+    const BlockResult b = From2D(r);
+    return Finish(b.contained, true, b.direction.size() ? &b.direction : nullptr, inner);
+  }
+  if (n > kMaskDimension) return IsSubsetByProjectedBlocks(inner, outer, tol);
+
+  MaskBuffer masks(static_cast<std::size_t>(mi + mo));
+  ColumnRowMasks(Gi, Go, n, masks.data());
+  const RowBlocks blocks = PartitionRows(masks.data(), mi + mo, n);
+  ScratchBuffer buffer_in(2 * static_cast<std::size_t>(mi + 1));
+  ScratchBuffer buffer_out(2 * static_cast<std::size_t>(mo + 1));
+  const GatheredColumns gathered =
+      GatherTwoDimensionalBlocks(Gi, Go, masks.data(), blocks, n, buffer_in.data(), buffer_out.data());
+  if (std::optional<ContainmentResult> no =
+          FailingSmallBlock(inner, outer, blocks, gathered, buffer_in.data(), buffer_out.data(), tol)) {
+    return std::move(*no);
+  }
+  return DecideLargeBlocks(inner, outer, blocks, tol);
 }
 
 }  // namespace
