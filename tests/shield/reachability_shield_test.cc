@@ -265,5 +265,38 @@ TEST(DecoupledStateBlocks, FindsPermutedBlocksAndRejectsBadShapes) {
   EXPECT_THROW(DecoupledStateBlocks(Eigen::MatrixXd::Zero(3, 3), Eigen::MatrixXd::Zero(2, 1)), std::invalid_argument);
 }
 
+// The scratch space is overwritten by every decision: one shield deciding a sequence (with disturbance boxes
+// of changing shape, flat in some coordinates, and unsafe early exits between) answers every field as a fresh
+// shield does.
+TEST(ReachabilityShield, ScratchSpaceCarriesNothingBetweenDecisions) {
+  const auto model = DroneModel();
+  ShieldParams params = DroneShieldParams();
+  params.obstacles.push_back(WallAtY(1.0));
+  const ReachabilityShield reused(model.A_d, model.B_d, params);
+  std::mt19937 rng(99);
+  Eigen::VectorXd lower(6), upper(6);
+  lower << -0.3, 0.0, 0.5, -0.3, -0.3, -0.3;
+  upper << 0.3, 1.0, 1.5, 0.3, 0.3, 0.3;
+  const Box states(lower, upper);
+  const Box tilts(Eigen::VectorXd::Constant(3, -1.0), Eigen::VectorXd::Constant(3, 1.0));
+  int safe = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const Eigen::VectorXd x = UniformIn(states, rng);
+    const Eigen::Vector3d du = UniformIn(tilts, rng) * (trial % 3 == 0 ? 0.3 : 0.02);
+    const Box W = SymmetricW(trial % 4 == 0 ? 0.0 : 0.0005, trial % 7 == 0 ? 0.0 : 0.005);
+    const ReachabilityShield fresh(model.A_d, model.B_d, params);
+    const SafetyVerdict expected = fresh.Evaluate(x, du, W);
+    const SafetyVerdict actual = reused.Evaluate(x, du, W);
+    ASSERT_EQ(actual.safe, expected.safe) << "trial " << trial;
+    ASSERT_EQ(actual.reason, expected.reason) << "trial " << trial;
+    ASSERT_EQ(actual.step, expected.step) << "trial " << trial;
+    ASSERT_EQ(actual.obstacle_index, expected.obstacle_index) << "trial " << trial;
+    ASSERT_EQ(actual.detail, expected.detail) << "trial " << trial;
+    safe += actual.safe;
+  }
+  EXPECT_GT(safe, 10);
+  EXPECT_LT(safe, 190);
+}
+
 }  // namespace
 }  // namespace skyshield::shield

@@ -3,6 +3,7 @@
 #include "shield/reachable_sets.h"
 
 #include <random>
+#include <stdexcept>
 
 #include <glpk.h>
 #include <gtest/gtest.h>
@@ -293,6 +294,33 @@ TEST(ReachableSetPreconditions, Throw) {
   EXPECT_THROW(InnerRecoverableSets(model.A_d, model.B_d, Box(Eigen::VectorXd::Zero(2), Eigen::VectorXd::Zero(2)), U, W, 3),
                std::invalid_argument);
   EXPECT_THROW(InnerRecoverableSets(model.A_d, model.B_d, W, W, W, 3), std::invalid_argument);
+}
+
+TEST(InnerRecoverableSetBuilder, BuildOneIsBuildBitForBit) {
+  const dynamics::QuadrotorParams p;
+  const auto model = DroneModel(p);
+  const Box U(p.DeviationInputLower(), p.DeviationInputUpper());
+  const InnerRecoverableSetBuilder builder(model.A_d, model.B_d, U, 10);
+  std::mt19937 rng(77);
+  InnerRecoverableSetBuilder::SetStorage storage;
+  for (int trial = 0; trial < 50; ++trial) {
+    const Eigen::VectorXd x = UniformIn(Box(Eigen::VectorXd::Constant(6, -1.0), Eigen::VectorXd::Constant(6, 1.0)), rng);
+    const Box T(x.array() - 0.05 - 0.05 * (trial % 3), x.array() + 0.1);
+    const Box W = SymmetricW(0.0002 * (trial % 5), 0.002 * (1 + trial % 4));
+    const auto Omega = builder.Build(T, W);
+    for (int k = 0; k <= 10; ++k) {
+      const bool nonempty = builder.BuildOne(k, T.center(), T.radius(), W.center(), W.radius(), storage);
+      const auto& omega = Omega[static_cast<size_t>(k)];
+      ASSERT_EQ(nonempty, omega.has_value()) << "trial " << trial << ", k " << k;
+      if (!nonempty) continue;
+      ASSERT_EQ(storage.center, omega->center()) << "trial " << trial << ", k " << k;
+      ASSERT_EQ(storage.generators, omega->generators()) << "trial " << trial << ", k " << k;
+    }
+  }
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(6);
+  EXPECT_THROW(builder.BuildOne(11, zero, zero, zero, zero, storage), std::invalid_argument);
+  EXPECT_THROW(builder.BuildOne(-1, zero, zero, zero, zero, storage), std::invalid_argument);
+  EXPECT_THROW(builder.BuildOne(0, Eigen::VectorXd::Zero(5), zero, zero, zero, storage), std::invalid_argument);
 }
 
 }  // namespace

@@ -51,5 +51,23 @@ TEST(BoxTest, ThrowsOnBadArguments) {
   EXPECT_THROW(b.ContainsBox(Box(VectorXd::Zero(3), VectorXd::Ones(3))), std::invalid_argument);
 }
 
+TEST(BoxTest, AssignReusesStorageAndValidates) {
+  Box box(VectorXd::Zero(3), VectorXd::Ones(3));
+  const double* storage = box.lower().data();
+  box.Assign(VectorXd::Constant(3, -2.0), VectorXd::Constant(3, 2.0));
+  EXPECT_EQ(box.lower().data(), storage);
+  EXPECT_EQ(box.lower(), VectorXd::Constant(3, -2.0));
+  EXPECT_EQ(box.upper(), VectorXd::Constant(3, 2.0));
+  // Bad corners throw and leave the box as it was.
+  EXPECT_THROW(box.Assign(VectorXd::Ones(3), VectorXd::Zero(3)), std::invalid_argument);
+  EXPECT_THROW(box.Assign(VectorXd::Constant(3, std::nan("")), VectorXd::Ones(3)), std::invalid_argument);
+  EXPECT_THROW(box.Assign(VectorXd::Zero(2), VectorXd::Ones(3)), std::invalid_argument);
+  EXPECT_EQ(box.lower(), VectorXd::Constant(3, -2.0));
+  EXPECT_EQ(box.upper(), VectorXd::Constant(3, 2.0));
+  // A new dimension is allowed (with new storage).
+  box.Assign(VectorXd::Zero(2), VectorXd::Ones(2));
+  EXPECT_EQ(box.dimension(), 2);
+}
+
 }  // namespace
 }  // namespace skyshield::zonotope

@@ -272,5 +272,23 @@ TEST(ContainmentTest, ThrowsOnBadArguments) {
   EXPECT_THROW(ContainsPoint(z2, Vector2d(0, 0), -1.0), std::invalid_argument);
 }
 
+TEST(ContainmentTest, IsSubset2DContainedIsTheDecisionOfIsSubset2D) {
+  std::mt19937 rng(2024);
+  int contained = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const Zonotope outer = RandomZonotope(rng, 2, 1 + trial % 9, 0.2, 1.0);
+    Zonotope inner = RandomZonotope(rng, 2, trial % 12, 0.5, 0.15 + 0.1 * (trial % 4));
+    const ContainmentResult full = IsSubset2D(inner.center(), inner.generators(), outer.center(), outer.generators());
+    const bool decision = IsSubset2DContained(inner.center(), inner.generators(), outer.center(), outer.generators());
+    ASSERT_EQ(decision, full.contained) << "trial " << trial;
+    contained += decision;
+  }
+  EXPECT_GT(contained, 200);
+  EXPECT_LT(contained, 2800);
+  EXPECT_THROW(IsSubset2DContained(Vector2d::Zero(), MatrixXd::Identity(2, 2), Vector2d::Zero(),
+                                   MatrixXd::Identity(2, 2), -1.0),
+               std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace skyshield::zonotope

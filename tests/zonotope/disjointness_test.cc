@@ -1,6 +1,7 @@
 #include "zonotope/disjointness.h"
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <stdexcept>
 
@@ -150,6 +151,30 @@ TEST(DisjointnessTest, ThrowsOnBadArguments) {
   EXPECT_THROW(AreDisjoint(Box(Vector3d(0, 0, 0), Vector3d(1, 1, 1)), square, std::nan("")), std::invalid_argument);
   EXPECT_THROW(FindCommonPoint(Zonotope::FromPoint(Vector2d(0, 0)), square), std::invalid_argument);
   EXPECT_THROW(FindCommonPoint(Zonotope::FromPoint(Vector3d(0, 0, 0)), square, -1.0), std::invalid_argument);
+}
+
+TEST(DisjointnessTest, CornersAgreeWithTheBoxOverload) {
+  std::mt19937 rng(506);
+  for (int trial = 0; trial < 1000; ++trial) {
+    const VectorXd c = testing::RandomVector(rng, 3, 0.8);
+    VectorXd r = testing::RandomVector(rng, 3, 0.4).cwiseAbs();
+    if (trial % 10 == 0) r[trial % 3] = 0.0;
+    const Box box = Box::FromCenterRadius(c, r);
+    const ConvexPrism prism = RandomPrism(rng);
+    const DisjointnessResult from_box = AreDisjoint(box, prism);
+    const DisjointnessResult from_corners = AreDisjoint(Vector3d(box.lower()), Vector3d(box.upper()), prism);
+    ASSERT_EQ(from_box.disjoint, from_corners.disjoint) << "trial " << trial;
+    ASSERT_EQ(from_box.separating_direction, from_corners.separating_direction) << "trial " << trial;
+    ASSERT_EQ(from_box.common_point, from_corners.common_point) << "trial " << trial;
+  }
+}
+
+TEST(DisjointnessTest, CornersThrowOnBadArguments) {
+  const ConvexPrism prism({{0.0, 0.0}, {1.0, 0.0}, {0.0, 1.0}}, 0.0, 1.0);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(AreDisjoint(Vector3d(1, 0, 0), Vector3d(0, 1, 1), prism), std::invalid_argument);
+  EXPECT_THROW(AreDisjoint(Vector3d(nan, 0, 0), Vector3d(1, 1, 1), prism), std::invalid_argument);
+  EXPECT_THROW(AreDisjoint(Vector3d(0, 0, 0), Vector3d(1, 1, 1), prism, -1.0), std::invalid_argument);
 }
 
 }  // namespace
