@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,8 +26,11 @@ enum class ShieldMode {
   kLearned,      ///< DLU bounds (worst case during warm-up)
 };
 
-/// "restrictive" or "learned".
+/// "restrictive" or "learned". With ParseShieldMode, the one conversion between a mode and its text (JSON,
+/// command lines, file names).
 const char* ShieldModeName(ShieldMode mode);
+/// The mode named "restrictive" or "learned"; std::nullopt for any other text.
+std::optional<ShieldMode> ParseShieldMode(const std::string& name);
 
 struct ScenarioSeeds {
   std::uint64_t simulation = 1;

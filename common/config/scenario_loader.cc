@@ -596,6 +596,12 @@ const char* ShieldModeName(ShieldMode mode) {
   return mode == ShieldMode::kRestrictive ? "restrictive" : "learned";
 }
 
+std::optional<ShieldMode> ParseShieldMode(const std::string& name) {
+  if (name == "restrictive") return ShieldMode::kRestrictive;
+  if (name == "learned") return ShieldMode::kLearned;
+  return std::nullopt;
+}
+
 sim::FlightSetup Scenario::MakeFlightSetup() const {
   sim::FlightSetup setup;
   setup.sim = sim;

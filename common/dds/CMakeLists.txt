@@ -24,3 +24,10 @@ skyshield_add_library(dds
   SOURCES codec.cc health_publisher.cc participant.cc qos_profiles.cc service_runtime.cc
   DEPS skyshield::msgs skyshield::loop skyshield::util fastrtps fastcdr CLI11::CLI11 spdlog::spdlog)
 target_compile_definitions(skyshield_dds PRIVATE SKYSHIELD_QOS_DIR="${PROJECT_SOURCE_DIR}/deploy/qos")
+
+# The recording codec: recorded CDR bytes <-> loop samples, and the validated loader of the tools that compute
+# measures from recordings. A target of its own: it needs the recording format, the scenario and the measures'
+# LoadedRecording, which the services' DDS adapters above do not.
+skyshield_add_library(recording_codec
+  SOURCES recording_codec.cc
+  DEPS skyshield::dds skyshield::recording skyshield::config skyshield::metrics skyshield::loop)

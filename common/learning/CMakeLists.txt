@@ -13,7 +13,6 @@ skyshield_add_library(learning
     adam_optimizer.cc
     learning_controller.cc
     policy_checkpoint.cc
-    dlu_replay.cc
   DEPS Eigen3::Eigen protobuf::libprotobuf nlohmann_json::nlohmann_json)
 
 # The checkpoint schema is compiled into the build tree: <build>/generated/learning/proto/, so the

@@ -1,7 +1,7 @@
 # The disturbance predictor service: the disturbance learning unit (paper §IV-C) on the bus. A DDS-free core
 # (testable alone), the scenario mapping, the DDS node and the `disturbance_predictor` executable.
 add_library(disturbance_predictor_core STATIC disturbance_predictor_core.cc)
-target_include_directories(disturbance_predictor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(disturbance_predictor_core PUBLIC ${PROJECT_SOURCE_DIR}/services)
 target_link_libraries(disturbance_predictor_core PUBLIC skyshield::learning skyshield::dynamics skyshield::loop
                                                         skyshield::util)
 

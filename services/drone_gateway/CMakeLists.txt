@@ -1,5 +1,5 @@
 add_library(drone_gateway_core STATIC drone_gateway_core.cc sim_backend.cc)
-target_include_directories(drone_gateway_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(drone_gateway_core PUBLIC ${PROJECT_SOURCE_DIR}/services)
 target_link_libraries(drone_gateway_core PUBLIC skyshield::sim skyshield::control skyshield::loop skyshield::util)
 
 add_library(drone_gateway_node STATIC drone_gateway_node.cc)

@@ -1,5 +1,5 @@
 add_library(mission_core STATIC mission_core.cc)
-target_include_directories(mission_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(mission_core PUBLIC ${PROJECT_SOURCE_DIR}/services)
 target_link_libraries(mission_core PUBLIC skyshield::mission skyshield::loop)
 
 add_library(mission_node STATIC mission_node.cc)

@@ -1,7 +1,7 @@
 # The policy service: the learning controller (paper §IV-B) on the bus. A DDS-free core (testable alone), the
 # scenario mapping, the DDS node and the `policy` executable.
 add_library(policy_core STATIC policy_core.cc)
-target_include_directories(policy_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(policy_core PUBLIC ${PROJECT_SOURCE_DIR}/services)
 target_link_libraries(policy_core PUBLIC skyshield::learning skyshield::control skyshield::dynamics skyshield::loop
                                          skyshield::util)
 

@@ -1,5 +1,5 @@
 add_library(safety_verifier_core STATIC safety_verifier_core.cc)
-target_include_directories(safety_verifier_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(safety_verifier_core PUBLIC ${PROJECT_SOURCE_DIR}/services)
 target_link_libraries(safety_verifier_core PUBLIC skyshield::shield skyshield::control skyshield::loop skyshield::util)
 
 add_library(safety_verifier_config STATIC safety_verifier_config.cc)
@@ -10,3 +10,7 @@ target_link_libraries(safety_verifier_node PUBLIC safety_verifier_core skyshield
 
 add_executable(safety_verifier main.cc)
 target_link_libraries(safety_verifier PRIVATE safety_verifier_node safety_verifier_config)
+
+# The replay driver of `skyshield replay`: the core re-run on a recording's samples (DDS-free).
+add_library(safety_verifier_replay STATIC recording_replay.cc)
+target_link_libraries(safety_verifier_replay PUBLIC safety_verifier_config skyshield::loop nlohmann_json::nlohmann_json)

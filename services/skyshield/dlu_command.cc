@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "exit_codes.h"
-#include "learning/dlu_replay.h"
+#include "report/dlu_replay.h"
 
 namespace skyshield::cli {
 namespace {
@@ -24,7 +24,7 @@ learning::State ToState(const std::vector<double>& v) {
 int RunDluCommand(const DluCommandOptions& options, std::istream& in, std::ostream& out,
                   std::ostream& err) {
   const std::string name = options.input == "-" ? "<stdin>" : options.input;
-  learning::DluReplayConfig config;
+  report::DluReplayConfig config;
   try {
     if (!options.config_path.empty()) {
       std::ifstream file(options.config_path);
@@ -40,7 +40,7 @@ int RunDluCommand(const DluCommandOptions& options, std::istream& in, std::ostre
             << '\n';
         return kExitBadInput;
       }
-      config = learning::ParseDluReplayConfigJson(j, config);
+      config = report::ParseDluReplayConfigJson(j, config);
     }
     if (options.horizon) config.dlu.horizon = *options.horizon;
     if (options.k_sigma) config.dlu.k_sigma = *options.k_sigma;
@@ -77,16 +77,16 @@ int RunDluCommand(const DluCommandOptions& options, std::istream& in, std::ostre
     }
     source = &file;
   }
-  learning::DluRecording recording;
+  report::DluRecording recording;
   try {
-    recording = learning::ParseDluCsv(*source);
-  } catch (const learning::CsvFormatError& e) {
+    recording = report::ParseDluCsv(*source);
+  } catch (const report::CsvFormatError& e) {
     err << "skyshield dlu: " << name << ": " << e.what() << '\n';
     return kExitBadInput;
   }
   try {
-    const learning::DluReplayResult result = learning::RunDluReplay(config, recording);
-    out << learning::DluReplayResultToJson(result).dump(2) << '\n';
+    const report::DluReplayResult result = report::RunDluReplay(config, recording);
+    out << report::DluReplayResultToJson(result).dump(2) << '\n';
   } catch (const std::invalid_argument& e) {
     err << "skyshield dlu: " << name << ": " << e.what() << '\n';
     return kExitBadInput;

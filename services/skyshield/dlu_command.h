@@ -12,7 +12,7 @@ namespace skyshield::cli {
 /// Options of `skyshield dlu`; unset optionals keep the JSON config's (or the default) value.
 struct DluCommandOptions {
   std::string input = "-";   ///< CSV file (learning/dlu_replay.h documents the columns); '-' = stdin
-  std::string config_path;   ///< optional JSON config (learning::ParseDluReplayConfigJson keys)
+  std::string config_path;   ///< optional JSON config (report::ParseDluReplayConfigJson keys)
   std::optional<int> horizon;
   std::optional<double> k_sigma;
   bool restrictive = false;
@@ -22,7 +22,7 @@ struct DluCommandOptions {
   std::optional<double> mass_kg;
 };
 
-/// Runs the DLU over the CSV and writes the result as JSON (learning::DluReplayResultToJson) to
+/// Runs the DLU over the CSV and writes the result as JSON (report::DluReplayResultToJson) to
 /// `out`. Exit codes: 0 done; 2 malformed input (unreadable file, bad CSV line, bad config), with
 /// one line on `err` naming the file and the line/column or key.
 int RunDluCommand(const DluCommandOptions& options, std::istream& in, std::ostream& out,

@@ -4,7 +4,6 @@
 
 #include <chrono>
 #include <climits>
-#include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
@@ -17,14 +16,17 @@
 #include "dds/msg/skyshieldPubSubTypes.h"
 #include "dds/participant.h"
 #include "dds/qos_profiles.h"
+#include "dds/recording_codec.h"
 #include "dds/typed_endpoints.h"
 #include "exit_codes.h"
-#include "experiment_manifest.h"
 #include "experiment_progress.h"
 #include "local_stack.h"
+#include "metrics/flight_analysis.h"
+#include "metrics/mode_summary.h"
 #include "mission/flight_plan.h"
-#include "recording_codec.h"
-#include "report_command.h"
+#include "report/experiment_manifest.h"
+#include "report/experiment_report.h"
+#include "report/number_format.h"
 #include "util/input_error.h"
 
 namespace skyshield::cli {
@@ -167,40 +169,132 @@ FlightOutcome FlyOnce(const LocalStackOptions& stack_options, const ExperimentOp
   return outcome;
 }
 
-std::string Percent(const nlohmann::json& ratio) {
-  if (!ratio.is_number()) return "n/a";
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.1f %%", 100.0 * ratio.get<double>());
-  return text;
-}
-
-int RunExperiment(const ExperimentOptions& options, std::ostream& out, std::ostream& err) {
+/// The validated inputs of an experiment.
+struct ExperimentPlan {
   config::Scenario scenario;
   std::string qos_path;
+  int flights = 0;         ///< per mode
+  uint64_t base_seed = 0;  ///< flight i of a mode flies base_seed + i
+};
+
+/// Reads and checks the scenario and options, and that no other stack flies on the domain. kExitOk, or the
+/// exit code with the reason on `err`.
+int PlanExperiment(const ExperimentOptions& options, std::ostream& err, ExperimentPlan& plan) {
   try {
-    scenario = config::LoadScenarioFile(options.scenario_path);
-    qos_path = dds::ResolveQosFile(options.qos);
+    plan.scenario = config::LoadScenarioFile(options.scenario_path);
+    plan.qos_path = dds::ResolveQosFile(options.qos);
   } catch (const std::exception& e) {
     err << "skyshield experiment: " << e.what() << '\n';
     return kExitBadInput;
   }
-  const int flights = options.flights.value_or(scenario.experiment.flights_per_mode);
-  if (flights < 1 || flights > 1000) {
-    err << "skyshield experiment: --flights must be in [1, 1000], got " << flights << '\n';
+  plan.flights = options.flights.value_or(plan.scenario.experiment.flights_per_mode);
+  if (plan.flights < 1 || plan.flights > 1000) {
+    err << "skyshield experiment: --flights must be in [1, 1000], got " << plan.flights << '\n';
     return kExitBadInput;
   }
-  const uint64_t base_seed = options.seed.value_or(scenario.seeds.simulation);
+  plan.base_seed = options.seed.value_or(plan.scenario.seeds.simulation);
   // The services take seeds up to INT64_MAX (and offset the policy's seeds by a few).
   constexpr uint64_t kMaxSeed = static_cast<uint64_t>(INT64_MAX) - 1000;
-  if (base_seed > kMaxSeed - static_cast<uint64_t>(flights)) {
-    err << "skyshield experiment: --seed must be at most " << kMaxSeed - static_cast<uint64_t>(flights) << ", got " << base_seed << '\n';
+  if (plan.base_seed > kMaxSeed - static_cast<uint64_t>(plan.flights)) {
+    err << "skyshield experiment: --seed must be at most " << kMaxSeed - static_cast<uint64_t>(plan.flights) << ", got "
+        << plan.base_seed << '\n';
     return kExitBadInput;
   }
-  if (const int foreign = ForeignLoopWriters(options.domain_id, qos_path); foreign > 0) {
+  if (const int foreign = ForeignLoopWriters(options.domain_id, plan.qos_path); foreign > 0) {
     err << "skyshield experiment: DDS domain " << options.domain_id << " already has " << foreign
         << " state/command writer(s) of another stack; choose a free --domain\n";
     return kExitBadInput;
   }
+  return kExitOk;
+}
+
+/// The services of one flight, flying the run directory's scenario copy and recording into it.
+LocalStackOptions StackOptionsFor(const ExperimentOptions& options, const fs::path& run_dir, const metrics::FlightRun& run,
+                                  const std::string& name) {
+  LocalStackOptions stack_options;
+  // The services fly the run directory's copy: the file the report reads is the one that was flown.
+  stack_options.scenario_path = (run_dir / "scenario.textproto").string();
+  stack_options.domain_id = options.domain_id;
+  stack_options.qos = options.qos;
+  stack_options.mode = config::ShieldModeName(run.mode);
+  stack_options.seed = run.seed;
+  stack_options.lockstep = !options.real_time;
+  stack_options.rt_priority = options.rt_priority;
+  stack_options.log_dir = (run_dir / "logs" / name).string();
+  stack_options.record_path = (run_dir / run.recording).string();
+  stack_options.extra_state_readers = options.progress ? 1 : 0;  // the progress monitor's
+  return stack_options;
+}
+
+/// Flies every flight of the plan, mode after mode, and lists each one that left a recording in the manifest
+/// (rewritten after every flight, so that an interrupted experiment can still be reported). False in
+/// `all_ok` if a flight's services failed; kExitOk, or kExitFailure if the manifest cannot be written.
+int FlyAllFlights(const ExperimentOptions& options, const ExperimentPlan& plan, const fs::path& run_dir,
+                  report::ExperimentManifest& manifest, std::ostream& out, std::ostream& err, bool& all_ok) {
+  const std::vector<config::ShieldMode>& modes = plan.scenario.experiment.modes;
+  const int plan_length = mission::FlightPlan(plan.scenario.flight_plan).plan_length();
+  const int total = plan.flights * static_cast<int>(modes.size());
+  const auto flight_timeout = std::chrono::duration_cast<std::chrono::milliseconds>(
+      std::chrono::duration<double>(plan.scenario.max_duration_s * (options.real_time ? 1.5 : 1.0) + 60.0));
+  int number = 0;
+  ExperimentProgress progress;
+  std::error_code ec;
+  for (const config::ShieldMode mode : modes) {
+    for (int i = 0; i < plan.flights; ++i) {
+      ++number;
+      metrics::FlightRun run;
+      run.mode = mode;
+      run.index = i;
+      run.seed = plan.base_seed + static_cast<uint64_t>(i);
+      const std::string name = std::string(config::ShieldModeName(mode)) + "-" + std::to_string(i + 1);
+      run.recording = "recordings/" + name + ".skyrec";
+      const LocalStackOptions stack_options = StackOptionsFor(options, run_dir, run, name);
+      progress.BeginFlight(mode, i + 1, plan.flights, number, total, run.seed, plan_length);
+      const FlightOutcome outcome = FlyOnce(stack_options, options, plan.qos_path, flight_timeout, progress, out);
+      if (!outcome.services_ok) {
+        all_ok = false;
+        err << "skyshield experiment: " << name << ": " << outcome.problem << " (logs in " << stack_options.log_dir << ")\n";
+      }
+      if (fs::exists(run_dir / run.recording, ec)) manifest.flights.push_back(run);
+      try {
+        report::WriteManifest(run_dir.string(), manifest);
+      } catch (const std::exception& e) {
+        err << "skyshield experiment: " << e.what() << '\n';
+        return kExitFailure;
+      }
+    }
+  }
+  return kExitOk;
+}
+
+/// Prints each mode's headline measures, and whether every flight was usable, clean, completed and collision
+/// free (the reason on `err` where not).
+bool PrintOutcome(const report::ExperimentReport& report, std::ostream& out, std::ostream& err) {
+  for (const metrics::ModeSummary& m : report.modes) {
+    out << "  " << config::ShieldModeName(m.mode) << ": canyon safe ratio " << report::FormatPercent(m.canyon.mean_ratio)
+        << ", collisions " << m.collisions << ", training steps " << m.training_steps << ", coverage "
+        << report::FormatPercent(m.coverage.Share()) << '\n';
+  }
+  bool all_ok = true;
+  for (const report::ReportedFlight& f : report.flights) {
+    if (!f.usable()) {
+      err << "skyshield experiment: " << f.run.recording << " not usable: " << f.problem << '\n';
+      all_ok = false;
+      continue;
+    }
+    if (f.recording.end != "clean" || f.recording.corrupt_records > 0) {
+      err << "skyshield experiment: " << f.run.recording << ": recording " << f.recording.end << ", "
+          << f.recording.corrupt_records << " corrupt records\n";
+      all_ok = false;
+    }
+    all_ok = all_ok && f.analysis->metrics.completed && !f.analysis->metrics.collided;
+  }
+  return all_ok;
+}
+
+int RunExperiment(const ExperimentOptions& options, std::ostream& out, std::ostream& err) {
+  ExperimentPlan plan;
+  if (const int code = PlanExperiment(options, err, plan); code != kExitOk) return code;
   const std::string created = UtcNow("%Y-%m-%dT%H:%M:%SZ");
   const std::optional<fs::path> created_dir = CreateRunDirectory(options.out_dir, err);
   if (!created_dir) return kExitBadInput;
@@ -212,94 +306,28 @@ int RunExperiment(const ExperimentOptions& options, std::ostream& out, std::ostr
     return kExitFailure;
   }
 
-  ExperimentManifest manifest;
-  manifest.scenario_name = scenario.name;
+  report::ExperimentManifest manifest;
+  manifest.scenario_name = plan.scenario.name;
   manifest.created_utc = created;
   manifest.timing = options.real_time ? "real_time" : "lockstep";
-  std::vector<std::string> modes;
-  for (const config::ShieldMode mode : scenario.experiment.modes) {
-    modes.push_back(mode == config::ShieldMode::kRestrictive ? "restrictive" : "learned");
-  }
-  const int plan_length = mission::FlightPlan(scenario.flight_plan).plan_length();
-  const int total = flights * static_cast<int>(modes.size());
-  const auto flight_timeout = std::chrono::duration_cast<std::chrono::milliseconds>(
-      std::chrono::duration<double>(scenario.max_duration_s * (options.real_time ? 1.5 : 1.0) + 60.0));
-  out << "skyshield experiment: " << scenario.name << ", " << flights << " flight(s) per mode, seeds " << base_seed << " … "
-      << base_seed + static_cast<uint64_t>(flights) - 1 << ", into " << run_dir.string() << '\n';
-
+  out << "skyshield experiment: " << plan.scenario.name << ", " << plan.flights << " flight(s) per mode, seeds " << plan.base_seed
+      << " … " << plan.base_seed + static_cast<uint64_t>(plan.flights) - 1 << ", into " << run_dir.string() << '\n';
   bool all_ok = true;
-  int number = 0;
-  ExperimentProgress progress;
   const auto started = Clock::now();
-  for (const std::string& mode : modes) {
-    for (int i = 0; i < flights; ++i) {
-      ++number;
-      FlightRun run;
-      run.mode = mode;
-      run.index = i;
-      run.seed = base_seed + static_cast<uint64_t>(i);
-      const std::string name = mode + "-" + std::to_string(i + 1);
-      run.recording = "recordings/" + name + ".skyrec";
-      LocalStackOptions stack_options;
-      // The services fly the run directory's copy: the file the report reads is the one that was flown.
-      stack_options.scenario_path = (run_dir / "scenario.textproto").string();
-      stack_options.domain_id = options.domain_id;
-      stack_options.qos = options.qos;
-      stack_options.mode = mode;
-      stack_options.seed = run.seed;
-      stack_options.lockstep = !options.real_time;
-      stack_options.rt_priority = options.rt_priority;
-      stack_options.log_dir = (run_dir / "logs" / name).string();
-      stack_options.record_path = (run_dir / run.recording).string();
-      stack_options.extra_state_readers = options.progress ? 1 : 0;  // the progress monitor's
-      progress.BeginFlight(mode, i + 1, flights, number, total, run.seed, plan_length);
-      const FlightOutcome outcome = FlyOnce(stack_options, options, qos_path, flight_timeout, progress, out);
-      if (!outcome.services_ok) {
-        all_ok = false;
-        err << "skyshield experiment: " << name << ": " << outcome.problem << " (logs in " << stack_options.log_dir << ")\n";
-      }
-      if (fs::exists(run_dir / run.recording, ec)) manifest.flights.push_back(run);
-      // After every flight, so that an interrupted experiment can still be reported.
-      try {
-        WriteManifest(run_dir.string(), manifest);
-      } catch (const std::exception& e) {
-        err << "skyshield experiment: " << e.what() << '\n';
-        return kExitFailure;
-      }
-    }
-  }
+  if (const int code = FlyAllFlights(options, plan, run_dir, manifest, out, err, all_ok); code != kExitOk) return code;
   if (manifest.flights.empty()) {
     err << "skyshield experiment: no flight left a recording\n";
     return kExitFailure;
   }
-  ExperimentReport report;
+  report::ExperimentReport report;
   try {
-    report = WriteExperimentReport(run_dir.string(), LoadValidatedRecording);
+    report = report::WriteExperimentReport(run_dir.string(), dds::LoadValidatedRecording);
   } catch (const std::exception& e) {
     err << "skyshield experiment: report: " << e.what() << '\n';
     return kExitFailure;
   }
   const double wall_s = std::chrono::duration<double>(Clock::now() - started).count();
-  for (const std::string& mode : ExperimentModes()) {
-    if (!report.summary.at("modes").contains(mode)) continue;
-    const nlohmann::json& m = report.summary.at("modes").at(mode);
-    out << "  " << mode << ": canyon safe ratio " << Percent(m.at("canyon_safe_ratio")) << ", collisions "
-        << m.at("collisions").get<int>() << ", training steps " << m.at("training_steps").get<long long>() << ", coverage "
-        << Percent(m.at("coverage")) << '\n';
-  }
-  for (const nlohmann::json& f : report.summary.at("flights")) {
-    if (!f.at("usable").get<bool>()) {
-      err << "skyshield experiment: " << f.at("recording").get<std::string>() << " not usable: " << f.at("problem").get<std::string>() << '\n';
-      all_ok = false;
-      continue;
-    }
-    if (f.at("recording_end").get<std::string>() != "clean" || f.at("corrupt_records").get<long long>() > 0) {
-      err << "skyshield experiment: " << f.at("recording").get<std::string>() << ": recording "
-          << f.at("recording_end").get<std::string>() << ", " << f.at("corrupt_records").get<long long>() << " corrupt records\n";
-      all_ok = false;
-    }
-    all_ok = all_ok && f.at("completed").get<bool>() && !f.at("collided").get<bool>();
-  }
+  all_ok = PrintOutcome(report, out, err) && all_ok;
   out << "skyshield experiment: done in " << static_cast<int>(wall_s) << " s; open " << (run_dir / "index.html").string() << '\n';
   return all_ok ? kExitOk : kExitFailure;
 }

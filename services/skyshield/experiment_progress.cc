@@ -5,7 +5,7 @@
 
 namespace skyshield::cli {
 
-void ExperimentProgress::BeginFlight(const std::string& mode, int flight, int flights, int flight_number, int total_flights,
+void ExperimentProgress::BeginFlight(config::ShieldMode mode, int flight, int flights, int flight_number, int total_flights,
                                      uint64_t seed, int plan_length) {
   std::lock_guard<std::mutex> lock(mutex_);
   s_ = Snapshot{};
@@ -52,7 +52,7 @@ std::string ExperimentProgress::Render(const Snapshot& s, int width) {
   if (s.verdicts > 0) std::snprintf(safe, sizeof(safe), "safe %5.1f %%", 100.0 * static_cast<double>(s.safe) / static_cast<double>(s.verdicts));
   char line[256];
   std::snprintf(line, sizeof(line), "[%d/%d] %s %d/%d seed %llu [%s] goal %d/%d y %5.2f m  t %4.0f s  %s", s.flight_number,
-                s.total_flights, s.mode.c_str(), s.flight, s.flights, static_cast<unsigned long long>(s.seed), bar.c_str(),
+                s.total_flights, config::ShieldModeName(s.mode), s.flight, s.flights, static_cast<unsigned long long>(s.seed), bar.c_str(),
                 s.plan_index, last, s.y_m, s.sim_time_s, safe);
   return line;
 }

@@ -4,6 +4,8 @@
 #include <mutex>
 #include <string>
 
+#include "config/scenario.h"
+
 namespace skyshield::cli {
 
 /// What the progress bar of `skyshield experiment` shows for the flight in the air: fed from the live topics
@@ -11,7 +13,7 @@ namespace skyshield::cli {
 class ExperimentProgress {
  public:
   struct Snapshot {
-    std::string mode;
+    config::ShieldMode mode = config::ShieldMode::kLearned;
     int flight = 0;       ///< 1-based
     int flights = 0;      ///< per mode
     int flight_number = 0;  ///< 1-based over the whole experiment
@@ -27,7 +29,7 @@ class ExperimentProgress {
   };
 
   /// Starts a new flight (clears the counts).
-  void BeginFlight(const std::string& mode, int flight, int flights, int flight_number, int total_flights, uint64_t seed,
+  void BeginFlight(config::ShieldMode mode, int flight, int flights, int flight_number, int total_flights, uint64_t seed,
                    int plan_length);
   void OnState(double y_m, double sim_time_s);
   void OnGoal(int plan_index, bool plan_complete);

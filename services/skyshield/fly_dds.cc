@@ -7,14 +7,22 @@
 #include <nlohmann/json.hpp>
 
 #include "config/scenario_loader.h"
+#include "dds/recording_codec.h"
 #include "exit_codes.h"
-#include "flight_metrics.h"
 #include "local_stack.h"
+#include "metrics/flight_metrics.h"
 #include "mission/flight_plan.h"
-#include "recording_codec.h"
+#include "report/summary_json.h"
 #include "util/input_error.h"
 
 namespace skyshield::cli {
+
+using dds::LoadValidatedRecording;
+using loop::TimedSample;
+using metrics::ComputeFlightMetrics;
+using metrics::FlightMetrics;
+using metrics::LoadedRecording;
+using report::FlightMetricsToJson;
 
 int RunFlyThroughServices(const FlyCommandOptions& options, std::ostream& out, std::ostream& err) {
   config::Scenario scenario;

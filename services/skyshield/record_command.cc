@@ -19,11 +19,11 @@
 #include "dds/msg/skyshieldPubSubTypes.h"
 #include "dds/participant.h"
 #include "dds/qos_profiles.h"
+#include "dds/recording_codec.h"
 #include "dds/typed_endpoints.h"
 #include "exit_codes.h"
 #include "recording/recording_format.h"
 #include "recording/recording_writer.h"
-#include "recording_codec.h"
 #include "recording_stop_rule.h"
 #include "util/input_error.h"
 #include "util/signal_stop.h"
@@ -49,7 +49,7 @@ class RecordingSink {
     const Clock::time_point now = Clock::now();
     recording::proto::RecordedSample sample;
     try {
-      sample = RecordMessage<PubSubType>(topic, message, received_ns);
+      sample = dds::RecordMessage<PubSubType>(topic, message, received_ns);
     } catch (const std::exception& e) {
       Fail(e.what());
       return;

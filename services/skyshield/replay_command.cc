@@ -9,8 +9,8 @@
 #include "exit_codes.h"
 #include "recording/recording_format.h"
 #include "recording/recording_reader.h"
-#include "recording_codec.h"
-#include "recording_replay.h"
+#include "dds/recording_codec.h"
+#include "safety_verifier/recording_replay.h"
 #include "util/input_error.h"
 
 namespace skyshield::cli {
@@ -50,29 +50,29 @@ int RunReplayCommand(const ReplayCommandOptions& options, std::ostream& out, std
     return kExitBadInput;
   }
 
-  std::vector<TimedSample> samples;
+  std::vector<loop::TimedSample> samples;
   samples.reserve(contents.samples.size());
   uint64_t undecodable = 0;
   std::string first_error;
   for (const auto& recorded : contents.samples) {
     std::string error;
-    if (auto sample = DecodeRecordedSample(recorded, &error)) {
-      samples.push_back(TimedSample{std::move(*sample), recorded.receive_time_ns()});
+    if (auto sample = dds::DecodeRecordedSample(recorded, &error)) {
+      samples.push_back(loop::TimedSample{std::move(*sample), recorded.receive_time_ns()});
     } else {
       if (undecodable++ == 0) first_error = error;
     }
   }
 
-  ReplayOptions replay_options;
+  safety_verifier::ReplayOptions replay_options;
   replay_options.tolerance = options.tolerance;
-  ReplayResult result;
+  safety_verifier::ReplayResult result;
   try {
-    result = ReplaySafetyVerifier(config, samples, replay_options);
+    result = safety_verifier::ReplaySafetyVerifier(config, samples, replay_options);
   } catch (const std::invalid_argument& e) {
     err << "skyshield replay: " << e.what() << '\n';
     return kExitBadInput;
   }
-  nlohmann::json j = ReplayResultToJson(result);
+  nlohmann::json j = safety_verifier::ReplayResultToJson(result);
   j["recording"] = nlohmann::json{{"path", options.path},
                                   {"scenario", header.scenario_name()},
                                   {"drone_id", drone_id},

@@ -4,14 +4,15 @@
 
 #include "config/scenario_loader.h"
 #include "exit_codes.h"
-#include "recording_codec.h"
+#include "dds/recording_codec.h"
+#include "report/experiment_report.h"
 #include "util/input_error.h"
 
 namespace skyshield::cli {
 
 int RunReportCommand(const std::string& run_dir, std::ostream& out, std::ostream& err) {
   try {
-    const ExperimentReport report = WriteExperimentReport(run_dir, LoadValidatedRecording);
+    const report::ExperimentReport report = report::WriteExperimentReport(run_dir, dds::LoadValidatedRecording);
     out << "skyshield report: wrote " << report.files.size() << " files into " << run_dir << " (open "
         << run_dir << "/index.html)\n";
     return kExitOk;

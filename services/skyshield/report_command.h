@@ -5,8 +5,6 @@
 
 #include <CLI/CLI.hpp>
 
-#include "experiment_report.h"
-
 namespace skyshield::cli {
 
 /// `skyshield report <run dir>`: regenerates summary.json, the figures and index.html from the run directory's

@@ -33,14 +33,14 @@ struct TopSink {
   template <typename PubSubType>
   void OnMessage(const char* /*topic*/, const typename PubSubType::type& m) {
     const int64_t received_ns = dds::NowNs();
-    LoopSample sample = [&]() -> LoopSample {
+    loop::LoopSample sample = [&]() -> loop::LoopSample {
       if constexpr (std::is_same_v<PubSubType, msg::HealthPubSubType>) {
-        return HealthSample{dds::Decode(m), m.stamp_ns()};
+        return loop::HealthSample{dds::Decode(m), m.stamp_ns()};
       } else {
         return dds::Decode(m);
       }
     }();
-    if (only && DroneOf(sample) != *only) return;
+    if (only && loop::DroneOf(sample) != *only) return;
     loop.Post([this, sample = std::move(sample), received_ns] { model.Add(sample, received_ns); });
   }
 };

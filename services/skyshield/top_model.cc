@@ -41,13 +41,13 @@ double TopBoundsStats::share(const std::string& kind) const {
 
 TopModel::TopModel(int64_t start_ns) : interval_start_ns_(start_ns) {}
 
-void TopModel::Add(const LoopSample& sample, int64_t receive_time_ns) {
-  DroneAccumulator& drone = drones_[DroneOf(sample)];
-  TopicAccumulator& topic = drone.topics[TopicOf(sample)];
+void TopModel::Add(const loop::LoopSample& sample, int64_t receive_time_ns) {
+  DroneAccumulator& drone = drones_[loop::DroneOf(sample)];
+  TopicAccumulator& topic = drone.topics[loop::TopicOf(sample)];
   ++topic.interval;
   ++topic.total;
   if (!std::holds_alternative<loop::WorldSample>(sample)) {
-    topic.latency_ms.Add(static_cast<double>(receive_time_ns - StampOf(sample)) * 1e-6);
+    topic.latency_ms.Add(static_cast<double>(receive_time_ns - loop::StampOf(sample)) * 1e-6);
   }
   if (const auto* state = std::get_if<loop::StateSample>(&sample)) {
     drone.last_state_seq = state->seq;
@@ -61,7 +61,7 @@ void TopModel::Add(const LoopSample& sample, int64_t receive_time_ns) {
   } else if (const auto* bounds = std::get_if<loop::BoundsSample>(&sample)) {
     Count(drone.bounds_interval, *bounds);
     Count(drone.bounds_total, *bounds);
-  } else if (const auto* health = std::get_if<HealthSample>(&sample)) {
+  } else if (const auto* health = std::get_if<loop::HealthSample>(&sample)) {
     TopServiceHealth& latest = drone.health[health->report.service];
     latest.report = health->report;
     latest.stamp_ns = health->stamp_ns;

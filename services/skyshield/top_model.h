@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "loop/loop_messages.h"
-#include "recording_samples.h"
+#include "loop/loop_sample.h"
 #include "util/latency_stats.h"
 
 // `skyshield top`: what the bus carries per drone, aggregated over fixed intervals (like `ros2 topic hz`).
@@ -83,7 +83,7 @@ class TopModel {
   /// @param start_ns beginning of the first interval (CLOCK_REALTIME ns).
   explicit TopModel(int64_t start_ns);
 
-  void Add(const LoopSample& sample, int64_t receive_time_ns);
+  void Add(const loop::LoopSample& sample, int64_t receive_time_ns);
 
   /// The statistics of the interval since the previous snapshot (or start) up to `now_ns`, and the totals;
   /// starts the next interval.

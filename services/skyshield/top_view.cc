@@ -1,8 +1,9 @@
 #include "top_view.h"
 
-#include <cstdio>
 #include <ctime>
 #include <sstream>
+
+#include "report/number_format.h"
 
 namespace skyshield::cli {
 namespace {
@@ -14,13 +15,9 @@ constexpr const char* kYellow = "\x1b[33m";
 constexpr const char* kRed = "\x1b[31m";
 constexpr const char* kReset = "\x1b[0m";
 
-std::string Format(const char* format, double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), format, value);
-  return buffer;
-}
+std::string Format(const char* format, double value) { return report::FormatNumber(value, format); }
 
-std::string Percent(double share) { return Format("%.1f%%", 100.0 * share); }
+std::string Percent(double share) { return report::FormatNumber(share, "%.1f%%", 100.0); }
 
 std::string UtcTime(int64_t time_ns) {
   const std::time_t seconds = static_cast<std::time_t>(time_ns / 1000000000);

@@ -4,7 +4,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "disturbance_predictor_core.h"
+#include "disturbance_predictor/disturbance_predictor_core.h"
 
 namespace skyshield::disturbance_predictor {
 namespace {

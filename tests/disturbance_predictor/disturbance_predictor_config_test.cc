@@ -1,5 +1,5 @@
 // The scenario → DisturbancePredictorConfig mapping, on the shipped canyon scenario in both modes.
-#include "disturbance_predictor_config.h"
+#include "disturbance_predictor/disturbance_predictor_config.h"
 
 #include <fstream>
 #include <sstream>

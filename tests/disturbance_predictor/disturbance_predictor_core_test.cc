@@ -1,7 +1,7 @@
 // The disturbance predictor's logic without DDS: bounds for every valid state with its seq, identical to a bare
 // DisturbanceLearningUnit fed the same (x_k, u_{k−1}); the applied input taken from the state; history resets on
 // gaps and restarts; warm-up and learned kinds; restrictive mode; rejection of bad samples.
-#include "disturbance_predictor_core.h"
+#include "disturbance_predictor/disturbance_predictor_core.h"
 
 #include <limits>
 #include <random>

@@ -1,6 +1,6 @@
 // The gateway's logic without DDS: applying valid commands, the local fail-safe on a missing or invalid
 // command, and rejection of commands for another drone or step, non-finite or outside U.
-#include "drone_gateway_core.h"
+#include "drone_gateway/drone_gateway_core.h"
 
 #include <limits>
 

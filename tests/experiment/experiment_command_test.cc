@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "domain_lease.h"
-#include "experiment_report.h"
+#include "report/summary_json.h"
 #include "run_dir_checks.h"
 
 namespace skyshield::cli {
@@ -79,8 +79,8 @@ TEST_F(ExperimentCommandTest, ShortExperimentWritesACompleteRunAndTheSameSeedGiv
   const std::string b = Experiment("b", &code);
   ASSERT_EQ(code, 0) << Slurp(b + ".log");
   const nlohmann::json summary_b = testing::CheckRunDirectory(b);
-  const nlohmann::json flat_a = WithoutMachineDependentKeys(summary_a).flatten();
-  const nlohmann::json flat_b = WithoutMachineDependentKeys(summary_b).flatten();
+  const nlohmann::json flat_a = report::WithoutMachineDependentKeys(summary_a).flatten();
+  const nlohmann::json flat_b = report::WithoutMachineDependentKeys(summary_b).flatten();
   for (const auto& [key, value] : flat_a.items()) {
     EXPECT_EQ(value, flat_b.value(key, nlohmann::json())) << key;
   }

@@ -10,7 +10,6 @@ skyshield_add_test(learning_test
     gaussian_mlp_policy_test.cc
     learning_controller_test.cc
     policy_checkpoint_test.cc
-    dlu_replay_test.cc
   DEPS skyshield::learning)
 target_compile_definitions(learning_test PRIVATE
   SKYSHIELD_LEARNING_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden/learning")
@@ -21,7 +20,7 @@ skyshield_add_test(dlu_command_test
   SOURCES
     dlu_command_test.cc
     ${PROJECT_SOURCE_DIR}/services/skyshield/dlu_command.cc
-  DEPS skyshield::learning CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_include_directories(dlu_command_test PRIVATE ${PROJECT_SOURCE_DIR}/services/skyshield)
+  DEPS skyshield::report CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_include_directories(dlu_command_test PRIVATE ${PROJECT_SOURCE_DIR}/services)
 
 skyshield_add_benchmark(learning_benchmark SOURCES learning_benchmark.cc DEPS skyshield::learning)

@@ -1,4 +1,4 @@
-#include "dlu_command.h"
+#include "skyshield/dlu_command.h"
 
 #include <cstdio>
 #include <fstream>

@@ -1,5 +1,5 @@
 // The mission's protocol: goal(0) first, then goal(k+1) after each state(k), with bad samples rejected.
-#include "mission_core.h"
+#include "mission/mission_core.h"
 
 #include <limits>
 

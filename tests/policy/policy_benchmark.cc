@@ -2,7 +2,7 @@
 // step (LQR teacher, backpropagation, Adam), with the scenario's default 6-64-64-3 network.
 #include <benchmark/benchmark.h>
 
-#include "policy_core.h"
+#include "policy/policy_core.h"
 
 namespace skyshield::policy {
 namespace {

@@ -1,6 +1,6 @@
 // The scenario → PolicyConfig mapping, on the shipped canyon scenario: every mapped field, and a core that the
 // real scenario's configuration constructs (its action scaling fits U).
-#include "policy_config.h"
+#include "policy/policy_config.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The policy service's logic without DDS: which state and goal a proposal answers, lockstep waiting for the
 // goal, training only on the steps the shield let through (compared step by step with a bare
 // LearningController fed the same data), rejection of bad samples, and checkpoints through the core.
-#include "policy_core.h"
+#include "policy/policy_core.h"
 
 #include <cstdio>
 #include <fstream>

@@ -1,6 +1,6 @@
 // The safety verifier's decision logic without DDS: waiting and deciding in lockstep and real time, fallbacks
 // for missing proposals, missing or stale bounds and a missing world, and rejection of bad samples.
-#include "safety_verifier_core.h"
+#include "safety_verifier/safety_verifier_core.h"
 
 #include <limits>
 

@@ -1,4 +1,4 @@
-#include "fly_command.h"
+#include "skyshield/fly_command.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "config/scenario_loader.h"
-#include "exit_codes.h"
+#include "skyshield/exit_codes.h"
 
 namespace skyshield::cli {
 namespace {

@@ -1,6 +1,6 @@
 // `skyshield verify`: parsing and validation of JSON cases, the verdicts of the documented example cases,
 // and the executable's exit codes and one-line errors.
-#include "verify_case.h"
+#include "skyshield/verify_case.h"
 
 #include <array>
 #include <cstdio>

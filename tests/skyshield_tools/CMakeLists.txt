@@ -1,16 +1,14 @@
-# The operator tools on recordings and live samples (services/skyshield: record, replay, top): recording codec,
-# top's aggregation and rendering, record's stop rule, replay agreement on a synthetic run. Real-DDS runs of
-# the full loop are in tests/integration.
+# The operator tools on recordings and live samples (services/skyshield: record, replay, top): replay's command
+# on recordings of a synthetic run (tests/safety_verifier), top's aggregation and rendering, record's stop rule.
+# Real-DDS runs of the full loop are in tests/integration.
 skyshield_add_test(skyshield_tools_test
   SOURCES
-    recording_codec_test.cc
-    recording_replay_test.cc
+    replay_command_test.cc
     recording_stop_rule_test.cc
     record_command_test.cc
-    synthetic_run.cc
     top_model_test.cc
     top_view_test.cc
-  DEPS skyshield_tools_dds)
+  DEPS skyshield_tools_dds safety_verifier_test_support)
 target_compile_definitions(skyshield_tools_test PRIVATE SKYSHIELD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # record and top on a real DDS domain of their own (loopback).
@@ -20,5 +18,5 @@ skyshield_add_test(skyshield_tools_dds_test
   LABEL integration)
 target_compile_definitions(skyshield_tools_dds_test PRIVATE SKYSHIELD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-skyshield_add_benchmark(skyshield_tools_benchmark SOURCES skyshield_tools_benchmark.cc synthetic_run.cc DEPS skyshield_tools_dds)
+skyshield_add_benchmark(skyshield_tools_benchmark SOURCES skyshield_tools_benchmark.cc DEPS skyshield_tools_dds safety_verifier_test_support)
 target_compile_definitions(skyshield_tools_benchmark PRIVATE SKYSHIELD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

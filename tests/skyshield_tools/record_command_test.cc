@@ -1,5 +1,5 @@
 // `skyshield record` refuses bad input with exit code 2 before it touches DDS.
-#include "record_command.h"
+#include "skyshield/record_command.h"
 
 #include <cstdio>
 #include <fstream>

@@ -15,11 +15,11 @@
 #include "dds/participant.h"
 #include "dds/qos_profiles.h"
 #include "dds/typed_endpoints.h"
-#include "record_command.h"
+#include "dds/recording_codec.h"
 #include "recording/recording_format.h"
 #include "recording/recording_reader.h"
-#include "recording_codec.h"
-#include "top_command.h"
+#include "skyshield/record_command.h"
+#include "skyshield/top_command.h"
 
 namespace skyshield::cli {
 namespace {

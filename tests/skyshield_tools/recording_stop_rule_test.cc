@@ -1,5 +1,5 @@
 // When `skyshield record` stops by itself.
-#include "recording_stop_rule.h"
+#include "skyshield/recording_stop_rule.h"
 
 #include <gtest/gtest.h>
 

@@ -2,10 +2,10 @@
 //   build/tests/skyshield_tools/skyshield_tools_benchmark
 #include <benchmark/benchmark.h>
 
-#include "recording_codec.h"
-#include "recording_replay.h"
+#include "dds/recording_codec.h"
+#include "safety_verifier/recording_replay.h"
+#include "skyshield/top_model.h"
 #include "synthetic_run.h"
-#include "top_model.h"
 
 namespace skyshield::cli {
 namespace {
@@ -20,15 +20,15 @@ loop::StateSample AState() {
 }
 
 void BM_EncodeStateSample(benchmark::State& state) {
-  const LoopSample sample = AState();
-  for (auto _ : state) benchmark::DoNotOptimize(EncodeRecordedSample(sample, 1));
+  const loop::LoopSample sample = AState();
+  for (auto _ : state) benchmark::DoNotOptimize(dds::EncodeRecordedSample(sample, 1));
 }
 BENCHMARK(BM_EncodeStateSample);
 
 void BM_DecodeStateSample(benchmark::State& state) {
-  const recording::proto::RecordedSample recorded = EncodeRecordedSample(AState(), 1);
+  const recording::proto::RecordedSample recorded = dds::EncodeRecordedSample(AState(), 1);
   std::string error;
-  for (auto _ : state) benchmark::DoNotOptimize(DecodeRecordedSample(recorded, &error));
+  for (auto _ : state) benchmark::DoNotOptimize(dds::DecodeRecordedSample(recorded, &error));
 }
 BENCHMARK(BM_DecodeStateSample);
 
@@ -36,14 +36,14 @@ BENCHMARK(BM_DecodeStateSample);
 void BM_ReplayStep(benchmark::State& state) {
   const synthetic::SyntheticRun run = synthetic::MakeSyntheticRun(SKYSHIELD_SOURCE_DIR);
   const auto config = safety_verifier::BuildSafetyVerifierConfig(run.scenario, "cf1");
-  for (auto _ : state) benchmark::DoNotOptimize(ReplaySafetyVerifier(config, run.recorded));
+  for (auto _ : state) benchmark::DoNotOptimize(safety_verifier::ReplaySafetyVerifier(config, run.recorded));
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(run.steps));
 }
 BENCHMARK(BM_ReplayStep);
 
 void BM_TopModelAdd(benchmark::State& state) {
   TopModel model(0);
-  LoopSample sample = AState();
+  loop::LoopSample sample = AState();
   int64_t t = 1;
   for (auto _ : state) {
     model.Add(sample, ++t);

@@ -1,6 +1,6 @@
 // `skyshield top`'s aggregation on synthetic samples: rates per interval, latency percentiles, verdict and
 // bounds-kind shares, fail-safe steps, latest health, per-drone separation, interval reset vs totals.
-#include "top_model.h"
+#include "skyshield/top_model.h"
 
 #include <gtest/gtest.h>
 
@@ -175,7 +175,7 @@ TEST(TopModelTest, DronesAreSeparate) {
 
 TEST(TopModelTest, LatestHealthPerServiceWithItsAge) {
   TopModel model(kT0);
-  HealthSample h;
+  loop::HealthSample h;
   h.report.service = "safety_verifier";
   h.report.drone_id = "cf1";
   h.report.processed = 10;
@@ -185,7 +185,7 @@ TEST(TopModelTest, LatestHealthPerServiceWithItsAge) {
   h.report.status = loop::HealthStatus::kDegraded;
   h.stamp_ns = kT0 + 100 * kMs;
   model.Add(h, kT0 + 200 * kMs);
-  HealthSample gateway;
+  loop::HealthSample gateway;
   gateway.report.service = "drone_gateway";
   gateway.report.drone_id = "cf1";
   gateway.report.detail = "step=12";

@@ -1,6 +1,6 @@
 // Rendering of `skyshield top`: plain blocks carry the figures and no escape codes; the terminal view clears
 // the screen first; stale health is marked.
-#include "top_view.h"
+#include "skyshield/top_view.h"
 
 #include <gtest/gtest.h>
 
@@ -27,7 +27,7 @@ TopSnapshot Snapshot() {
     c.reason = c.safe ? "safe" : "obstacle";
     model.Add(c, kT0 + 3 * kMs);
   }
-  HealthSample h;
+  loop::HealthSample h;
   h.report.service = "safety_verifier";
   h.report.drone_id = "cf1";
   h.report.status = loop::HealthStatus::kOk;

@@ -1,0 +1,44 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "config/scenario.h"
+#include "learning/disturbance_coverage.h"
+#include "metrics/flight_analysis.h"
+#include "metrics/safe_ratio_grid.h"
+
+// The experiment's measures of one shield mode (paper §VI, DESIGN §7): its flights' verdicts in one grid (the
+// paper's canyon safe ratio), coverage, training, tracking and timings. report/summary_json.h writes it into
+// summary.json; `skyshield experiment` prints from it.
+
+namespace skyshield::metrics {
+
+/// The measures of all flights of one mode. The canyon safe ratio is the paper's: the verdicts of all flights in
+/// one 2 cm grid, the mean over its non-empty cells in the evaluation region of safe / all.
+struct ModeSummary {
+  config::ShieldMode mode = config::ShieldMode::kLearned;
+  std::vector<uint64_t> seeds;
+  int flights = 0;
+  int completed = 0;
+  int collisions = 0;                  ///< flights that collided
+  SafeRatioGrid grid;                  ///< all flights' verdicts
+  SafeRatioGrid::RegionRatio canyon;
+  double safe_share = 0.0;             ///< safe verdicts / verdicts, whole flights; NaN without verdicts
+  int64_t verdicts = 0;
+  int64_t training_steps = 0;          ///< summed over the flights
+  int64_t skipped_training_steps = 0;
+  learning::CoverageCounts coverage;
+  learning::CoverageCounts learned_coverage;
+  learning::CoverageCounts worst_case_coverage;
+  double tracking_error_m = 0.0;       ///< mean of the RMS tracking errors of the flights that tracked any step; NaN if none
+  double min_clearance_m = 0.0;        ///< smallest of the flights with truth; NaN if none had truth
+  double verify_time_us_p50 = 0.0, verify_time_us_p99 = 0.0;    ///< over all commands of the mode
+  double loop_latency_ms_p50 = 0.0, loop_latency_ms_p99 = 0.0;
+};
+
+/// @param region the evaluation region (EvaluationRegionOf).
+/// @throws std::invalid_argument if `flights` is empty or the flights are not all of `mode`.
+ModeSummary SummarizeMode(config::ShieldMode mode, const std::vector<const FlightAnalysis*>& flights, const XyRegion& region);
+
+}  // namespace skyshield::metrics

@@ -1,0 +1,340 @@
+#include "report/dlu_replay.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+#include "learning/disturbance_learning_unit.h"
+
+namespace skyshield::report {
+
+using learning::BoundsKind;
+using learning::DisturbanceBounds;
+using learning::DisturbanceLearningUnit;
+using learning::Input;
+using learning::kInputSize;
+using learning::kStateNames;
+using learning::kStateSize;
+using learning::State;
+
+namespace {
+
+constexpr int kColumns = kStateSize + kInputSize;
+
+std::string Trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t\r");
+  return s.substr(b, e - b + 1);
+}
+
+std::vector<std::string> SplitCommas(const std::string& line) {
+  std::vector<std::string> fields;
+  std::string field;
+  std::istringstream is(line);
+  while (std::getline(is, field, ',')) fields.push_back(Trim(field));
+  if (!line.empty() && line.back() == ',') fields.emplace_back();
+  return fields;
+}
+
+bool ParseDouble(const std::string& s, double* v) {
+  if (s.empty()) return false;
+  errno = 0;
+  char* end = nullptr;
+  *v = std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size() && errno != ERANGE;
+}
+
+// JSON helpers: every failure names the key.
+template <typename T>
+T Get(const nlohmann::json& j, const std::string& key) {
+  try {
+    return j.at(key).get<T>();
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument("DLU config: key '" + key + "' has the wrong type: " + e.what());
+  }
+}
+
+void CheckNumber(const nlohmann::json& j, const std::string& key) {
+  if (!j.at(key).is_number()) {
+    throw std::invalid_argument("DLU config: key '" + key + "' must be a number");
+  }
+}
+
+State GetState(const nlohmann::json& j, const std::string& key) {
+  const nlohmann::json& v = j.at(key);
+  if (!v.is_array() || v.size() != kStateSize) {
+    throw std::invalid_argument("DLU config: key '" + key + "' must be an array of 6 numbers");
+  }
+  State s;
+  for (int i = 0; i < kStateSize; ++i) {
+    if (!v[i].is_number()) {
+      throw std::invalid_argument("DLU config: key '" + key + "' must be an array of 6 numbers");
+    }
+    s(i) = v[i].get<double>();
+  }
+  return s;
+}
+
+void CheckKeys(const nlohmann::json& j, const std::string& where,
+               const std::vector<std::string>& allowed) {
+  if (!j.is_object()) throw std::invalid_argument("DLU config: '" + where + "' must be an object");
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    bool ok = false;
+    for (const auto& a : allowed) ok = ok || it.key() == a;
+    if (!ok) throw std::invalid_argument("DLU config: unknown key '" + where + it.key() + "'");
+  }
+}
+
+double GetDouble(const nlohmann::json& j, const std::string& key) {
+  CheckNumber(j, key);
+  return j.at(key).get<double>();
+}
+
+int GetInt(const nlohmann::json& j, const std::string& key) {
+  if (!j.at(key).is_number_integer()) {
+    throw std::invalid_argument("DLU config: key '" + key + "' must be an integer");
+  }
+  return j.at(key).get<int>();
+}
+
+nlohmann::json Share(double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); }
+
+double Ratio(double num, std::int64_t den) {
+  return den == 0 ? std::nan("") : num / static_cast<double>(den);
+}
+
+}  // namespace
+
+CsvFormatError::CsvFormatError(int line, int column, const std::string& column_name,
+                               const std::string& message)
+    : std::runtime_error("line " + std::to_string(line) +
+                         (column > 0 ? ", column " + std::to_string(column) : std::string()) +
+                         (column_name.empty() ? std::string() : " (" + column_name + ")") + ": " +
+                         message),
+      line_(line),
+      column_(column) {}
+
+const std::array<const char*, 9>& DluCsvColumns() {
+  static const std::array<const char*, 9> kNames = {"x_m",    "y_m",      "z_m",
+                                                    "vx_mps", "vy_mps",   "vz_mps",
+                                                    "thrust_n", "roll_rad", "pitch_rad"};
+  return kNames;
+}
+
+DluRecording ParseDluCsv(std::istream& in) {
+  DluRecording rec;
+  std::string line;
+  int line_no = 0;
+  bool first_content = true;
+  while (std::getline(in, line)) {
+    ++line_no;
+    const std::string trimmed = Trim(line);
+    if (trimmed.empty() || trimmed[0] == '#') continue;
+    const std::vector<std::string> fields = SplitCommas(trimmed);
+    double probe;
+    if (first_content && !fields.empty() && !ParseDouble(fields[0], &probe)) {
+      // A header: must be exactly the column names.
+      first_content = false;
+      if (static_cast<int>(fields.size()) != kColumns) {
+        throw CsvFormatError(line_no, 0, "", "header has " + std::to_string(fields.size()) +
+                                             " columns, expected 9");
+      }
+      for (int c = 0; c < kColumns; ++c) {
+        if (fields[c] != DluCsvColumns()[c]) {
+          throw CsvFormatError(line_no, c + 1, "", "header is '" + fields[c] + "', expected '" +
+                                                   DluCsvColumns()[c] + "'");
+        }
+      }
+      continue;
+    }
+    first_content = false;
+    if (static_cast<int>(fields.size()) != kColumns) {
+      throw CsvFormatError(line_no, 0, "", "expected 9 columns (" + std::string(DluCsvColumns()[0]) +
+                                           ",...," + DluCsvColumns()[8] + "), found " +
+                                           std::to_string(fields.size()));
+    }
+    double v[kColumns];
+    for (int c = 0; c < kColumns; ++c) {
+      if (!ParseDouble(fields[c], &v[c])) {
+        throw CsvFormatError(line_no, c + 1, DluCsvColumns()[c],
+                             "'" + fields[c] + "' is not a number");
+      }
+      if (!std::isfinite(v[c])) {
+        throw CsvFormatError(line_no, c + 1, DluCsvColumns()[c], "'" + fields[c] + "' is not finite");
+      }
+    }
+    rec.states.push_back((State() << v[0], v[1], v[2], v[3], v[4], v[5]).finished());
+    rec.inputs.push_back(Input(v[6], v[7], v[8]));
+    rec.line_numbers.push_back(line_no);
+  }
+  if (in.bad()) throw CsvFormatError(line_no, 0, "", "read error");
+  return rec;
+}
+
+HoverLinearModel MakeHoverLinearModel(double dt_s, double mass_kg, double gravity_mps2) {
+  for (double v : {dt_s, mass_kg, gravity_mps2}) {
+    if (!std::isfinite(v) || v <= 0.0) {
+      throw std::invalid_argument(
+          "MakeHoverLinearModel: dt_s, mass_kg and gravity_mps2 must be finite and > 0, got " +
+          std::to_string(dt_s) + ", " + std::to_string(mass_kg) + ", " +
+          std::to_string(gravity_mps2));
+    }
+  }
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(6, 6);
+  A.topRightCorner(3, 3).setIdentity();
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(6, 3);
+  B(3, 2) = gravity_mps2;   // vx ← pitch
+  B(4, 1) = -gravity_mps2;  // vy ← roll
+  B(5, 0) = 1.0 / mass_kg;  // vz ← thrust
+  HoverLinearModel m;
+  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(6, 6);
+  m.A_d = I + A * dt_s;
+  m.B_d = (I * dt_s + A * (dt_s * dt_s / 2.0)) * B;
+  m.u_hover = Input(mass_kg * gravity_mps2, 0.0, 0.0);
+  return m;
+}
+
+void DluReplayConfig::Validate() const {
+  dlu.Validate();
+  MakeHoverLinearModel(dt_s, mass_kg, gravity_mps2);
+}
+
+DluReplayConfig ParseDluReplayConfigJson(const nlohmann::json& j, DluReplayConfig base) {
+  CheckKeys(j, "",
+            {"horizon", "k_sigma", "restrictive", "learned_dimensions", "worst_case_lower",
+             "worst_case_upper", "min_training_samples", "log_capacity", "center_targets", "sgd",
+             "calibration",
+             "dt_s", "mass_kg", "gravity_mps2"});
+  DluReplayConfig c = base;
+  if (j.contains("horizon")) c.dlu.horizon = GetInt(j, "horizon");
+  if (j.contains("k_sigma")) c.dlu.k_sigma = GetDouble(j, "k_sigma");
+  if (j.contains("restrictive")) c.dlu.restrictive = Get<bool>(j, "restrictive");
+  if (j.contains("learned_dimensions")) {
+    const nlohmann::json& dims = j.at("learned_dimensions");
+    if (!dims.is_array()) {
+      throw std::invalid_argument("DLU config: key 'learned_dimensions' must be an array of integers");
+    }
+    c.dlu.learned_dimensions.clear();
+    for (const nlohmann::json& d : dims) {
+      if (!d.is_number_integer()) {
+        throw std::invalid_argument(
+            "DLU config: key 'learned_dimensions' must be an array of integers");
+      }
+      c.dlu.learned_dimensions.push_back(d.get<int>());
+    }
+  }
+  if (j.contains("worst_case_lower")) c.dlu.worst_case_lower = GetState(j, "worst_case_lower");
+  if (j.contains("worst_case_upper")) c.dlu.worst_case_upper = GetState(j, "worst_case_upper");
+  if (j.contains("min_training_samples")) {
+    c.dlu.min_training_samples = GetInt(j, "min_training_samples");
+  }
+  if (j.contains("log_capacity")) c.dlu.log_capacity = GetInt(j, "log_capacity");
+  if (j.contains("center_targets")) c.dlu.center_targets = Get<bool>(j, "center_targets");
+  if (j.contains("sgd")) {
+    const nlohmann::json& s = j.at("sgd");
+    CheckKeys(s, "sgd.", {"alpha", "eta0", "power_t", "fit_intercept"});
+    if (s.contains("alpha")) c.dlu.sgd.alpha = GetDouble(s, "alpha");
+    if (s.contains("eta0")) c.dlu.sgd.eta0 = GetDouble(s, "eta0");
+    if (s.contains("power_t")) c.dlu.sgd.power_t = GetDouble(s, "power_t");
+    if (s.contains("fit_intercept")) c.dlu.sgd.fit_intercept = Get<bool>(s, "fit_intercept");
+  }
+  if (j.contains("calibration")) {
+    const nlohmann::json& s = j.at("calibration");
+    CheckKeys(s, "calibration.",
+              {"enabled", "target_coverage", "window", "min_samples", "k_min", "k_max"});
+    auto& cal = c.dlu.calibration;
+    if (s.contains("enabled")) cal.enabled = Get<bool>(s, "enabled");
+    if (s.contains("target_coverage")) cal.target_coverage = GetDouble(s, "target_coverage");
+    if (s.contains("window")) cal.window = GetInt(s, "window");
+    if (s.contains("min_samples")) cal.min_samples = GetInt(s, "min_samples");
+    if (s.contains("k_min")) cal.k_min = GetDouble(s, "k_min");
+    if (s.contains("k_max")) cal.k_max = GetDouble(s, "k_max");
+  }
+  if (j.contains("dt_s")) c.dt_s = GetDouble(j, "dt_s");
+  if (j.contains("mass_kg")) c.mass_kg = GetDouble(j, "mass_kg");
+  if (j.contains("gravity_mps2")) c.gravity_mps2 = GetDouble(j, "gravity_mps2");
+  return c;
+}
+
+DluReplayResult RunDluReplay(const DluReplayConfig& config, const DluRecording& recording) {
+  config.Validate();
+  if (recording.states.size() != recording.inputs.size()) {
+    throw std::invalid_argument("RunDluReplay: " + std::to_string(recording.states.size()) +
+                                " states but " + std::to_string(recording.inputs.size()) +
+                                " inputs");
+  }
+  const HoverLinearModel model =
+      MakeHoverLinearModel(config.dt_s, config.mass_kg, config.gravity_mps2);
+  DisturbanceLearningUnit dlu(config.dlu, model.A_d, model.B_d, model.u_hover);
+  DluReplayResult r;
+  r.rows = static_cast<std::int64_t>(recording.states.size());
+  r.horizon = config.dlu.horizon;
+  r.k_sigma = config.dlu.k_sigma;
+  r.restrictive = config.dlu.restrictive;
+  State width_sum = State::Zero();
+  State learned_width_sum = State::Zero();
+  for (size_t t = 0; t < recording.states.size(); ++t) {
+    const DisturbanceBounds in_force = dlu.PredictBounds();
+    const Input& u_prev = recording.inputs[t > 0 ? t - 1 : 0];
+    dlu.Observe(recording.states[t], u_prev);
+    if (t == 0) continue;
+    // w_{t−1} was just scored against `in_force`.
+    ++r.scored_steps;
+    width_sum += in_force.Width();
+    switch (in_force.kind) {
+      case BoundsKind::LEARNED:
+        ++r.learned_steps;
+        learned_width_sum += in_force.Width();
+        break;
+      case BoundsKind::WARMUP:
+        ++r.warmup_steps;
+        break;
+      case BoundsKind::WORST_CASE:
+        ++r.worst_case_steps;
+        break;
+    }
+  }
+  r.coverage = dlu.coverage();
+  const State envelope_width = config.dlu.worst_case_upper - config.dlu.worst_case_lower;
+  for (int i = 0; i < kStateSize; ++i) {
+    DluReplayDimension& d = r.dimensions[i];
+    d.coverage = r.coverage.in_force.Share(i);
+    d.learned_coverage = r.coverage.learned.Share(i);
+    d.mean_width = Ratio(width_sum(i), r.scored_steps);
+    d.learned_mean_width = Ratio(learned_width_sum(i), r.learned_steps);
+    d.worst_case_coverage = r.coverage.worst_case.Share(i);
+    d.worst_case_width = envelope_width(i);
+  }
+  return r;
+}
+
+nlohmann::json DluReplayResultToJson(const DluReplayResult& r) {
+  nlohmann::json j;
+  j["rows"] = r.rows;
+  j["scored_steps"] = r.scored_steps;
+  j["horizon"] = r.horizon;
+  j["k_sigma"] = r.k_sigma;
+  j["restrictive"] = r.restrictive;
+  j["steps_by_kind"] = {{"LEARNED", r.learned_steps},
+                        {"WARMUP", r.warmup_steps},
+                        {"WORST_CASE", r.worst_case_steps}};
+  j["coverage"] = {{"overall", Share(r.coverage.in_force.Share())},
+                   {"overall_learned", Share(r.coverage.learned.Share())},
+                   {"overall_worst_case", Share(r.coverage.worst_case.Share())}};
+  nlohmann::json dims = nlohmann::json::object();
+  for (int i = 0; i < kStateSize; ++i) {
+    const DluReplayDimension& d = r.dimensions[i];
+    dims[kStateNames[i]] = {{"coverage", Share(d.coverage)},
+                            {"learned_coverage", Share(d.learned_coverage)},
+                            {"mean_width", Share(d.mean_width)},
+                            {"learned_mean_width", Share(d.learned_mean_width)},
+                            {"worst_case_coverage", Share(d.worst_case_coverage)},
+                            {"worst_case_width", d.worst_case_width}};
+  }
+  j["dimensions"] = dims;
+  return j;
+}
+
+}  // namespace skyshield::report

@@ -1,0 +1,184 @@
+#include "report/experiment_page.h"
+
+#include <algorithm>
+#include <sstream>
+#include <vector>
+
+#include "config/scenario.h"
+#include "report/experiment_manifest.h"
+#include "report/number_format.h"
+
+namespace skyshield::report {
+
+namespace {
+
+void Figure(std::ostream& html, const std::string& stem, const std::string& caption) {
+  const std::string s = HtmlEscape(stem);
+  html << "<figure><a href=\"" << s << ".svg\"><img src=\"" << s << ".png\" alt=\"" << HtmlEscape(caption)
+       << "\"/></a><figcaption>" << HtmlEscape(caption) << " (<a href=\"" << s << ".svg\">SVG</a>)</figcaption></figure>\n";
+}
+
+}  // namespace
+
+std::string HtmlEscape(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&#39;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+namespace {
+
+/// The modes of summary.json in report order (restrictive, learned), not the JSON object's alphabetical one;
+/// modes the experiment does not know follow.
+std::vector<std::string> ReportOrder(const nlohmann::json& modes) {
+  std::vector<std::string> order;
+  for (const config::ShieldMode mode : ExperimentModes()) {
+    if (modes.contains(config::ShieldModeName(mode))) order.push_back(config::ShieldModeName(mode));
+  }
+  for (const auto& [mode, m] : modes.items()) {
+    if (std::find(order.begin(), order.end(), mode) == order.end()) order.push_back(mode);
+  }
+  return order;
+}
+
+/// Title, style and the run's provenance.
+void WriteHead(std::ostream& html, const nlohmann::json& summary) {
+  const std::string scenario = HtmlEscape(summary.at("scenario").get<std::string>());
+  html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n"
+       << "<title>Skyshield experiment: " << scenario << "</title>\n"
+       << "<style>\nbody{font-family:sans-serif;margin:2em;max-width:1700px;color:#222}\n"
+       << "table{border-collapse:collapse;margin:1em 0}th,td{border:1px solid #bbb;padding:4px 10px;text-align:right}\n"
+       << "th{background:#eee}td:first-child,th:first-child{text-align:left}\n"
+       << "img{max-width:100%;border:1px solid #ddd}figure{margin:1.5em 0}\n</style>\n</head>\n<body>\n";
+  html << "<h1>Skyshield canyon experiment: " << scenario << "</h1>\n";
+  html << "<p>Started " << HtmlEscape(summary.at("created_utc").get<std::string>()) << ", through the "
+       << HtmlEscape(summary.at("stack").get<std::string>()) << " services, "
+       << HtmlEscape(summary.at("timing").get<std::string>()) << " timing. Scenario file: <a href=\""
+       << HtmlEscape(summary.at("scenario_file").get<std::string>()) << "\">"
+       << HtmlEscape(summary.at("scenario_file").get<std::string>()) << "</a>; numbers: <a href=\"summary.json\">summary.json</a>.</p>\n";
+}
+
+/// The per-mode table next to the paper's figures, and the learned-over-restrictive ratio.
+void WriteModeTable(std::ostream& html, const nlohmann::json& summary, const std::vector<std::string>& order) {
+  const nlohmann::json& modes = summary.at("modes");
+  const nlohmann::json& paper = summary.at("comparison").at("paper_canyon_safe_ratio");
+  html << "<h2>Summary per mode</h2>\n<table>\n<tr><th>measure</th>";
+  for (const std::string& mode : order) html << "<th>" << HtmlEscape(mode) << "</th>";
+  html << "</tr>\n";
+  const auto row = [&](const std::string& name, auto cell) {
+    html << "<tr><td>" << name << "</td>";
+    for (const std::string& mode : order) html << "<td>" << cell(mode, modes.at(mode)) << "</td>";
+    html << "</tr>\n";
+  };
+  row("canyon safe ratio (mean over non-empty 2 cm cells of the evaluation region)",
+      [](const std::string&, const nlohmann::json& m) { return FormatPercent(m.at("canyon_safe_ratio")); });
+  row("paper, same measure (real Crazyflie)", [&](const std::string& mode, const nlohmann::json&) {
+    return paper.contains(mode) ? FormatPercent(paper.at(mode)) : std::string("n/a");
+  });
+  row("non-empty cells in the region", [](const std::string&, const nlohmann::json& m) {
+    return std::to_string(m.at("canyon").at("nonempty_cells").get<long long>());
+  });
+  row("safe share, whole flights", [](const std::string&, const nlohmann::json& m) { return FormatPercent(m.at("safe_share")); });
+  row("flights completed / flown", [](const std::string&, const nlohmann::json& m) {
+    return std::to_string(m.at("completed").get<int>()) + " / " + std::to_string(m.at("flights").get<int>());
+  });
+  row("collisions", [](const std::string&, const nlohmann::json& m) { return std::to_string(m.at("collisions").get<int>()); });
+  row("training steps received", [](const std::string&, const nlohmann::json& m) {
+    return std::to_string(m.at("training_steps").get<long long>());
+  });
+  row("training steps skipped (action replaced)", [](const std::string&, const nlohmann::json& m) {
+    return std::to_string(m.at("skipped_training_steps").get<long long>());
+  });
+  row("bounds coverage of measured w_k", [](const std::string&, const nlohmann::json& m) { return FormatPercent(m.at("coverage")); });
+  row("tracking error RMS", [](const std::string&, const nlohmann::json& m) { return FormatNumber(m.at("tracking_error_m"), "%.1f cm", 100.0); });
+  row("smallest wall clearance", [](const std::string&, const nlohmann::json& m) { return FormatNumber(m.at("min_clearance_m"), "%.1f cm", 100.0); });
+  row("verify time p50 / p99", [](const std::string&, const nlohmann::json& m) {
+    return FormatNumber(m.at("verify_time_us_p50"), "%.1f") + " / " + FormatNumber(m.at("verify_time_us_p99"), "%.1f") + " µs";
+  });
+  row("loop latency p50 / p99", [](const std::string&, const nlohmann::json& m) {
+    return FormatNumber(m.at("loop_latency_ms_p50"), "%.2f") + " / " + FormatNumber(m.at("loop_latency_ms_p99"), "%.2f") + " ms";
+  });
+  html << "</table>\n<p>Learned over restrictive canyon safe ratio: "
+       << FormatNumber(summary.at("comparison").at("learned_over_restrictive"), "%.2f×") << " (paper: "
+       << FormatNumber(summary.at("comparison").at("paper_learned_over_restrictive"), "%.2f×") << ").</p>\n";
+}
+
+/// The heatmaps (paper Figs. 4–5) and the training figure.
+void WriteSummaryFigures(std::ostream& html, const nlohmann::json& summary, const std::vector<std::string>& order) {
+  const nlohmann::json& figures = summary.at("figures");
+  html << "<h2>Safe ratio per 2 cm cell (paper Figs. 4–5)</h2>\n";
+  for (const std::string& mode : order) {
+    if (!figures.at("heatmaps").contains(mode)) continue;
+    Figure(html, figures.at("heatmaps").at(mode).get<std::string>(), mode + ": safe verdicts / all verdicts per cell, all flights");
+  }
+  html << "<h2>Training</h2>\n";
+  Figure(html, figures.at("training").get<std::string>(), "policy loss and training steps received, per flight");
+}
+
+/// One row of the per-flight table; an unusable flight says why.
+void WriteFlightRow(std::ostream& html, const nlohmann::json& f) {
+  const std::string recording = HtmlEscape(f.at("recording").get<std::string>());
+  if (!f.at("usable").get<bool>()) {
+    html << "<tr><td>" << HtmlEscape(f.at("mode").get<std::string>()) << " " << f.at("index").get<int>() + 1 << "</td><td>"
+         << f.at("seed").get<unsigned long long>() << "</td><td colspan=\"9\"><b>not usable:</b> "
+         << HtmlEscape(f.at("problem").get<std::string>()) << "</td><td>" << recording << "</td></tr>\n";  // it may not exist
+    return;
+  }
+  std::string flags;
+  if (f.at("recording_end").get<std::string>() != "clean") flags += " (" + HtmlEscape(f.at("recording_end").get<std::string>()) + ")";
+  if (f.at("corrupt_records").get<long long>() > 0) flags += " (" + std::to_string(f.at("corrupt_records").get<long long>()) + " corrupt records)";
+  html << "<tr><td>" << HtmlEscape(f.at("mode").get<std::string>()) << " " << f.at("index").get<int>() + 1 << "</td><td>"
+       << f.at("seed").get<unsigned long long>() << "</td><td>" << (f.at("completed").get<bool>() ? "yes" : "no")
+       << "</td><td>" << (f.at("collided").get<bool>() ? "<b>yes</b>" : "no") << "</td><td>"
+       << FormatPercent(f.at("canyon_safe_ratio")) << "</td><td>" << FormatPercent(f.at("safe_share")) << "</td><td>"
+       << f.at("training_steps").get<long long>() << "</td><td>" << f.at("skipped_training_steps").get<long long>()
+       << "</td><td>" << FormatPercent(f.at("coverage")) << "</td><td>" << FormatNumber(f.at("tracking_error_m"), "%.1f cm", 100.0)
+       << "</td><td>" << FormatNumber(f.at("duration_s"), "%.0f s") << "</td><td><a href=\"" << recording << "\">" << recording
+       << "</a>" << flags << "</td></tr>\n";
+}
+
+/// The per-flight table.
+void WriteFlightTable(std::ostream& html, const nlohmann::json& summary) {
+  html << "<h2>Flights</h2>\n<table>\n<tr><th>flight</th><th>seed</th><th>completed</th><th>collided</th>"
+       << "<th>canyon safe ratio</th><th>safe share</th><th>training steps</th><th>skipped</th><th>coverage</th>"
+       << "<th>tracking RMS</th><th>duration</th><th>recording</th></tr>\n";
+  for (const nlohmann::json& f : summary.at("flights")) WriteFlightRow(html, f);
+  html << "</table>\n";
+}
+
+/// The time series of each flight (paper Fig. 3).
+void WriteFlightFigures(std::ostream& html, const nlohmann::json& summary) {
+  const nlohmann::json& figures = summary.at("figures");
+  html << "<h2>Time series per flight (paper Fig. 3)</h2>\n";
+  for (const nlohmann::json& f : figures.at("flights")) {
+    Figure(html, f.at("stem").get<std::string>(),
+           f.at("mode").get<std::string>() + " flight " + std::to_string(f.at("index").get<int>() + 1) + ", seed " +
+               std::to_string(f.at("seed").get<unsigned long long>()));
+  }
+}
+
+}  // namespace
+
+std::string RenderExperimentPage(const nlohmann::json& summary) {
+  std::ostringstream html;
+  WriteHead(html, summary);
+  const std::vector<std::string> order = ReportOrder(summary.at("modes"));
+  WriteModeTable(html, summary, order);
+  WriteSummaryFigures(html, summary, order);
+  WriteFlightTable(html, summary);
+  WriteFlightFigures(html, summary);
+  html << "</body>\n</html>\n";
+  return html.str();
+}
+
+}  // namespace skyshield::report

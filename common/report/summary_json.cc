@@ -1,0 +1,109 @@
+#include "report/summary_json.h"
+
+#include <algorithm>
+
+#include "config/scenario.h"
+#include "report/number_format.h"
+
+namespace skyshield::report {
+
+nlohmann::json FlightMetricsToJson(const metrics::FlightMetrics& m) {
+  return {{"steps", m.steps},
+          {"completed", m.completed},
+          {"collided", m.collided},
+          {"min_clearance_m", m.min_clearance_m},
+          {"duration_s", m.duration_s},
+          {"tracking_error_m", m.tracking_error_m},
+          {"commands", m.commands},
+          {"safe", m.safe},
+          {"replaced", m.replaced},
+          {"failsafe_steps", m.failsafe_steps},
+          {"learned_bounds_steps", m.learned_bounds},
+          {"safe_share", m.commands > 0 ? static_cast<double>(m.safe) / static_cast<double>(m.commands) : 0.0},
+          {"verify_time_us_p50", m.verify_time_us_p50},
+          {"verify_time_us_p99", m.verify_time_us_p99},
+          {"loop_latency_ms_p50", m.loop_latency_ms_p50},
+          {"loop_latency_ms_p99", m.loop_latency_ms_p99}};
+}
+
+nlohmann::json CoverageToJson(const learning::CoverageCounts& c) {
+  nlohmann::json per_component = nlohmann::json::array();
+  for (int i = 0; i < learning::kStateSize; ++i) per_component.push_back(NumberOrNull(c.Share(i)));
+  return {{"steps", c.steps}, {"all_components", NumberOrNull(c.Share())}, {"per_component", per_component}};
+}
+
+nlohmann::json RegionRatioToJson(const metrics::SafeRatioGrid::RegionRatio& r) {
+  return {{"mean_cell_safe_ratio", NumberOrNull(r.mean_ratio)},
+          {"nonempty_cells", r.nonempty_cells},
+          {"verdicts", r.verdicts},
+          {"safe_verdicts", r.safe}};
+}
+
+nlohmann::json ModeSummaryToJson(const metrics::ModeSummary& s) {
+  return {{"canyon_safe_ratio", NumberOrNull(s.canyon.mean_ratio)},
+          {"canyon", RegionRatioToJson(s.canyon)},
+          {"flights", s.flights},
+          {"completed", s.completed},
+          {"collisions", s.collisions},
+          {"seeds", s.seeds},
+          {"safe_share", NumberOrNull(s.safe_share)},
+          {"verdicts", s.verdicts},
+          {"training_steps", s.training_steps},
+          {"skipped_training_steps", s.skipped_training_steps},
+          {"coverage", NumberOrNull(s.coverage.Share())},
+          {"coverage_detail", CoverageToJson(s.coverage)},
+          {"learned_coverage", CoverageToJson(s.learned_coverage)},
+          {"worst_case_coverage", CoverageToJson(s.worst_case_coverage)},
+          {"tracking_error_m", NumberOrNull(s.tracking_error_m)},
+          {"min_clearance_m", NumberOrNull(s.min_clearance_m)},
+          {"verify_time_us_p50", s.verify_time_us_p50},
+          {"verify_time_us_p99", s.verify_time_us_p99},
+          {"loop_latency_ms_p50", s.loop_latency_ms_p50},
+          {"loop_latency_ms_p99", s.loop_latency_ms_p99}};
+}
+
+nlohmann::json FlightAnalysisToJson(const metrics::FlightAnalysis& f) {
+  nlohmann::json j = FlightMetricsToJson(f.metrics);
+  j["mode"] = config::ShieldModeName(f.run.mode);
+  j["index"] = f.run.index;
+  j["seed"] = f.run.seed;
+  j["recording"] = f.run.recording;
+  j["canyon_safe_ratio"] = NumberOrNull(f.canyon.mean_ratio);
+  j["canyon"] = RegionRatioToJson(f.canyon);
+  j["verdicts"] = f.verdicts;
+  // Verdicts on proposals, as the mode's safe_share (the flight summary's counts every command).
+  j["safe_share"] = f.verdicts > 0 ? nlohmann::json(static_cast<double>(f.safe_verdicts) / static_cast<double>(f.verdicts))
+                                   : nlohmann::json(nullptr);
+  if (f.metrics.truth_samples == 0) j["min_clearance_m"] = nullptr;
+  if (f.metrics.tracked_steps == 0) j["tracking_error_m"] = nullptr;
+  j["training_steps"] = f.training_steps;
+  j["skipped_training_steps"] = f.skipped_training_steps;
+  j["coverage"] = NumberOrNull(f.coverage.Share());
+  j["learned_coverage"] = NumberOrNull(f.learned_coverage.Share());
+  j["worst_case_coverage"] = NumberOrNull(f.worst_case_coverage.Share());
+  return j;
+}
+
+const std::vector<std::string>& MachineDependentSummaryKeys() {
+  static const std::vector<std::string> keys = {"verify_time_us_p50", "verify_time_us_p99", "loop_latency_ms_p50",
+                                                "loop_latency_ms_p99"};
+  return keys;
+}
+
+nlohmann::json WithoutMachineDependentKeys(const nlohmann::json& summary) {
+  if (summary.is_array()) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& item : summary) out.push_back(WithoutMachineDependentKeys(item));
+    return out;
+  }
+  if (!summary.is_object()) return summary;
+  nlohmann::json out = nlohmann::json::object();
+  const auto& keys = MachineDependentSummaryKeys();
+  for (const auto& [key, value] : summary.items()) {
+    if (key == "created_utc" || std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
+    out[key] = WithoutMachineDependentKeys(value);
+  }
+  return out;
+}
+
+}  // namespace skyshield::report

@@ -1,0 +1,35 @@
+// `skyshield report` on synthetic run directories: the exit codes and messages of a run directory without a
+// usable flight, without a manifest, with a manifest missing its fields and with a scenario copy that does not parse.
+#include "skyshield/report_command.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "run_dir_checks.h"
+
+namespace skyshield::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(ReportCommandTest, BadRunDirectoriesAreClearErrors) {
+  const std::string dir = testing::MakeSyntheticRunDirectory("report_command_bad");
+  fs::remove(dir + "/recordings/learned-1.skyrec");
+  fs::remove(dir + "/recordings/restrictive-1.skyrec");
+  std::ostringstream out, err;
+  EXPECT_EQ(RunReportCommand(dir, out, err), 1);
+  EXPECT_NE(err.str().find("no usable flight"), std::string::npos) << err.str();
+  fs::remove(dir + "/manifest.json");
+  EXPECT_EQ(RunReportCommand(dir, out, err), 2);  // not a run directory
+  std::ofstream(dir + "/manifest.json") << R"({"format_version": 1})";
+  EXPECT_EQ(RunReportCommand(dir, out, err), 2);  // a manifest without its fields
+  const std::string broken = testing::MakeSyntheticRunDirectory("report_command_bad_scenario");
+  std::ofstream(broken + "/scenario.textproto") << "shield { horizon_steps: ";
+  EXPECT_EQ(RunReportCommand(broken, out, err), 2);  // a scenario copy that does not parse
+}
+
+}  // namespace
+}  // namespace skyshield::cli
