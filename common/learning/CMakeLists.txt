@@ -13,6 +13,7 @@ skyshield_add_library(learning
     adam_optimizer.cc
     learning_controller.cc
     policy_checkpoint.cc
+    hover_linear_model.cc
   DEPS Eigen3::Eigen protobuf::libprotobuf nlohmann_json::nlohmann_json)
 
 # The checkpoint schema is compiled into the build tree: <build>/generated/learning/proto/, so the

@@ -12,10 +12,12 @@ namespace skyshield::report {
 using learning::BoundsKind;
 using learning::DisturbanceBounds;
 using learning::DisturbanceLearningUnit;
+using learning::HoverLinearModel;
 using learning::Input;
 using learning::kInputSize;
 using learning::kStateNames;
 using learning::kStateSize;
+using learning::MakeHoverLinearModel;
 using learning::State;
 
 namespace {
@@ -171,29 +173,6 @@ DluRecording ParseDluCsv(std::istream& in) {
   }
   if (in.bad()) throw CsvFormatError(line_no, 0, "", "read error");
   return rec;
-}
-
-HoverLinearModel MakeHoverLinearModel(double dt_s, double mass_kg, double gravity_mps2) {
-  for (double v : {dt_s, mass_kg, gravity_mps2}) {
-    if (!std::isfinite(v) || v <= 0.0) {
-      throw std::invalid_argument(
-          "MakeHoverLinearModel: dt_s, mass_kg and gravity_mps2 must be finite and > 0, got " +
-          std::to_string(dt_s) + ", " + std::to_string(mass_kg) + ", " +
-          std::to_string(gravity_mps2));
-    }
-  }
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(6, 6);
-  A.topRightCorner(3, 3).setIdentity();
-  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(6, 3);
-  B(3, 2) = gravity_mps2;   // vx ← pitch
-  B(4, 1) = -gravity_mps2;  // vy ← roll
-  B(5, 0) = 1.0 / mass_kg;  // vz ← thrust
-  HoverLinearModel m;
-  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(6, 6);
-  m.A_d = I + A * dt_s;
-  m.B_d = (I * dt_s + A * (dt_s * dt_s / 2.0)) * B;
-  m.u_hover = Input(mass_kg * gravity_mps2, 0.0, 0.0);
-  return m;
 }
 
 void DluReplayConfig::Validate() const {

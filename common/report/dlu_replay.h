@@ -12,6 +12,7 @@
 
 #include "learning/disturbance_coverage.h"
 #include "learning/dlu_config.h"
+#include "learning/hover_linear_model.h"
 #include "learning/learning_types.h"
 
 // Offline replay of the disturbance learning unit (paper §IV-C, DESIGN §4) over a recorded flight (the `skyshield dlu`
@@ -55,17 +56,6 @@ const std::array<const char*, 9>& DluCsvColumns();
 /// @throws CsvFormatError on a malformed line (wrong number of columns, a value that is not a
 ///         finite number, a header that is not exactly DluCsvColumns()).
 DluRecording ParseDluCsv(std::istream& in);
-
-/// The paper §IV-A hover linearization, discretized exactly by zero-order hold (A² = 0, so
-/// A_d = I + A dt, B_d = (I dt + A dt²/2) B; DESIGN §3). B has g in (vx, pitch), −g in (vy, roll),
-/// 1/m in (vz, thrust).
-struct HoverLinearModel {
-  Eigen::MatrixXd A_d;  // 6×6
-  Eigen::MatrixXd B_d;  // 6×3
-  learning::Input u_hover;        // [m g, 0, 0]
-};
-/// @throws std::invalid_argument if dt_s, mass_kg or gravity_mps2 is not finite and > 0.
-HoverLinearModel MakeHoverLinearModel(double dt_s, double mass_kg, double gravity_mps2);
 
 /// What the replay needs: the DLU's configuration and the model's parameters.
 struct DluReplayConfig {

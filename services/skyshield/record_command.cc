@@ -117,6 +117,70 @@ std::string ReadTextFile(const std::string& path) {
   return text.str();
 }
 
+/// The recording's header: the scenario's full text, the run's mode, seed, drone, domain, timing and versions.
+recording::proto::RecordingHeader MakeRecordingHeader(const RecordOptions& options, const std::string& scenario_text,
+                                                      const config::Scenario& scenario) {
+  recording::proto::RecordingHeader header;
+  header.set_scenario_name(scenario.name);
+  header.set_scenario_path(options.scenario_path);
+  header.set_scenario_text(scenario_text);
+  header.set_mode(options.mode ? recording::ShieldModeFromName(*options.mode)
+                               : (scenario.mode == config::ShieldMode::kRestrictive ? recording::proto::SHIELD_MODE_RESTRICTIVE
+                                                                                    : recording::proto::SHIELD_MODE_LEARNED));
+  header.set_seed(options.seed ? *options.seed : scenario.seeds.simulation);
+  header.set_drone_id(options.drone_id);
+  header.set_domain_id(options.domain_id);
+  header.set_software_version(SKYSHIELD_VERSION);
+  header.set_fastdds_version("Fast DDS " FASTRTPS_VERSION_STR ", Fast CDR " FASTCDR_VERSION_STR);
+  header.set_start_time_ns(dds::NowNs());
+  header.set_qos(options.qos);
+  header.set_timing(options.lockstep ? recording::proto::TIMING_MODE_LOCKSTEP : recording::proto::TIMING_MODE_REAL_TIME);
+  return header;
+}
+
+/// Reads every topic of the domain into `sink` until the loop stops (the stop rule, a failure or a signal), with
+/// the readiness announcement if asked for. Returns the malformed payloads the readers dropped.
+/// @throws std::exception if the participant or a reader cannot be created.
+uint64_t RecordUntilStopped(const RecordOptions& options, const std::string& qos_path, RecordingSink& sink, util::EventLoop& loop) {
+  dds::Participant participant(dds::Participant::Options{options.domain_id, qos_path, "skyshield.record." + options.drone_id});
+  AllTopicReaders<RecordingSink> readers(participant, sink);
+  loop.Every(std::chrono::milliseconds(20), [&sink] { sink.Tick(); });
+  std::unique_ptr<dds::HealthPublisher> health;
+  if (options.announce_ready) {
+    health = std::make_unique<dds::HealthPublisher>(participant, "record", options.drone_id);
+    const auto publish = [&health] {
+      loop::HealthReport report;
+      report.status = loop::HealthStatus::kOk;
+      health->Publish(std::move(report));
+    };
+    loop.Every(std::chrono::seconds(1), publish);
+    dds::AnnounceReadiness(loop, *health, [&readers] { return readers.LoopTopicsMatched(); }, publish);
+  }
+  loop.Run();
+  return readers.malformed();  // then the readers go before the participant: no callback runs past here
+}
+
+/// "record: <file>: N samples in T s (state n, goal n, …)[, m malformed payloads dropped]; stopped: <why>".
+std::string SummaryLine(const RecordOptions& options, const recording::RecordingWriter& writer, double elapsed_s,
+                        uint64_t malformed, const std::string& stop_reason) {
+  std::ostringstream summary;
+  summary << "record: " << options.out_path << ": " << writer.samples() << " samples in " << std::fixed << std::setprecision(1)
+          << elapsed_s << " s (";
+  const auto& per_topic = writer.samples_per_topic();
+  const char* topics[] = {dds::kStateTopic,   dds::kGoalTopic,  dds::kProposalTopic, dds::kBoundsTopic,
+                          dds::kCommandTopic, dds::kWorldTopic, dds::kTruthTopic,    dds::kHealthTopic};
+  bool first = true;
+  for (const char* topic : topics) {
+    const auto it = per_topic.find(topic);
+    summary << (first ? "" : ", ") << topic << ' ' << (it == per_topic.end() ? 0 : it->second);
+    first = false;
+  }
+  summary << ")";
+  if (malformed > 0) summary << ", " << malformed << " malformed payloads dropped";
+  summary << "; stopped: " << stop_reason;
+  return summary.str();
+}
+
 }  // namespace
 
 int RunRecordCommand(const RecordOptions& options, std::ostream& out, std::ostream& err, std::shared_ptr<util::EventLoop> loop) {
@@ -132,20 +196,7 @@ int RunRecordCommand(const RecordOptions& options, std::ostream& out, std::ostre
     const std::string text = ReadTextFile(options.scenario_path);
     const config::Scenario scenario = config::ParseScenario(text, options.scenario_path);
     qos_path = dds::ResolveQosFile(options.qos);
-    header.set_scenario_name(scenario.name);
-    header.set_scenario_path(options.scenario_path);
-    header.set_scenario_text(text);
-    header.set_mode(options.mode ? recording::ShieldModeFromName(*options.mode)
-                                 : (scenario.mode == config::ShieldMode::kRestrictive ? recording::proto::SHIELD_MODE_RESTRICTIVE
-                                                                                      : recording::proto::SHIELD_MODE_LEARNED));
-    header.set_seed(options.seed ? *options.seed : scenario.seeds.simulation);
-    header.set_drone_id(options.drone_id);
-    header.set_domain_id(options.domain_id);
-    header.set_software_version(SKYSHIELD_VERSION);
-    header.set_fastdds_version("Fast DDS " FASTRTPS_VERSION_STR ", Fast CDR " FASTCDR_VERSION_STR);
-    header.set_start_time_ns(dds::NowNs());
-    header.set_qos(options.qos);
-    header.set_timing(options.lockstep ? recording::proto::TIMING_MODE_LOCKSTEP : recording::proto::TIMING_MODE_REAL_TIME);
+    header = MakeRecordingHeader(options, text, scenario);
     RecordingStopRule::Options rule_options;
     rule_options.drone_id = options.drone_id;
     rule_options.until_complete = options.until_complete;
@@ -171,24 +222,7 @@ int RunRecordCommand(const RecordOptions& options, std::ostream& out, std::ostre
   RecordingSink sink(*writer, *rule, *loop);
   uint64_t malformed = 0;
   try {
-    dds::Participant participant(dds::Participant::Options{options.domain_id, qos_path, "skyshield.record." + options.drone_id});
-    {
-      AllTopicReaders<RecordingSink> readers(participant, sink);
-      loop->Every(std::chrono::milliseconds(20), [&sink] { sink.Tick(); });
-      std::unique_ptr<dds::HealthPublisher> health;
-      if (options.announce_ready) {
-        health = std::make_unique<dds::HealthPublisher>(participant, "record", options.drone_id);
-        const auto publish = [&health] {
-          loop::HealthReport report;
-          report.status = loop::HealthStatus::kOk;
-          health->Publish(std::move(report));
-        };
-        loop->Every(std::chrono::seconds(1), publish);
-        dds::AnnounceReadiness(*loop, *health, [&readers] { return readers.LoopTopicsMatched(); }, publish);
-      }
-      loop->Run();
-      malformed = readers.malformed();
-    }  // readers gone: no callback runs past here
+    malformed = RecordUntilStopped(options, qos_path, sink, *loop);
   } catch (const std::exception& e) {
     err << "skyshield record: " << e.what() << '\n';
     return kExitFailure;
@@ -201,22 +235,7 @@ int RunRecordCommand(const RecordOptions& options, std::ostream& out, std::ostre
     return kExitFailure;
   }
   const double elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
-  std::ostringstream summary;
-  summary << "record: " << options.out_path << ": " << writer->samples() << " samples in " << std::fixed << std::setprecision(1)
-          << elapsed_s << " s (";
-  const auto& per_topic = writer->samples_per_topic();
-  const char* topics[] = {dds::kStateTopic,   dds::kGoalTopic,  dds::kProposalTopic, dds::kBoundsTopic,
-                          dds::kCommandTopic, dds::kWorldTopic, dds::kTruthTopic,    dds::kHealthTopic};
-  bool first = true;
-  for (const char* topic : topics) {
-    const auto it = per_topic.find(topic);
-    summary << (first ? "" : ", ") << topic << ' ' << (it == per_topic.end() ? 0 : it->second);
-    first = false;
-  }
-  summary << ")";
-  if (malformed > 0) summary << ", " << malformed << " malformed payloads dropped";
-  summary << "; stopped: " << (failure.empty() ? sink.stop_reason() : "error");
-  out << summary.str() << std::endl;
+  out << SummaryLine(options, *writer, elapsed_s, malformed, failure.empty() ? sink.stop_reason() : "error") << std::endl;
   if (!failure.empty()) {
     err << "skyshield record: " << failure << '\n';
     return kExitFailure;

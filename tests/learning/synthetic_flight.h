@@ -9,7 +9,8 @@
 
 #include <Eigen/Core>
 
-#include "learning/dlu_replay.h"
+#include "learning/dlu_config.h"
+#include "learning/hover_linear_model.h"
 #include "learning/learning_types.h"
 
 namespace skyshield::learning::testing {

@@ -13,7 +13,7 @@ std::vector<loop::TimedSample> MakeSyntheticFlight(const SyntheticFlightSpec& sp
   const double dt = scenario.control_period_s;
   const dynamics::Input hover = scenario.quadrotor.HoverInput();
   int64_t now = spec.start_ns;
-  const auto push = [&](LoopSample sample) {
+  const auto push = [&](loop::LoopSample sample) {
     now += 100'000;
     out.push_back(loop::TimedSample{std::move(sample), now});
   };

@@ -93,7 +93,8 @@ TEST(SummaryJsonTest, FlightAnalysisCarriesTheRunAndTheFlightMetrics) {
   EXPECT_EQ(j["verdicts"], a.verdicts);
   EXPECT_EQ(j["steps"], a.metrics.steps);
   // Every key of the per-flight metrics is in the flight's object.
-  for (const auto& [key, value] : FlightMetricsToJson(a.metrics).items()) EXPECT_TRUE(j.contains(key)) << key;
+  const nlohmann::json metrics = FlightMetricsToJson(a.metrics);
+  for (auto it = metrics.begin(); it != metrics.end(); ++it) EXPECT_TRUE(j.contains(it.key())) << it.key();
 }
 
 TEST(SummaryJsonTest, MachineDependentKeysAreTheTimings) {

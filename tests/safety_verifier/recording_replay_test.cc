@@ -71,7 +71,7 @@ TEST(RecordingReplayTest, OtherDronesSamplesAreIgnored) {
   for (const loop::TimedSample& s : run.recorded) {
     loop::TimedSample other = s;
     std::visit([](auto& sample) {
-      if constexpr (std::is_same_v<std::decay_t<decltype(sample)>, HealthSample>) {
+      if constexpr (std::is_same_v<std::decay_t<decltype(sample)>, loop::HealthSample>) {
         sample.report.drone_id = "cf2";
       } else {
         sample.drone_id = "cf2";
