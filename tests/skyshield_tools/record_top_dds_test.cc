@@ -113,7 +113,7 @@ TEST(RecordDdsTest, RecordsWhatIsPublishedAndStopsAfterPlanComplete) {
   }
   EXPECT_EQ(worlds, 1);
   ASSERT_EQ(state_cdr.size(), sent.size());
-  for (size_t i = 0; i < sent.size(); ++i) EXPECT_EQ(state_cdr[i], SerializeCdr<msg::StatePubSubType>(sent[i])) << i;
+  for (size_t i = 0; i < sent.size(); ++i) EXPECT_EQ(state_cdr[i], dds::SerializeCdr<msg::StatePubSubType>(sent[i])) << i;
   std::remove(path.c_str());
 }
 
