@@ -7,15 +7,16 @@
 
 #include <fastdds/rtps/common/SerializedPayload.h>
 
-#include "dds/msg/skyshieldPubSubTypes.h"
 #include "config/scenario.h"
+#include "dds/msg/skyshieldPubSubTypes.h"
 #include "loop/loop_sample.h"
 #include "metrics/loaded_recording.h"
 #include "recording/proto/recording.pb.h"
 
-// The recording codec (topics: DESIGN §2): between a recording's samples (common/recording: topic, type name, opaque CDR
-// bytes) and the DDS-free loop samples (loop/loop_sample.h): the bytes are what the generated PubSubType serializes, decoded with the same PubSubType
-// and common/dds/codec.h. This is the only place where a recording meets the IDL types.
+// The recording codec (topics: DESIGN §2): between a recording's samples (common/recording: topic, type name,
+// opaque CDR bytes) and the DDS-free loop samples (loop/loop_sample.h). The bytes are what the generated
+// PubSubType serializes, decoded with the same PubSubType and common/dds/codec.h. This is the only place where a
+// recording meets the IDL types; LoadValidatedRecording is the one loader of the tools that compute measures.
 
 namespace skyshield::dds {
 

@@ -11,7 +11,7 @@
 
 #include "dds/qos_profiles.h"
 #include "domain_lease.h"
-#include "local_stack.h"
+#include "skyshield/local_stack.h"
 #include "loop_observer.h"
 #include "rogue_publisher.h"
 
