@@ -1,5 +1,5 @@
 # The recording format of `skyshield record` / `skyshield replay`: DDS-free (samples are opaque CDR bytes;
-# services/skyshield/recording_codec decodes them).
+# common/dds/recording_codec decodes them).
 skyshield_add_library(recording
   SOURCES
     proto/recording.proto

@@ -9,7 +9,7 @@
 
 // The recording format of `skyshield record` (schema and framing: recording/proto/recording.proto). This
 // library knows nothing of DDS: a sample is a topic name, a type name, a receive time and opaque CDR bytes;
-// services/skyshield/recording_codec.h turns those bytes into loop samples and back.
+// common/dds/recording_codec.h turns those bytes into loop samples and back.
 
 namespace skyshield::recording {
 
