@@ -17,9 +17,9 @@ struct ReplayCommandOptions {
   double tolerance = 1e-12;             ///< per command value
 };
 
-/// Replays the safety verifier over a recording (safety_verifier/recording_replay.h: the verifier built from the scenario
-/// text in the header; real time if the header's timing says so or real_time is set, else lockstep) and prints
-/// JSON on `out`:
+/// Replays the safety verifier over a recording (safety_verifier/recording_replay.h: the verifier built from the
+/// scenario text in the header; real time if the header's timing says so or real_time is set, else lockstep) and
+/// prints JSON on `out`:
 /// {recording: {path, scenario, drone_id, mode, timing, seed, software_version, fastdds_version, samples,
 ///  corrupt_records, undecodable_samples, end, end_detail}, steps, compared, agree, disagree,
 ///  first_disagreement, …}. A truncated tail is replayed up to the cut and reported, not refused.
