@@ -27,10 +27,11 @@ enum class ShieldMode {
   kLearned,      ///< DLU bounds (worst case during warm-up)
 };
 
-/// "restrictive" or "learned".
+/// "restrictive" or "learned". With ParseShieldMode, the one conversion between a mode and its text (JSON,
+/// command lines, file names).
 const char* ShieldModeName(ShieldMode mode);
-/// Inverse of ShieldModeName: kRestrictive for "restrictive", kLearned for "learned", nothing otherwise.
-std::optional<ShieldMode> ShieldModeFromName(std::string_view name);
+/// The mode named "restrictive" or "learned"; std::nullopt for any other text.
+std::optional<ShieldMode> ParseShieldMode(const std::string& name);
 
 struct ScenarioSeeds {
   std::uint64_t simulation = 1;

@@ -598,7 +598,7 @@ const char* ShieldModeName(ShieldMode mode) {
   return mode == ShieldMode::kRestrictive ? "restrictive" : "learned";
 }
 
-std::optional<ShieldMode> ShieldModeFromName(std::string_view name) {
+std::optional<ShieldMode> ParseShieldMode(const std::string& name) {
   if (name == "restrictive") return ShieldMode::kRestrictive;
   if (name == "learned") return ShieldMode::kLearned;
   return std::nullopt;

@@ -5,7 +5,7 @@ namespace skyshield::cli {
 CLI::Option* AddShieldModeOption(CLI::App& command, std::optional<config::ShieldMode>& mode, const std::string& help) {
   return command
       .add_option_function<std::string>(
-          "--mode", [&mode](const std::string& name) { mode = config::ShieldModeFromName(name); }, help)
+          "--mode", [&mode](const std::string& name) { mode = config::ParseShieldMode(name); }, help)
       ->check(CLI::IsMember({"learned", "restrictive"}))
       ->type_name("learned|restrictive");
 }

@@ -73,12 +73,12 @@ void ExpectSyntaxError(const std::string& text, int line, const std::string& pro
 
 TEST(ShieldModeTest, NamesRoundTripAndOthersAreRefused) {
   for (ShieldMode mode : {ShieldMode::kRestrictive, ShieldMode::kLearned}) {
-    EXPECT_EQ(ShieldModeFromName(ShieldModeName(mode)), mode);
+    EXPECT_EQ(ParseShieldMode(ShieldModeName(mode)), mode);
   }
   EXPECT_STREQ(ShieldModeName(ShieldMode::kRestrictive), "restrictive");
-  EXPECT_FALSE(ShieldModeFromName("Learned").has_value());
-  EXPECT_FALSE(ShieldModeFromName("").has_value());
-  EXPECT_FALSE(ShieldModeFromName("SHIELD_MODE_LEARNED").has_value());
+  EXPECT_FALSE(ParseShieldMode("Learned").has_value());
+  EXPECT_FALSE(ParseShieldMode("").has_value());
+  EXPECT_FALSE(ParseShieldMode("SHIELD_MODE_LEARNED").has_value());
 }
 
 TEST(ScenarioLoaderTest, ShippedScenariosLoadAndAreConsistent) {

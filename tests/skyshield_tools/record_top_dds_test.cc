@@ -15,11 +15,11 @@
 #include "dds/participant.h"
 #include "dds/qos_profiles.h"
 #include "dds/typed_endpoints.h"
-#include "record_command.h"
+#include "dds/recording_codec.h"
 #include "recording/recording_format.h"
 #include "recording/recording_reader.h"
-#include "recording_codec.h"
-#include "top_command.h"
+#include "skyshield/record_command.h"
+#include "skyshield/top_command.h"
 
 namespace skyshield::cli {
 namespace {
@@ -113,7 +113,7 @@ TEST(RecordDdsTest, RecordsWhatIsPublishedAndStopsAfterPlanComplete) {
   }
   EXPECT_EQ(worlds, 1);
   ASSERT_EQ(state_cdr.size(), sent.size());
-  for (size_t i = 0; i < sent.size(); ++i) EXPECT_EQ(state_cdr[i], SerializeCdr<msg::StatePubSubType>(sent[i])) << i;
+  for (size_t i = 0; i < sent.size(); ++i) EXPECT_EQ(state_cdr[i], dds::SerializeCdr<msg::StatePubSubType>(sent[i])) << i;
   std::remove(path.c_str());
 }
 
