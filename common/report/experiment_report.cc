@@ -218,4 +218,17 @@ ExperimentReport WriteExperimentReport(const std::string& run_dir, const Recordi
   return report;
 }
 
+std::vector<std::string> IncompleteFlights(const ExperimentReport& report) {
+  std::vector<std::string> problems;
+  for (const ReportedFlight& f : report.flights) {
+    if (!f.usable()) {
+      problems.push_back(f.run.recording + " not usable: " + f.problem);
+    } else if (f.recording.end != "clean" || f.recording.corrupt_records > 0) {
+      problems.push_back(f.run.recording + ": recording " + f.recording.end + ", " +
+                         std::to_string(f.recording.corrupt_records) + " corrupt records");
+    }
+  }
+  return problems;
+}
+
 }  // namespace skyshield::report

@@ -56,4 +56,10 @@ struct ExperimentReport {
 ///         output cannot be written.
 ExperimentReport WriteExperimentReport(const std::string& run_dir, const RecordingLoader& load);
 
+/// What makes a report's data incomplete, one line per flight: a flight that is not usable ("<recording> not
+/// usable: <why>"), or whose recording ended truncated or unreadable or had corrupt records ("<recording>:
+/// recording truncated, 2 corrupt records"). Empty when every flight's recording is whole. `skyshield
+/// experiment` and `skyshield report` fail (exit 1) when it is not empty.
+std::vector<std::string> IncompleteFlights(const ExperimentReport& report);
+
 }  // namespace skyshield::report

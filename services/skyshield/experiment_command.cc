@@ -275,19 +275,11 @@ bool PrintOutcome(const report::ExperimentReport& report, std::ostream& out, std
         << ", collisions " << m.collisions << ", training steps " << m.training_steps << ", coverage "
         << report::FormatPercent(m.coverage.Share()) << '\n';
   }
-  bool all_ok = true;
+  const std::vector<std::string> incomplete = report::IncompleteFlights(report);
+  for (const std::string& problem : incomplete) err << "skyshield experiment: " << problem << '\n';
+  bool all_ok = incomplete.empty();
   for (const report::ReportedFlight& f : report.flights) {
-    if (!f.usable()) {
-      err << "skyshield experiment: " << f.run.recording << " not usable: " << f.problem << '\n';
-      all_ok = false;
-      continue;
-    }
-    if (f.recording.end != "clean" || f.recording.corrupt_records > 0) {
-      err << "skyshield experiment: " << f.run.recording << ": recording " << f.recording.end << ", "
-          << f.recording.corrupt_records << " corrupt records\n";
-      all_ok = false;
-    }
-    all_ok = all_ok && f.analysis->metrics.completed && !f.analysis->metrics.collided;
+    if (f.usable()) all_ok = all_ok && f.analysis->metrics.completed && !f.analysis->metrics.collided;
   }
   return all_ok;
 }

@@ -88,6 +88,18 @@ int RunReplayCommand(const ReplayCommandOptions& options, std::ostream& out, std
                                   {"end_detail", contents.end_detail}};
   if (undecodable > 0) j["recording"]["first_decode_error"] = first_error;
   out << j.dump(2) << '\n';
+  // Agreement on what could be read is not agreement on the flight: a damaged recording fails the replay.
+  std::string damage;
+  if (contents.end != recording::RecordingEnd::kClean) damage = std::string("the recording ends ") + recording::ToString(contents.end);
+  if (contents.corrupt_records > 0) {
+    damage += (damage.empty() ? "" : ", ") + std::to_string(contents.corrupt_records) + " corrupt record" +
+              (contents.corrupt_records == 1 ? "" : "s") + " skipped";
+  }
+  if (undecodable > 0) damage += (damage.empty() ? "" : ", ") + std::to_string(undecodable) + " undecodable samples";
+  if (!damage.empty()) {
+    err << "skyshield replay: " << options.path << ": " << damage << "; only what could be read was replayed\n";
+    return kExitFailure;
+  }
   return result.all_agree() ? kExitOk : kExitFailure;
 }
 

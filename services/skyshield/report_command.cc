@@ -15,7 +15,10 @@ int RunReportCommand(const std::string& run_dir, std::ostream& out, std::ostream
     const report::ExperimentReport report = report::WriteExperimentReport(run_dir, dds::LoadValidatedRecording);
     out << "skyshield report: wrote " << report.files.size() << " files into " << run_dir << " (open "
         << run_dir << "/index.html)\n";
-    return kExitOk;
+    // The report is written either way; its data are incomplete when a recording is damaged or unusable.
+    const std::vector<std::string> incomplete = report::IncompleteFlights(report);
+    for (const std::string& problem : incomplete) err << "skyshield report: " << problem << '\n';
+    return incomplete.empty() ? kExitOk : kExitFailure;
   } catch (const util::InputError& e) {
     err << "skyshield report: " << run_dir << ": " << e.what() << '\n';
     return kExitBadInput;

@@ -31,5 +31,26 @@ TEST(ReportCommandTest, BadRunDirectoriesAreClearErrors) {
   EXPECT_EQ(RunReportCommand(broken, out, err), 2);  // a scenario copy that does not parse
 }
 
+TEST(ReportCommandTest, AnUnusableOrDamagedRecordingIsReportedAndFailsTheCommand) {
+  std::ostringstream out, err;
+  const std::string whole = testing::MakeSyntheticRunDirectory("report_command_whole");
+  EXPECT_EQ(RunReportCommand(whole, out, err), 0) << err.str();
+  EXPECT_TRUE(err.str().empty()) << err.str();
+
+  const std::string unusable = testing::MakeSyntheticRunDirectory("report_command_unusable");
+  fs::remove(unusable + "/recordings/learned-1.skyrec");
+  err.str("");
+  EXPECT_EQ(RunReportCommand(unusable, out, err), 1);  // written, but one flight is missing from the measures
+  EXPECT_TRUE(fs::exists(unusable + "/index.html"));
+  EXPECT_NE(err.str().find("recordings/learned-1.skyrec not usable"), std::string::npos) << err.str();
+
+  const std::string truncated = testing::MakeSyntheticRunDirectory("report_command_truncated");
+  const std::string recording = truncated + "/recordings/learned-1.skyrec";
+  fs::resize_file(recording, fs::file_size(recording) - 3);  // a run killed mid-write
+  err.str("");
+  EXPECT_EQ(RunReportCommand(truncated, out, err), 1);
+  EXPECT_NE(err.str().find("recordings/learned-1.skyrec: recording truncated"), std::string::npos) << err.str();
+}
+
 }  // namespace
 }  // namespace skyshield::cli

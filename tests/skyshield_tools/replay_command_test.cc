@@ -176,7 +176,9 @@ TEST(ReplayCommandTest, TruncatedRecordingReplaysItsPrefix) {
   EXPECT_LT(out.json["steps"].get<uint64_t>(), run.steps);
   EXPECT_GT(out.json["compared"].get<uint64_t>(), 10u);
   EXPECT_EQ(out.json["disagree"], 0);
-  EXPECT_EQ(out.exit_code, 0) << out.json.dump(2);
+  // The prefix agrees, but a part of the flight was not checked: not a pass.
+  EXPECT_EQ(out.exit_code, 1) << out.json.dump(2);
+  EXPECT_NE(out.err.find("the recording ends truncated"), std::string::npos) << out.err;
   std::remove(path.c_str());
 }
 
@@ -203,7 +205,8 @@ TEST(ReplayCommandTest, CorruptRecordIsCountedAndSkipped) {
   EXPECT_EQ(out.json["recording"]["corrupt_records"], 1);
   EXPECT_EQ(out.json["compared"], run.steps - 1);
   EXPECT_EQ(out.json["missing_commands"], 1);
-  EXPECT_EQ(out.exit_code, 0) << out.json.dump(2);
+  EXPECT_EQ(out.exit_code, 1) << out.json.dump(2);
+  EXPECT_NE(out.err.find("1 corrupt record"), std::string::npos) << out.err;
   std::remove(path.c_str());
 }
 
