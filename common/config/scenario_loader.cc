@@ -614,7 +614,7 @@ learning::DluConfig Scenario::DluConfigFor(ShieldMode m) const {
 
 ScenarioSyntaxError::ScenarioSyntaxError(const std::string& source, int line, int column,
                                          const std::string& message)
-    : std::runtime_error(source + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
+    : util::BadInput(source + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
                          message),
       line_(line),
       column_(column) {}

@@ -6,6 +6,7 @@
 #include "config/proto/scenario.pb.h"
 #include "config/scenario.h"
 #include "sim/closed_loop_flight.h"
+#include "util/input_error.h"
 
 // Reading a scenario: text format → proto (syntax, unknown fields: line and column) → validated
 // Scenario (ranges, sizes, non-finite numbers, geometry: the field's path). Both errors are bad
@@ -15,8 +16,8 @@ namespace skyshield::config {
 
 /// A text-format error: `<source>:<line>:<column>: <parser message>` (lines and columns from 1),
 /// e.g. `canyon.textproto:12:5: Message type "skyshield.config.proto.World" has no field named
-/// "wals".`
-class ScenarioSyntaxError : public std::runtime_error {
+/// "wals".` Bad input (util::BadInput): exit code 2.
+class ScenarioSyntaxError : public util::BadInput {
  public:
   ScenarioSyntaxError(const std::string& source, int line, int column, const std::string& message);
   int line() const { return line_; }

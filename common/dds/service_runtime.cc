@@ -10,12 +10,13 @@
 #include <spdlog/spdlog.h>
 
 #include "dds/qos_profiles.h"
-#include "util/input_error.h"
+#include "util/run_main.h"
 #include "util/signal_stop.h"
 
 namespace skyshield::dds {
 
 void AddServiceOptions(CLI::App& app, ServiceOptions& options) {
+  app.set_version_flag("--version", std::string(SKYSHIELD_VERSION), "print the version (the project's) and exit");
   app.add_option("--scenario", options.scenario_path, "scenario file (text-format Protobuf)")->required()->check(CLI::ExistingFile);
   app.add_option("--drone-id", options.drone_id, "drone id (topic key)")
       ->capture_default_str()
@@ -64,9 +65,9 @@ int RunServiceMain(const std::string& service, CLI::App& app, ServiceOptions& op
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    return app.exit(e) == 0 ? util::kExitOk : util::kExitBadInput;  // --help and --version: 0
   }
-  try {
+  return util::RunMain(service, [&] {
     ConfigureLogging(service, options);
     if (options.rt_priority > 0) {
       // Before any DDS thread exists, so that every thread of the service inherits the policy.
@@ -81,18 +82,9 @@ int RunServiceMain(const std::string& service, CLI::App& app, ServiceOptions& op
     return run([mutex, stop, requested](std::function<void()> action) {
       std::lock_guard<std::mutex> lock(*mutex);
       *stop = std::move(action);
-      if (*requested) (*stop)();
+      if (*requested && *stop) (*stop)();
     });
-  } catch (const util::InputError& e) {
-    std::cerr << service << ": " << e.what() << '\n';
-    return 2;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << service << ": " << e.what() << '\n';
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << service << ": " << e.what() << '\n';
-    return 1;
-  }
+  });
 }
 
 }  // namespace skyshield::dds

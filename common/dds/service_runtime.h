@@ -11,7 +11,8 @@
 
 namespace skyshield::dds {
 
-/// Options every service takes (README "Services"): --scenario, --drone-id, --domain, --qos, --log-level.
+/// Options every service takes (README "Services"): --scenario, --drone-id, --domain, --qos, --log-level,
+/// --lockstep/--real-time, --rt-priority, --version.
 struct ServiceOptions {
   std::string scenario_path;
   std::string drone_id = "cf1";
@@ -34,9 +35,10 @@ Participant::Options ParticipantOptionsFor(const std::string& service, const Ser
 void ConfigureLogging(const std::string& service, const ServiceOptions& options);
 
 /// The common main of every service: blocks SIGINT/SIGTERM first (so DDS threads never get them), parses
-/// `argv` with `app`, configures logging, then calls `run`, which builds the node and runs its loop; a signal
-/// calls `stop`. Returns 0 on a clean stop, 2 on bad arguments or configuration (one line on stderr), 1 on a
-/// runtime failure.
+/// `argv` with `app`, configures logging, then calls `run` through util::RunMain, which builds the node and runs
+/// its loop; a signal calls the action given to `set_stop` (`run` sets it to nullptr before its node goes).
+/// Returns 0 on a clean stop (and for --help, --version), 2 on bad arguments, options or scenario (one line on
+/// stderr: util::BadInput, std::invalid_argument), 1 on a runtime failure.
 int RunServiceMain(const std::string& service, CLI::App& app, ServiceOptions& options, int argc, char** argv,
                    const std::function<int(std::function<void(std::function<void()>)> set_stop)>& run);
 

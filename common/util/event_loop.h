@@ -10,19 +10,33 @@
 namespace skyshield::util {
 
 /// A single-threaded event loop: other threads (DDS listeners, signal handlers) Post() work; Run() executes it
-/// in order on the calling thread, together with periodic timers. The services' cores therefore need no locks.
+/// in order on the calling thread, together with periodic timers and one re-armable deadline. The services'
+/// cores therefore need no locks.
+///
+/// Between events the loop sleeps (condition variable wait_until) until the earliest of: a posted task, the
+/// next periodic timer, the deadline, Stop(). It never wakes to poll.
 class EventLoop {
  public:
   using Task = std::function<void()>;
   using Clock = std::chrono::steady_clock;
+  /// When the deadline task must next run; Clock::time_point::max() for "no deadline".
+  using DeadlineSource = std::function<Clock::time_point()>;
 
   /// Thread-safe. Tasks posted after Stop() are dropped.
   void Post(Task task);
   /// Calls `task` every `period` (first call one period after Run starts). Call before Run().
   void Every(std::chrono::nanoseconds period, Task task);
-  /// Runs until Stop(); returns the number of tasks executed.
+  /// Calls `task` every `period` until it returns true (e.g. a start-up condition met), then never again.
+  /// Call before Run().
+  void EveryUntilDone(std::chrono::nanoseconds period, std::function<bool()> task);
+  /// The re-armable deadline: `task` runs after every posted task and every timer, and whenever the time
+  /// `next_deadline()` returns has come. `next_deadline` is asked again after each of these runs, on the loop's
+  /// thread, so a deadline that an event or the task itself moves is honoured (no lost wake-up). `task` must
+  /// move the deadline on or clear it once it is due, or it runs again at once. One per loop; call before Run().
+  void SetDeadline(DeadlineSource next_deadline, Task task);
+  /// Runs until Stop(); returns the number of tasks executed (posted tasks, timers and deadline runs).
   size_t Run();
-  /// Runs queued tasks and due timers until `deadline` or Stop(), whichever comes first.
+  /// Runs queued tasks, due timers and the deadline task until `deadline` or Stop(), whichever comes first.
   size_t RunUntil(Clock::time_point deadline);
   /// Thread-safe and async-signal-tolerant enough for a handler that only sets a flag and notifies.
   void Stop();
@@ -31,13 +45,19 @@ class EventLoop {
  private:
   struct Timer {
     std::chrono::nanoseconds period;
-    Clock::time_point next;
-    Task task;
+    Clock::time_point next;         ///< time_point::max() once done
+    std::function<bool()> task;     ///< true: done
   };
+  /// Runs `task` without the lock, then the deadline task; false if the loop was stopped meanwhile. `done` is
+  /// what the task returned.
+  bool RunTask(const std::function<bool()>& task, std::unique_lock<std::mutex>& lock, size_t& executed, bool& done);
+
   mutable std::mutex mutex_;
   std::condition_variable wake_;
   std::deque<Task> queue_;
   std::vector<Timer> timers_;
+  DeadlineSource next_deadline_;
+  Task deadline_task_;
   bool stopped_ = false;
   bool timers_started_ = false;
 };

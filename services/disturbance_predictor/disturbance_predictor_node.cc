@@ -7,7 +7,6 @@
 
 #include "dds/codec.h"
 #include "dds/qos_profiles.h"
-#include "dds/startup_readiness.h"
 
 namespace skyshield::disturbance_predictor {
 namespace {
@@ -24,21 +23,18 @@ std::string Share(double share) {
 
 DisturbancePredictorNode::DisturbancePredictorNode(const dds::Participant::Options& participant,
                                                    DisturbancePredictorConfig config)
-    : core_(std::move(config)),
-      participant_(participant),
-      bounds_writer_(participant_, dds::kBoundsTopic),
-      health_(participant_, "disturbance_predictor", core_.drone_id()),
-      state_reader_(participant_, dds::kStateTopic,
-                    [this](msg::State&& m) { loop_.Post([this, s = dds::Decode(m)] { OnState(s); }); }) {
-  loop_.Every(std::chrono::seconds(1), [this] { PublishHealth(); });
-  dds::AnnounceReadiness(
-      loop_, health_, [this] { return bounds_writer_.matched_readers() >= 1 && state_reader_.matched_writers() >= 1; }, [this] { PublishHealth(); });
+    : node_(participant, "disturbance_predictor", config.drone_id),
+      core_(std::move(config)),
+      bounds_writer_(node_.participant(), dds::kBoundsTopic),
+      state_reader_(node_, dds::kStateTopic, [this](const loop::StateSample& s) { OnState(s); }) {
+  node_.PublishHealthEvery(std::chrono::seconds(1), [this] { return HealthReport(); });
+  node_.AnnounceReadinessWhenMatched({dds::Matched(bounds_writer_), dds::Matched(state_reader_)});
 }
 
 int DisturbancePredictorNode::Run() {
-  spdlog::info("disturbance predictor running on domain {}{}", participant_.domain_id(),
+  spdlog::info("disturbance predictor running on domain {}{}", node_.participant().domain_id(),
                core_.dlu().config().restrictive ? " (restrictive: worst case only)" : "");
-  loop_.Run();
+  node_.Run();
   const auto& c = core_.counters();
   spdlog::info("disturbance predictor stopped: {} bounds ({} learned, {} worst case, {} warm-up), coverage {}, {} rejected samples",
                c.bounds, c.learned, c.worst_case, c.warmup, Share(core_.dlu().coverage().in_force.Share()),
@@ -53,7 +49,7 @@ void DisturbancePredictorNode::OnState(const loop::StateSample& state) {
   }
 }
 
-void DisturbancePredictorNode::PublishHealth() {
+loop::HealthReport DisturbancePredictorNode::HealthReport() const {
   loop::HealthReport report;
   const auto& c = core_.counters();
   const auto& coverage = core_.dlu().coverage();
@@ -73,7 +69,7 @@ void DisturbancePredictorNode::PublishHealth() {
                   " model_failures=" + std::to_string(core_.dlu().statistics().model_failures) +
                   " malformed=" + std::to_string(malformed) +
                   (core_.rejections().total() ? " rejected: " + core_.rejections().Summary() : "");
-  health_.Publish(std::move(report));
+  return report;
 }
 
 }  // namespace skyshield::disturbance_predictor

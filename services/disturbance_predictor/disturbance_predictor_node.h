@@ -1,16 +1,15 @@
 #pragma once
 
-#include "dds/health_publisher.h"
 #include "dds/msg/skyshieldPubSubTypes.h"
 #include "dds/participant.h"
+#include "dds/service_node.h"
 #include "dds/typed_endpoints.h"
 #include "disturbance_predictor_core.h"
-#include "util/event_loop.h"
 
 namespace skyshield::disturbance_predictor {
 
-/// Wires DDS samples to DisturbancePredictorCore: the state reader posts to one event loop, which feeds the
-/// core and publishes `disturbance_bounds` and, every second, `health`. The applied input comes with each
+/// Wires DDS samples to DisturbancePredictorCore on a dds::ServiceNode: each state goes to the core, which
+/// answers at once (no deadline); publishes `disturbance_bounds` and, every second, `health`. The applied input comes with each
 /// state, so the `command` topic is not needed.
 class DisturbancePredictorNode {
  public:
@@ -19,18 +18,16 @@ class DisturbancePredictorNode {
   /// Runs until Stop(). Returns 0.
   int Run();
   /// Thread-safe.
-  void Stop() { loop_.Stop(); }
+  void Stop() { node_.Stop(); }
 
  private:
   void OnState(const loop::StateSample& state);
-  void PublishHealth();
+  loop::HealthReport HealthReport() const;
 
-  util::EventLoop loop_;
+  dds::ServiceNode node_;  // first: the endpoints below use its participant
   DisturbancePredictorCore core_;
-  dds::Participant participant_;  // before the endpoints: destroyed after them
   dds::TypedWriter<msg::DisturbanceBoundsPubSubType> bounds_writer_;
-  dds::HealthPublisher health_;
-  dds::TypedReader<msg::StatePubSubType> state_reader_;
+  dds::PostingReader<msg::StatePubSubType> state_reader_;
 };
 
 }  // namespace skyshield::disturbance_predictor

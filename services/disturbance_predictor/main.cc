@@ -8,7 +8,6 @@
 #include "dds/service_runtime.h"
 #include "disturbance_predictor_config.h"
 #include "disturbance_predictor_node.h"
-#include "util/input_error.h"
 
 namespace skyshield::disturbance_predictor {
 namespace {
@@ -24,12 +23,7 @@ int Main(int argc, char** argv) {
   app.add_flag("--learned", learned, "publish learned bounds whatever the scenario's mode")->excludes(restrictive_flag);
 
   return dds::RunServiceMain("disturbance_predictor", app, options, argc, argv, [&](auto set_stop) {
-    config::Scenario scenario;
-    try {
-      scenario = config::LoadScenarioFile(options.scenario_path);
-    } catch (const config::ScenarioSyntaxError& e) {
-      throw util::InputError("--scenario", e.what());
-    }
+    const config::Scenario scenario = config::LoadScenarioFile(options.scenario_path);
     DisturbancePredictorConfig service_config = BuildDisturbancePredictorConfig(scenario);
     service_config.drone_id = options.drone_id;
     if (restrictive) service_config.dlu.restrictive = true;
@@ -39,7 +33,7 @@ int Main(int argc, char** argv) {
         dds::ParticipantOptionsFor("disturbance_predictor", options), std::move(service_config));
     set_stop([&node] { node->Stop(); });
     const int code = node->Run();
-    set_stop([] {});  // the node is about to go
+    set_stop(nullptr);  // the node is about to go
     return code;
   });
 }

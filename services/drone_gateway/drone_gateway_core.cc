@@ -41,6 +41,13 @@ std::optional<loop::TruthSample> DroneGatewayCore::Truth() const {
 void DroneGatewayCore::MarkPublished(Clock::time_point now) {
   published_at_ = now;
   published_ = true;
+  if (config_.mode == TimingMode::kRealTime) {
+    // Ticks on a fixed grid from the first publication (no drift from the time a step takes); a tick already
+    // missed is skipped rather than flown late in a burst.
+    const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config_.dt_s));
+    next_tick_ = next_tick_ ? *next_tick_ + period : now + period;
+    if (*next_tick_ <= now) next_tick_ = now + period;
+  }
 }
 
 void DroneGatewayCore::OnCommand(const loop::CommandSample& command, Clock::time_point now) {
@@ -80,9 +87,16 @@ void DroneGatewayCore::OnGoal(const loop::GoalSample& goal) {
 }
 
 bool DroneGatewayCore::ReadyToAdvance(Clock::time_point now) const {
+  if (config_.mode == TimingMode::kRealTime) return published_ && next_tick_ && now >= *next_tick_;
   const bool goal_ready = !config_.lockstep_wait_for_goal || (latest_goal_seq_ && *latest_goal_seq_ >= step_ + 1);
   if (command_ && goal_ready) return true;
   return published_ && now - published_at_ >= config_.lockstep_command_timeout;
+}
+
+Clock::time_point DroneGatewayCore::NextDeadline() const {
+  if (!published_ || finished()) return Clock::time_point::max();
+  if (config_.mode == TimingMode::kRealTime) return *next_tick_;
+  return published_at_ + std::chrono::duration_cast<Clock::duration>(config_.lockstep_command_timeout);
 }
 
 void DroneGatewayCore::Advance(Clock::time_point /*now*/) {

@@ -68,8 +68,14 @@ class DroneGatewayCore {
   void OnCommand(const loop::CommandSample& command, Clock::time_point now);
   void OnGoal(const loop::GoalSample& goal);
 
-  /// Lockstep: command(k) arrived or its wait expired.
+  /// Whether step k is to be flown now. Lockstep: state(k) was published and command(k) (and, with
+  /// lockstep_wait_for_goal, goal(k+1)) arrived, or the command timeout passed. Real time: the control tick
+  /// of step k has come (ticks every dt_s from the first publication, skipping those already missed).
   bool ReadyToAdvance(Clock::time_point now) const;
+  /// When ReadyToAdvance next turns true without a new input: lockstep, the command timeout of the published
+  /// state; real time, the next control tick. time_point::max() before a publication and once finished. The
+  /// node sleeps until then (or an input) instead of polling.
+  Clock::time_point NextDeadline() const;
   /// Flies step k (the verifier's command or the fail-safe) and moves to k + 1.
   void Advance(Clock::time_point now);
 
@@ -93,6 +99,7 @@ class DroneGatewayCore {
   uint64_t step_ = 0;
   Clock::time_point published_at_{};
   bool published_ = false;
+  std::optional<Clock::time_point> next_tick_;  ///< real time: the tick at which step k is flown
   std::optional<loop::CommandSample> command_;  ///< valid command(k), if it arrived
   std::optional<dynamics::State> hold_goal_;    ///< latched while consecutive fail-safes fly
   dynamics::Input last_applied_ = dynamics::Input::Zero();

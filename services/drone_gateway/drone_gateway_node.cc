@@ -11,46 +11,30 @@ namespace skyshield::drone_gateway {
 
 DroneGatewayNode::DroneGatewayNode(const dds::Participant::Options& participant, DroneGatewayConfig config,
                                    std::unique_ptr<DroneBackend> backend, DroneGatewayNodeOptions options)
-    : core_(config, std::move(backend)),
+    : node_(participant, "drone_gateway", config.drone_id),
+      core_(config, std::move(backend)),
       options_(options),
       lockstep_(config.mode == TimingMode::kLockstep),
-      dt_s_(config.dt_s),
-      participant_(participant),
-      state_writer_(participant_, dds::kStateTopic),
-      truth_writer_(participant_, dds::kTruthTopic),
-      health_(participant_, "drone_gateway", core_.drone_id()),
-      goal_reader_(participant_, dds::kGoalTopic,
-                   [this](msg::Goal&& m) {
-                     loop_.Post([this, s = dds::Decode(m)] {
-                       core_.OnGoal(s);
-                       if (lockstep_) StepLockstep();  // the goal may be the last input step k waited for
-                       StopIfFinished();
-                     });
-                   }),
-      command_reader_(participant_, dds::kCommandTopic, [this](msg::Command&& m) {
-        loop_.Post([this, s = dds::Decode(m)] {
-          core_.OnCommand(s, Clock::now());
-          if (lockstep_) StepLockstep();
-        });
-      }),
-      health_reader_(participant_, dds::kHealthTopic, [this](msg::Health&& m) {
+      state_writer_(node_.participant(), dds::kStateTopic),
+      truth_writer_(node_.participant(), dds::kTruthTopic),
+      goal_reader_(node_, dds::kGoalTopic, [this](const loop::GoalSample& s) { core_.OnGoal(s); }),
+      command_reader_(node_, dds::kCommandTopic,
+                      [this](const loop::CommandSample& s) { core_.OnCommand(s, Clock::now()); }),
+      health_reader_(node_.participant(), dds::kHealthTopic, [this](msg::Health&& m) {
         const loop::HealthReport report = dds::Decode(m);
         if (report.drone_id != core_.drone_id() || report.status == loop::HealthStatus::kStarting) return;
         std::lock_guard<std::mutex> lock(ready_mutex_);
         ready_services_.insert(report.service);
       }) {
-  if (lockstep_) {
-    loop_.Every(std::chrono::milliseconds(1), [this] { StepLockstep(); });
-  } else {
-    loop_.Every(std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(dt_s_)),
-                [this] { StepRealTime(); });
-  }
-  loop_.Every(std::chrono::seconds(1), [this] { PublishHealth(); });
+  // After every sample (command(k) or goal(k+1) may be what step k waited for; a plan_complete goal ends the
+  // flight) and at the core's deadline: the command timeout (lockstep) or the next control tick (real time).
+  node_.WakeAtDeadline([this] { return core_.NextDeadline(); }, [this] { StepIfDue(); });
+  node_.PublishHealthEvery(std::chrono::seconds(1), [this] { return HealthReport(); });
 }
 
 int DroneGatewayNode::Run() {
   spdlog::info("drone gateway ({} backend, {}) on domain {}", core_.backend().name(), lockstep_ ? "lockstep" : "real time",
-               participant_.domain_id());
+               node_.participant().domain_id());
   if (!WaitForServices()) {
     spdlog::warn("not every service reported ready within {} ms; flying anyway (the fail-safe covers missing commands)",
                  options_.match_timeout.count());
@@ -60,9 +44,9 @@ int DroneGatewayNode::Run() {
                  state_writer_.matched_readers(), options_.wait_for_state_readers, options_.match_timeout.count());
   }
   std::this_thread::sleep_for(options_.startup_settle);
-  health_.MarkReady();  // flying: the gateway's health now reports its real status
+  node_.health().MarkReady();  // flying: the gateway's health now reports its real status
   PublishState();
-  loop_.Run();
+  node_.Run();
   // The last state and truth reach every reader (the recorder included) before the writers go away.
   const bool state_acknowledged = state_writer_.WaitForAcknowledgments(std::chrono::seconds(1));
   const bool truth_acknowledged = truth_writer_.WaitForAcknowledgments(std::chrono::seconds(1));
@@ -73,13 +57,13 @@ int DroneGatewayNode::Run() {
   spdlog::info("drone gateway stopped after {} steps ({}): {} commands applied, {} fail-safe steps, {} rejected; loop latency p50 {:.0f} us p99 {:.0f} us",
                c.steps, core_.finished() ? core_.finish_reason() : "stopped", c.applied_commands, c.failsafes,
                core_.rejections().total(), core_.loop_latency_us().Percentile(50), core_.loop_latency_us().Percentile(99));
-  PublishHealth();
+  node_.PublishHealth();
   return 0;
 }
 
 bool DroneGatewayNode::WaitForServices() {
   const auto deadline = std::chrono::steady_clock::now() + options_.match_timeout;
-  while (std::chrono::steady_clock::now() < deadline && !loop_.stopped()) {
+  while (std::chrono::steady_clock::now() < deadline && !node_.stopped()) {
     {
       std::lock_guard<std::mutex> lock(ready_mutex_);
       bool all = true;
@@ -102,27 +86,20 @@ void DroneGatewayNode::PublishState() {
   core_.MarkPublished(Clock::now());
 }
 
-void DroneGatewayNode::StopIfFinished() {
-  if (!core_.finished() || loop_.stopped()) return;
-  spdlog::info("flight finished at step {}: {}", core_.step(), core_.finish_reason());
-  loop_.Stop();
+void DroneGatewayNode::StepIfDue() {
+  if (node_.stopped()) return;
+  const Clock::time_point now = Clock::now();
+  if (!core_.finished() && core_.ReadyToAdvance(now)) {
+    core_.Advance(now);
+    PublishState();
+  }
+  if (core_.finished()) {
+    spdlog::info("flight finished at step {}: {}", core_.step(), core_.finish_reason());
+    node_.Stop();
+  }
 }
 
-void DroneGatewayNode::StepLockstep() {
-  if (core_.finished() || !core_.ReadyToAdvance(Clock::now())) return;
-  core_.Advance(Clock::now());
-  PublishState();
-  StopIfFinished();
-}
-
-void DroneGatewayNode::StepRealTime() {
-  if (core_.finished()) return;
-  core_.Advance(Clock::now());
-  PublishState();
-  StopIfFinished();
-}
-
-void DroneGatewayNode::PublishHealth() {
+loop::HealthReport DroneGatewayNode::HealthReport() const {
   const auto& c = core_.counters();
   loop::HealthReport report;
   report.status = c.failsafes > 0 && c.applied_commands == 0 ? loop::HealthStatus::kDegraded : loop::HealthStatus::kOk;
@@ -135,7 +112,7 @@ void DroneGatewayNode::PublishHealth() {
   report.detail = "step=" + std::to_string(core_.step()) + " missed_deadlines=" + std::to_string(c.missed_deadlines) +
                   (core_.finished() ? " finished=" + core_.finish_reason() : "") +
                   (core_.rejections().total() ? " rejected: " + core_.rejections().Summary() : "");
-  health_.Publish(std::move(report));
+  return report;
 }
 
 }  // namespace skyshield::drone_gateway

@@ -6,12 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "dds/health_publisher.h"
 #include "dds/msg/skyshieldPubSubTypes.h"
 #include "dds/participant.h"
+#include "dds/service_node.h"
 #include "dds/typed_endpoints.h"
 #include "drone_gateway_core.h"
-#include "util/event_loop.h"
 
 namespace skyshield::drone_gateway {
 
@@ -31,37 +30,33 @@ struct DroneGatewayNodeOptions {
   std::chrono::milliseconds startup_settle{0};
 };
 
-/// Wires DroneGatewayCore to DDS: publishes `state` and (simulation) `truth`, reads `command` and `goal`.
-/// Lockstep: advances as soon as command(k) arrives (or its wait expires). Real time: one step per control
-/// period of the wall clock. Stops by itself when the flight has finished.
+/// Wires DroneGatewayCore to DDS on a dds::ServiceNode: publishes `state` and (simulation) `truth`, reads
+/// `command` and `goal`. After every sample and at the core's deadline the node asks the core whether step k is
+/// due. Lockstep: as soon as command(k) arrives (or its wait expires). Real time: at each control tick of the
+/// wall clock. Stops by itself when the flight has finished.
 class DroneGatewayNode {
  public:
   DroneGatewayNode(const dds::Participant::Options& participant, DroneGatewayConfig config,
                    std::unique_ptr<DroneBackend> backend, DroneGatewayNodeOptions options = {});
   /// Returns 0 when the flight finished or Stop() was called.
   int Run();
-  void Stop() { loop_.Stop(); }
+  void Stop() { node_.Stop(); }
   const DroneGatewayCore& core() const { return core_; }
 
  private:
   void PublishState();
-  void StepLockstep();
-  void StepRealTime();
-  void StopIfFinished();
-  void PublishHealth();
+  void StepIfDue();
+  loop::HealthReport HealthReport() const;
   bool WaitForServices();
 
-  util::EventLoop loop_;
+  dds::ServiceNode node_;  // first: the endpoints below use its participant
   DroneGatewayCore core_;
   DroneGatewayNodeOptions options_;
   bool lockstep_;
-  double dt_s_;
-  dds::Participant participant_;
   dds::TypedWriter<msg::StatePubSubType> state_writer_;
   dds::TypedWriter<msg::TruthPubSubType> truth_writer_;
-  dds::HealthPublisher health_;
-  dds::TypedReader<msg::GoalPubSubType> goal_reader_;
-  dds::TypedReader<msg::CommandPubSubType> command_reader_;
+  dds::PostingReader<msg::GoalPubSubType> goal_reader_;
+  dds::PostingReader<msg::CommandPubSubType> command_reader_;
   std::mutex ready_mutex_;
   std::set<std::string> ready_services_;
   dds::TypedReader<msg::HealthPubSubType> health_reader_;

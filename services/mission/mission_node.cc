@@ -4,29 +4,25 @@
 
 #include "dds/codec.h"
 #include "dds/qos_profiles.h"
-#include "dds/startup_readiness.h"
 
 namespace skyshield::mission_service {
 
 MissionNode::MissionNode(const dds::Participant::Options& participant, MissionConfig config)
-    : core_(config),
-      drone_id_(config.drone_id),
-      participant_(participant),
-      world_writer_(participant_, dds::kWorldTopic),
-      goal_writer_(participant_, dds::kGoalTopic),
-      health_(participant_, "mission", drone_id_),
-      state_reader_(participant_, dds::kStateTopic, [this](msg::State&& m) {
-        loop_.Post([this, s = dds::Decode(m)] {
-          if (auto goal = core_.OnState(s)) {
-            goal->stamp_ns = dds::NowNs();
-            goal_writer_.Write(dds::Encode(*goal));
-            ++goals_;
-          }
-        });
-      }) {
-  loop_.Every(std::chrono::seconds(1), [this] { PublishHealth(); });
-  dds::AnnounceReadiness(
-      loop_, health_, [this] { return goal_writer_.matched_readers() >= 1 && world_writer_.matched_readers() >= 1 && state_reader_.matched_writers() >= 1; }, [this] { PublishHealth(); });
+    : node_(participant, "mission", config.drone_id),
+      core_(config),
+      world_writer_(node_.participant(), dds::kWorldTopic),
+      goal_writer_(node_.participant(), dds::kGoalTopic),
+      state_reader_(node_, dds::kStateTopic, [this](const loop::StateSample& s) { OnState(s); }) {
+  node_.PublishHealthEvery(std::chrono::seconds(1), [this] { return HealthReport(); });
+  node_.AnnounceReadinessWhenMatched({dds::Matched(goal_writer_), dds::Matched(world_writer_), dds::Matched(state_reader_)});
+}
+
+void MissionNode::OnState(const loop::StateSample& state) {
+  if (auto goal = core_.OnState(state)) {
+    goal->stamp_ns = dds::NowNs();
+    goal_writer_.Write(dds::Encode(*goal));
+    ++goals_;
+  }
 }
 
 int MissionNode::Run() {
@@ -36,13 +32,13 @@ int MissionNode::Run() {
   goal.stamp_ns = dds::NowNs();
   goal_writer_.Write(dds::Encode(goal));
   spdlog::info("mission '{}' running on domain {}: {} obstacles, plan of {} goals", world.scenario_name,
-               participant_.domain_id(), world.obstacles.size(), core_.plan().plan_length());
-  loop_.Run();
+               node_.participant().domain_id(), world.obstacles.size(), core_.plan().plan_length());
+  node_.Run();
   spdlog::info("mission stopped: {} goals published, plan {}", goals_, core_.complete() ? "complete" : "not complete");
   return 0;
 }
 
-void MissionNode::PublishHealth() {
+loop::HealthReport MissionNode::HealthReport() const {
   loop::HealthReport report;
   report.status = loop::HealthStatus::kOk;
   report.processed = goals_;
@@ -50,7 +46,7 @@ void MissionNode::PublishHealth() {
   report.detail = "plan_index=" + std::to_string(core_.plan().current().plan_index) +
                   (core_.complete() ? " complete" : "") +
                   (core_.rejections().total() ? " rejected: " + core_.rejections().Summary() : "");
-  health_.Publish(std::move(report));
+  return report;
 }
 
 }  // namespace skyshield::mission_service

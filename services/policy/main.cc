@@ -23,8 +23,9 @@ int Main(int argc, char** argv) {
   dds::AddServiceOptions(app, options);
   std::string checkpoint_path;
   std::string resume_path;
-  int64_t checkpoint_every = PolicyConfig{}.checkpoint_every_trained_steps;
-  int64_t goal_wait_ms = PolicyConfig{}.lockstep_goal_wait.count();
+  const PolicyConfig defaults;
+  int64_t checkpoint_every = defaults.checkpoint_every_trained_steps;
+  int64_t goal_wait_ms = defaults.lockstep_goal_wait.count();
   int64_t seed = -1;
   app.add_option("--seed", seed, "seeds of this flight: network init S, action sampling S + 1 (default: the scenario's)")
       ->check(CLI::Range(int64_t{0}, INT64_MAX - 1));
@@ -38,12 +39,7 @@ int Main(int argc, char** argv) {
       ->check(CLI::Range(int64_t{1}, int64_t{60000}));
 
   return dds::RunServiceMain("policy", app, options, argc, argv, [&](auto set_stop) {
-    config::Scenario scenario;
-    try {
-      scenario = config::LoadScenarioFile(options.scenario_path);
-    } catch (const config::ScenarioSyntaxError& e) {
-      throw util::InputError("--scenario", e.what());
-    }
+    const config::Scenario scenario = config::LoadScenarioFile(options.scenario_path);
     PolicyConfig service_config = BuildPolicyConfig(scenario);
     service_config.drone_id = options.drone_id;
     service_config.mode = options.lockstep ? TimingMode::kLockstep : TimingMode::kRealTime;
@@ -65,7 +61,7 @@ int Main(int argc, char** argv) {
     if (!resume_path.empty()) spdlog::info("resumed from {}", resume_path);
     set_stop([&node] { node->Stop(); });
     const int code = node->Run();
-    set_stop([] {});  // the node is about to go
+    set_stop(nullptr);  // the node is about to go
     return code;
   });
 }

@@ -4,41 +4,32 @@
 
 #include "dds/codec.h"
 #include "dds/qos_profiles.h"
-#include "dds/startup_readiness.h"
 #include "learning/policy_checkpoint.h"
 
 namespace skyshield::policy {
 
 PolicyNode::PolicyNode(const dds::Participant::Options& participant, PolicyConfig config)
-    : core_(std::move(config)),
-      participant_(participant),
-      proposal_writer_(participant_, dds::kProposalTopic),
-      health_(participant_, "policy", core_.drone_id()),
-      goal_reader_(participant_, dds::kGoalTopic,
-                   [this](msg::Goal&& m) { loop_.Post([this, s = dds::Decode(m)] { core_.OnGoal(s); TryPropose(); }); }),
-      command_reader_(participant_, dds::kCommandTopic, [this](msg::Command&& m) {
-        loop_.Post([this, s = dds::Decode(m)] {
-          core_.OnCommand(s);
-          AfterCommand();
-        });
-      }),
-      state_reader_(participant_, dds::kStateTopic, [this](msg::State&& m) {
-        loop_.Post([this, s = dds::Decode(m)] {
-          core_.OnState(s, Clock::now());
-          TryPropose();
-        });
-      }) {
-  loop_.Every(std::chrono::milliseconds(1), [this] { TryPropose(); });
-  loop_.Every(std::chrono::seconds(1), [this] { PublishHealth(); });
-  dds::AnnounceReadiness(
-      loop_, health_, [this] { return proposal_writer_.matched_readers() >= 1 && goal_reader_.matched_writers() >= 1 &&
-                                          command_reader_.matched_writers() >= 1 && state_reader_.matched_writers() >= 1 &&
-                                          core_.has_goal(); }, [this] { PublishHealth(); });
+    : node_(participant, "policy", config.drone_id),
+      core_(std::move(config)),
+      proposal_writer_(node_.participant(), dds::kProposalTopic),
+      goal_reader_(node_, dds::kGoalTopic, [this](const loop::GoalSample& s) { core_.OnGoal(s); }),
+      command_reader_(node_, dds::kCommandTopic,
+                      [this](const loop::CommandSample& s) {
+                        core_.OnCommand(s);
+                        AfterCommand();
+                      }),
+      state_reader_(node_, dds::kStateTopic, [this](const loop::StateSample& s) { core_.OnState(s, Clock::now()); }) {
+  // After every sample (a command may be what state(k) waited for) and at the goal wait's end.
+  node_.WakeAtDeadline([this] { return core_.NextDeadline(); }, [this] { TryPropose(); });
+  node_.PublishHealthEvery(std::chrono::seconds(1), [this] { return HealthReport(); });
+  node_.AnnounceReadinessWhenMatched({dds::Matched(proposal_writer_), dds::Matched(goal_reader_), dds::Matched(command_reader_),
+                                      dds::Matched(state_reader_)},
+                                     [this] { return core_.has_goal(); });
 }
 
 int PolicyNode::Run() {
-  spdlog::info("policy running on domain {} (policy version {})", participant_.domain_id(), core_.learner().trained_steps());
-  loop_.Run();
+  spdlog::info("policy running on domain {} (policy version {})", node_.participant().domain_id(), core_.learner().trained_steps());
+  node_.Run();
   const auto& c = core_.counters();
   spdlog::info("policy stopped: {} proposals, {} trained, {} skipped, {} rejected samples", c.proposals, c.trained, c.skipped,
                core_.rejections().total());
@@ -65,7 +56,7 @@ void PolicyNode::AfterCommand() {
   }
 }
 
-void PolicyNode::PublishHealth() {
+loop::HealthReport PolicyNode::HealthReport() const {
   loop::HealthReport report;
   const auto& c = core_.counters();
   const uint64_t malformed = state_reader_.malformed() + goal_reader_.malformed() + command_reader_.malformed();
@@ -81,7 +72,7 @@ void PolicyNode::PublishHealth() {
                   " checkpoints=" + std::to_string(c.checkpoints_written) + " checkpoint_failures=" +
                   std::to_string(c.checkpoint_failures) + " malformed=" + std::to_string(malformed) +
                   (core_.rejections().total() ? " rejected: " + core_.rejections().Summary() : "");
-  health_.Publish(std::move(report));
+  return report;
 }
 
 }  // namespace skyshield::policy

@@ -1,15 +1,15 @@
 #pragma once
 
-#include "dds/health_publisher.h"
 #include "dds/msg/skyshieldPubSubTypes.h"
 #include "dds/participant.h"
+#include "dds/service_node.h"
 #include "dds/typed_endpoints.h"
 #include "policy_core.h"
-#include "util/event_loop.h"
 
 namespace skyshield::policy {
 
-/// Wires DDS samples to PolicyCore: readers post to one event loop, which feeds the core, publishes
+/// Wires DDS samples to PolicyCore on a dds::ServiceNode: every sample goes to the core, then the core is asked
+/// for a proposal; the loop also wakes at the core's deadline (the wait for the goal in force). Publishes
 /// `action_proposal` and, every second, `health`; writes a last checkpoint when stopped.
 class PolicyNode {
  public:
@@ -20,22 +20,20 @@ class PolicyNode {
   /// could not be written.
   int Run();
   /// Thread-safe.
-  void Stop() { loop_.Stop(); }
+  void Stop() { node_.Stop(); }
 
  private:
   void TryPropose();
   void AfterCommand();
-  void PublishHealth();
+  loop::HealthReport HealthReport() const;
 
-  util::EventLoop loop_;
+  dds::ServiceNode node_;  // first: the endpoints below use its participant
   PolicyCore core_;
   uint64_t reported_checkpoint_failures_ = 0;
-  dds::Participant participant_;  // before the endpoints: destroyed after them
   dds::TypedWriter<msg::ActionProposalPubSubType> proposal_writer_;
-  dds::HealthPublisher health_;
-  dds::TypedReader<msg::GoalPubSubType> goal_reader_;
-  dds::TypedReader<msg::CommandPubSubType> command_reader_;
-  dds::TypedReader<msg::StatePubSubType> state_reader_;
+  dds::PostingReader<msg::GoalPubSubType> goal_reader_;
+  dds::PostingReader<msg::CommandPubSubType> command_reader_;
+  dds::PostingReader<msg::StatePubSubType> state_reader_;
 };
 
 }  // namespace skyshield::policy

@@ -9,4 +9,4 @@ add_library(safety_verifier_node STATIC safety_verifier_node.cc)
 target_link_libraries(safety_verifier_node PUBLIC safety_verifier_core skyshield::dds)
 
 add_executable(safety_verifier main.cc)
-target_link_libraries(safety_verifier PRIVATE safety_verifier_node safety_verifier_config)
+target_link_libraries(safety_verifier PRIVATE safety_verifier_node safety_verifier_config CLI11::CLI11 spdlog::spdlog)

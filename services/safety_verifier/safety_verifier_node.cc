@@ -4,43 +4,28 @@
 
 #include "dds/codec.h"
 #include "dds/qos_profiles.h"
-#include "dds/startup_readiness.h"
 
 namespace skyshield::safety_verifier {
 
 SafetyVerifierNode::SafetyVerifierNode(const dds::Participant::Options& participant, SafetyVerifierConfig config)
-    : core_(std::move(config)),
-      participant_(participant),
-      command_writer_(participant_, dds::kCommandTopic),
-      health_(participant_, "safety_verifier", core_.drone_id()),
-      world_reader_(participant_, dds::kWorldTopic,
-                    [this](msg::World&& m) { loop_.Post([this, s = dds::Decode(m)] { core_.OnWorld(s); TryDecide(); }); }),
-      goal_reader_(participant_, dds::kGoalTopic,
-                   [this](msg::Goal&& m) { loop_.Post([this, s = dds::Decode(m)] { core_.OnGoal(s); TryDecide(); }); }),
-      proposal_reader_(participant_, dds::kProposalTopic, [this](msg::ActionProposal&& m) {
-        loop_.Post([this, s = dds::Decode(m)] { core_.OnProposal(s); TryDecide(); });
-      }),
-      bounds_reader_(participant_, dds::kBoundsTopic, [this](msg::DisturbanceBounds&& m) {
-        loop_.Post([this, s = dds::Decode(m)] { core_.OnBounds(s); TryDecide(); });
-      }),
-      state_reader_(participant_, dds::kStateTopic, [this](msg::State&& m) {
-        loop_.Post([this, s = dds::Decode(m)] {
-          core_.OnState(s, Clock::now());
-          TryDecide();
-        });
-      }) {
-  loop_.Every(std::chrono::milliseconds(1), [this] { TryDecide(); });
-  loop_.Every(std::chrono::seconds(1), [this] { PublishHealth(); });
-  dds::AnnounceReadiness(
-      loop_, health_, [this] { return command_writer_.matched_readers() >= 1 && state_reader_.matched_writers() >= 1 &&
-                                          goal_reader_.matched_writers() >= 1 && proposal_reader_.matched_writers() >= 1 &&
-                                          bounds_reader_.matched_writers() >= 1 && world_reader_.matched_writers() >= 1 &&
-                                          core_.has_world() && core_.has_goal(); }, [this] { PublishHealth(); });
+    : node_(participant, "safety_verifier", config.drone_id),
+      core_(std::move(config)),
+      command_writer_(node_.participant(), dds::kCommandTopic),
+      world_reader_(node_, dds::kWorldTopic, [this](const loop::WorldSample& s) { core_.OnWorld(s); }),
+      goal_reader_(node_, dds::kGoalTopic, [this](const loop::GoalSample& s) { core_.OnGoal(s); }),
+      proposal_reader_(node_, dds::kProposalTopic, [this](const loop::ProposalSample& s) { core_.OnProposal(s); }),
+      bounds_reader_(node_, dds::kBoundsTopic, [this](const loop::BoundsSample& s) { core_.OnBounds(s); }),
+      state_reader_(node_, dds::kStateTopic, [this](const loop::StateSample& s) { core_.OnState(s, Clock::now()); }) {
+  node_.WakeAtDeadline([this] { return core_.NextDeadline(); }, [this] { TryDecide(); });
+  node_.PublishHealthEvery(std::chrono::seconds(1), [this] { return HealthReport(); });
+  node_.AnnounceReadinessWhenMatched({dds::Matched(command_writer_), dds::Matched(state_reader_), dds::Matched(goal_reader_),
+                                      dds::Matched(proposal_reader_), dds::Matched(bounds_reader_), dds::Matched(world_reader_)},
+                                     [this] { return core_.has_world() && core_.has_goal(); });
 }
 
 int SafetyVerifierNode::Run() {
-  spdlog::info("safety verifier running on domain {}", participant_.domain_id());
-  loop_.Run();
+  spdlog::info("safety verifier running on domain {}", node_.participant().domain_id());
+  node_.Run();
   spdlog::info("safety verifier stopped: {} commands, {} safe, {} replaced, {} rejected samples", core_.counters().commands,
                core_.counters().safe, core_.counters().replaced, core_.rejections().total());
   return 0;
@@ -53,7 +38,7 @@ void SafetyVerifierNode::TryDecide() {
   }
 }
 
-void SafetyVerifierNode::PublishHealth() {
+loop::HealthReport SafetyVerifierNode::HealthReport() const {
   loop::HealthReport report;
   const auto& c = core_.counters();
   const uint64_t malformed = state_reader_.malformed() + goal_reader_.malformed() + proposal_reader_.malformed() +
@@ -67,7 +52,7 @@ void SafetyVerifierNode::PublishHealth() {
   report.detail = "safe=" + std::to_string(c.safe) + " replaced=" + std::to_string(c.replaced) +
                   " no_proposal=" + std::to_string(c.missing_proposals) + " worst_case=" + std::to_string(c.worst_case_fallbacks) +
                   " malformed=" + std::to_string(malformed) + (core_.rejections().total() ? " rejected: " + core_.rejections().Summary() : "");
-  health_.Publish(std::move(report));
+  return report;
 }
 
 }  // namespace skyshield::safety_verifier

@@ -18,3 +18,14 @@ target_include_directories(rogue_participant_integration_test PRIVATE ${CMAKE_CU
 target_compile_definitions(rogue_participant_integration_test PRIVATE
   SKYSHIELD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKYSHIELD_SERVICES_DIR="${PROJECT_BINARY_DIR}/services")
 add_dependencies(rogue_participant_integration_test drone_gateway safety_verifier policy disturbance_predictor mission skyshield)
+
+# Every service's exit codes on bad input (real processes; they fail before joining a domain).
+skyshield_add_test(service_exit_codes_integration_test
+  SOURCES service_exit_codes_test.cc
+  DEPS skyshield::util
+  LABEL integration)
+target_include_directories(service_exit_codes_integration_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(service_exit_codes_integration_test PRIVATE
+  SKYSHIELD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKYSHIELD_SERVICES_DIR="${PROJECT_BINARY_DIR}/services"
+  SKYSHIELD_VERSION="${PROJECT_VERSION}")
+add_dependencies(service_exit_codes_integration_test drone_gateway safety_verifier policy disturbance_predictor mission)

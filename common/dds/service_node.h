@@ -1,0 +1,104 @@
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "dds/codec.h"
+#include "dds/health_publisher.h"
+#include "dds/participant.h"
+#include "dds/typed_endpoints.h"
+#include "loop/loop_messages.h"
+#include "util/event_loop.h"
+
+namespace skyshield::dds {
+
+/// The skeleton every service node shares (README "Services"): one event loop on which the DDS-free core runs
+/// (so the core needs no locks), the participant, the `health` publisher and its 1 s timer, readiness once a
+/// list of endpoints has matched, and wake-ups at the core's next deadline. A node declares it as its first
+/// member (its writers and readers use participant(), and must go before it) and only wires samples to its core:
+///
+///     node_(participant, "policy", config.drone_id),
+///     state_reader_(node_, kStateTopic, [this](const loop::StateSample& s) { core_.OnState(s, Clock::now()); }),
+///     ...
+///     node_.WakeAtDeadline([this] { return core_.NextDeadline(); }, [this] { TryPropose(); });
+///     node_.PublishHealthEvery(std::chrono::seconds(1), [this] { return HealthReport(); });
+///     node_.AnnounceReadinessWhenMatched({Matched(proposal_writer_), Matched(state_reader_)});
+class ServiceNode {
+ public:
+  using Clock = util::EventLoop::Clock;
+  /// True once an endpoint has matched a peer (a writer: a reader; a reader: a writer).
+  using MatchCheck = std::function<bool()>;
+
+  /// @throws std::invalid_argument for a bad domain id; std::runtime_error if the participant or the health
+  ///         writer cannot be created.
+  ServiceNode(const Participant::Options& participant, std::string service, std::string drone_id);
+  ServiceNode(const ServiceNode&) = delete;
+  ServiceNode& operator=(const ServiceNode&) = delete;
+
+  util::EventLoop& loop() { return loop_; }
+  Participant& participant() { return participant_; }
+  HealthPublisher& health() { return health_; }
+  const std::string& service() const { return service_; }
+
+  /// The core's deadline: `step` (which asks the core whether it has something to do, e.g. Poll) runs after
+  /// every sample and timer, and when `next_deadline()` (Clock::time_point::max(): none) has come; the loop
+  /// sleeps until the earliest of that deadline, a sample or a timer. See util::EventLoop::SetDeadline.
+  void WakeAtDeadline(util::EventLoop::DeadlineSource next_deadline, util::EventLoop::Task step);
+  /// Publishes `report()` on `health` every `period` (and on PublishHealth()).
+  void PublishHealthEvery(std::chrono::nanoseconds period, std::function<loop::HealthReport()> report);
+  /// Publishes the report now (e.g. a last one at stop). No-op before PublishHealthEvery.
+  void PublishHealth();
+  /// Marks the service ready on `health` (and publishes a report at once) the first time every endpoint has
+  /// matched and `also()` holds (dds::AnnounceReadiness): a lockstep gateway waits for that before state(0).
+  void AnnounceReadinessWhenMatched(std::vector<MatchCheck> endpoints, std::function<bool()> also = nullptr);
+
+  /// Runs the loop until Stop(). Thread-safe Stop().
+  void Run() { loop_.Run(); }
+  void Stop() { loop_.Stop(); }
+  bool stopped() const { return loop_.stopped(); }
+
+ private:
+  std::string service_;
+  util::EventLoop loop_;
+  Participant participant_;  // before the health writer (and the node's endpoints): destroyed after them
+  HealthPublisher health_;
+  std::function<loop::HealthReport()> report_;
+};
+
+template <typename PubSubType>
+ServiceNode::MatchCheck Matched(const TypedWriter<PubSubType>& writer) {
+  return [&writer] { return writer.matched_readers() >= 1; };
+}
+template <typename PubSubType>
+ServiceNode::MatchCheck Matched(const TypedReader<PubSubType>& reader) {
+  return [&reader] { return reader.matched_writers() >= 1; };
+}
+
+/// A reader that decodes each sample on the DDS thread (dds::Decode; not validated: the core checks it) and
+/// hands it to `handler` on the node's loop, in arrival order.
+template <typename PubSubType>
+class PostingReader : public TypedReader<PubSubType> {
+ public:
+  using Message = typename PubSubType::type;
+  using Sample = decltype(Decode(std::declval<const Message&>()));
+  using Handler = std::function<void(const Sample&)>;
+
+  /// @throws std::runtime_error if the reader cannot be created.
+  PostingReader(ServiceNode& node, const std::string& topic, Handler handler, const std::string& profile = "")
+      : TypedReader<PubSubType>(node.participant(), topic, Forward(node.loop(), std::make_shared<const Handler>(std::move(handler))),
+                                profile) {}
+
+ private:
+  // The handler is shared, not a member: the base's listener may fire before a member would be constructed.
+  static typename TypedReader<PubSubType>::Callback Forward(util::EventLoop& loop, std::shared_ptr<const Handler> handler) {
+    return [&loop, handler = std::move(handler)](Message&& message) {
+      loop.Post([handler, sample = Decode(message)] { (*handler)(sample); });
+    };
+  }
+};
+
+}  // namespace skyshield::dds

@@ -1,0 +1,11 @@
+# common/dds. Unit: the malformed-payload count of CountingPubSubType (no network).
+skyshield_add_test(dds_test
+  SOURCES counting_pub_sub_type_test.cc
+  DEPS skyshield::dds)
+
+# The service skeleton on a real DDS domain of its own (loopback, a DomainLease).
+skyshield_add_test(dds_service_node_test
+  SOURCES service_node_test.cc
+  DEPS skyshield::dds
+  LABEL integration)
+target_include_directories(dds_service_node_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration)
