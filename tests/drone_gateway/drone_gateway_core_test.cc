@@ -195,6 +195,50 @@ TEST(DroneGatewayLockstep, WaitsForTheNextGoalAsWellAsTheCommand) {
   EXPECT_TRUE(core.ReadyToAdvance(t0 + 502ms));
 }
 
+TEST_F(GatewayTest, LockstepDeadlineIsTheCommandTimeoutOfThePublishedState) {
+  EXPECT_EQ(core_->NextDeadline(), Clock::time_point::max());  // nothing published: nothing to wait for
+  core_->MarkPublished(t0_);
+  EXPECT_EQ(core_->NextDeadline(), t0_ + 500ms);
+  // The deadline is exactly when ReadyToAdvance turns true without a command.
+  EXPECT_FALSE(core_->ReadyToAdvance(core_->NextDeadline() - 1ns));
+  EXPECT_TRUE(core_->ReadyToAdvance(core_->NextDeadline()));
+  core_->Advance(t0_ + 500ms);
+  EXPECT_EQ(core_->NextDeadline(), Clock::time_point::max());  // until state(1) is published
+  core_->MarkPublished(t0_ + 600ms);
+  EXPECT_EQ(core_->NextDeadline(), t0_ + 1100ms);
+}
+
+TEST_F(GatewayTest, NoDeadlineOnceFinished) {
+  core_->OnGoal(Goal(0, true));
+  core_->MarkPublished(t0_);
+  ASSERT_TRUE(core_->finished());
+  EXPECT_EQ(core_->NextDeadline(), Clock::time_point::max());
+}
+
+TEST(DroneGatewayRealTime, TicksOnAFixedGridAndSkipsMissedTicks) {
+  DroneGatewayConfig config;
+  config.mode = TimingMode::kRealTime;
+  config.dt_s = 0.02;
+  DroneGatewayCore core(config, std::make_unique<LinearBackend>());
+  const Clock::time_point t0 = Clock::now();
+  EXPECT_EQ(core.NextDeadline(), Clock::time_point::max());
+  core.MarkPublished(t0);
+  EXPECT_EQ(core.NextDeadline(), t0 + 20ms);
+  // A command does not advance early: only the tick does.
+  core.OnCommand(Command(0), t0 + 1ms);
+  EXPECT_FALSE(core.ReadyToAdvance(t0 + 19ms));
+  EXPECT_TRUE(core.ReadyToAdvance(t0 + 20ms));
+  // Stepped and published 300 µs late: the next tick stays on the grid (no drift).
+  core.Advance(t0 + 20300us);
+  core.MarkPublished(t0 + 20300us);
+  EXPECT_EQ(core.NextDeadline(), t0 + 40ms);
+  // A step that overran a whole period: the missed tick is skipped, not flown late in a burst.
+  core.Advance(t0 + 65ms);
+  core.MarkPublished(t0 + 65ms);
+  EXPECT_EQ(core.NextDeadline(), t0 + 85ms);
+  EXPECT_EQ(core.counters().missed_deadlines, 1u);  // step 1 had no command(1)
+}
+
 TEST(DroneGatewayConfig, ValidatePreconditionsThrow) {
   DroneGatewayConfig config;
   config.dt_s = -1.0;
