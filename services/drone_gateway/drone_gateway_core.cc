@@ -41,13 +41,12 @@ std::optional<loop::TruthSample> DroneGatewayCore::Truth() const {
 void DroneGatewayCore::MarkPublished(Clock::time_point now) {
   published_at_ = now;
   published_ = true;
-  if (config_.mode == TimingMode::kRealTime) {
-    // Ticks on a fixed grid from the first publication (no drift from the time a step takes); a tick already
-    // missed is skipped rather than flown late in a burst.
-    const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config_.dt_s));
-    next_tick_ = next_tick_ ? *next_tick_ + period : now + period;
-    if (*next_tick_ <= now) next_tick_ = now + period;
-  }
+  // Real time: the first tick one period after state(0) (later ticks: one period after the previous, Advance).
+  if (config_.mode == TimingMode::kRealTime && !next_tick_) next_tick_ = now + Period();
+}
+
+Clock::duration DroneGatewayCore::Period() const {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config_.dt_s));
 }
 
 void DroneGatewayCore::OnCommand(const loop::CommandSample& command, Clock::time_point now) {
@@ -99,7 +98,10 @@ Clock::time_point DroneGatewayCore::NextDeadline() const {
   return published_at_ + std::chrono::duration_cast<Clock::duration>(config_.lockstep_command_timeout);
 }
 
-void DroneGatewayCore::Advance(Clock::time_point /*now*/) {
+void DroneGatewayCore::Advance(Clock::time_point now) {
+  // Real time: the next tick one period after this one was flown, so that step k+1 gets a whole period
+  // whatever this tick's lateness (a late tick delays the schedule rather than shortening the next step).
+  if (config_.mode == TimingMode::kRealTime) next_tick_ = now + Period();
   dynamics::Input u;
   if (command_) {
     u = command_->u;

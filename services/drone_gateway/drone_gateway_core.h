@@ -70,7 +70,8 @@ class DroneGatewayCore {
 
   /// Whether step k is to be flown now. Lockstep: state(k) was published and command(k) (and, with
   /// lockstep_wait_for_goal, goal(k+1)) arrived, or the command timeout passed. Real time: the control tick
-  /// of step k has come (ticks every dt_s from the first publication, skipping those already missed).
+  /// of step k has come (the first dt_s after state(0) was published, each next dt_s after the previous
+  /// Advance).
   bool ReadyToAdvance(Clock::time_point now) const;
   /// When ReadyToAdvance next turns true without a new input: lockstep, the command timeout of the published
   /// state; real time, the next control tick. time_point::max() before a publication and once finished. The
@@ -91,6 +92,8 @@ class DroneGatewayCore {
   const std::string& drone_id() const { return config_.drone_id; }
 
  private:
+  Clock::duration Period() const;  ///< dt_s
+
   DroneGatewayConfig config_;
   std::unique_ptr<DroneBackend> backend_;
   dynamics::DiscreteLinearModel model_;

@@ -215,7 +215,7 @@ TEST_F(GatewayTest, NoDeadlineOnceFinished) {
   EXPECT_EQ(core_->NextDeadline(), Clock::time_point::max());
 }
 
-TEST(DroneGatewayRealTime, TicksOnAFixedGridAndSkipsMissedTicks) {
+TEST(DroneGatewayRealTime, TicksOnePeriodAfterThePreviousStep) {
   DroneGatewayConfig config;
   config.mode = TimingMode::kRealTime;
   config.dt_s = 0.02;
@@ -228,11 +228,11 @@ TEST(DroneGatewayRealTime, TicksOnAFixedGridAndSkipsMissedTicks) {
   core.OnCommand(Command(0), t0 + 1ms);
   EXPECT_FALSE(core.ReadyToAdvance(t0 + 19ms));
   EXPECT_TRUE(core.ReadyToAdvance(t0 + 20ms));
-  // Stepped and published 300 µs late: the next tick stays on the grid (no drift).
+  // Flown 300 µs late: step 1 still gets a whole period.
   core.Advance(t0 + 20300us);
-  core.MarkPublished(t0 + 20300us);
-  EXPECT_EQ(core.NextDeadline(), t0 + 40ms);
-  // A step that overran a whole period: the missed tick is skipped, not flown late in a burst.
+  core.MarkPublished(t0 + 20400us);
+  EXPECT_EQ(core.NextDeadline(), t0 + 40300us);
+  // A tick that overran a whole period delays the schedule; no burst of late steps follows.
   core.Advance(t0 + 65ms);
   core.MarkPublished(t0 + 65ms);
   EXPECT_EQ(core.NextDeadline(), t0 + 85ms);
