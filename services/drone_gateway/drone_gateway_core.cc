@@ -41,6 +41,12 @@ std::optional<loop::TruthSample> DroneGatewayCore::Truth() const {
 void DroneGatewayCore::MarkPublished(Clock::time_point now) {
   published_at_ = now;
   published_ = true;
+  // Real time: the first tick one period after state(0) (later ticks: one period after the previous, Advance).
+  if (config_.mode == TimingMode::kRealTime && !next_tick_) next_tick_ = now + Period();
+}
+
+Clock::duration DroneGatewayCore::Period() const {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config_.dt_s));
 }
 
 void DroneGatewayCore::OnCommand(const loop::CommandSample& command, Clock::time_point now) {
@@ -80,12 +86,22 @@ void DroneGatewayCore::OnGoal(const loop::GoalSample& goal) {
 }
 
 bool DroneGatewayCore::ReadyToAdvance(Clock::time_point now) const {
+  if (config_.mode == TimingMode::kRealTime) return published_ && next_tick_ && now >= *next_tick_;
   const bool goal_ready = !config_.lockstep_wait_for_goal || (latest_goal_seq_ && *latest_goal_seq_ >= step_ + 1);
   if (command_ && goal_ready) return true;
   return published_ && now - published_at_ >= config_.lockstep_command_timeout;
 }
 
-void DroneGatewayCore::Advance(Clock::time_point /*now*/) {
+Clock::time_point DroneGatewayCore::NextDeadline() const {
+  if (!published_ || finished()) return Clock::time_point::max();
+  if (config_.mode == TimingMode::kRealTime) return *next_tick_;
+  return published_at_ + std::chrono::duration_cast<Clock::duration>(config_.lockstep_command_timeout);
+}
+
+void DroneGatewayCore::Advance(Clock::time_point now) {
+  // Real time: the next tick one period after this one was flown, so that step k+1 gets a whole period
+  // whatever this tick's lateness (a late tick delays the schedule rather than shortening the next step).
+  if (config_.mode == TimingMode::kRealTime) next_tick_ = now + Period();
   dynamics::Input u;
   if (command_) {
     u = command_->u;

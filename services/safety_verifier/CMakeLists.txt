@@ -9,7 +9,7 @@ add_library(safety_verifier_node STATIC safety_verifier_node.cc)
 target_link_libraries(safety_verifier_node PUBLIC safety_verifier_core skyshield::dds)
 
 add_executable(safety_verifier main.cc)
-target_link_libraries(safety_verifier PRIVATE safety_verifier_node safety_verifier_config)
+target_link_libraries(safety_verifier PRIVATE safety_verifier_node safety_verifier_config CLI11::CLI11 spdlog::spdlog)
 
 # The replay driver of `skyshield replay`: the core re-run on a recording's samples (DDS-free).
 add_library(safety_verifier_replay STATIC recording_replay.cc)

@@ -35,3 +35,14 @@ add_test(NAME loopback_only_integration_test
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/loopback_only_test.sh $<TARGET_FILE:skyshield> ${PROJECT_SOURCE_DIR})
 set_tests_properties(loopback_only_integration_test PROPERTIES LABELS integration TIMEOUT 600 RUN_SERIAL TRUE
                      SKIP_RETURN_CODE 77)
+
+# Every service's exit codes on bad input (real processes; they fail before joining a domain).
+skyshield_add_test(service_exit_codes_integration_test
+  SOURCES service_exit_codes_test.cc
+  DEPS skyshield::util
+  LABEL integration)
+target_include_directories(service_exit_codes_integration_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(service_exit_codes_integration_test PRIVATE
+  SKYSHIELD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKYSHIELD_SERVICES_DIR="${PROJECT_BINARY_DIR}/services"
+  SKYSHIELD_VERSION="${PROJECT_VERSION}")
+add_dependencies(service_exit_codes_integration_test drone_gateway safety_verifier policy disturbance_predictor mission)
