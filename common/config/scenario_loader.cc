@@ -741,7 +741,11 @@ Scenario LoadScenarioFile(const std::string& path, bool require_envelope) {
   std::stringstream text;
   text << file.rdbuf();
   if (file.bad()) throw InputError::ForFile(path, "cannot read the scenario file");
-  return ParseScenario(text.str(), path, require_envelope);
+  try {
+    return ParseScenario(text.str(), path, require_envelope);
+  } catch (const InputError& e) {
+    throw e.InFile(path);  // a field of this file: say which file
+  }
 }
 
 std::string FormatEnvelopeTextproto(const sim::EnvelopeCalibration& c,

@@ -22,12 +22,17 @@ void AddServiceOptions(CLI::App& app, ServiceOptions& options) {
       ->capture_default_str()
       ->check([](const std::string& id) { return id.empty() || id.size() > 64 ? std::string("1 to 64 characters") : std::string(); });
   app.add_option("--domain", options.domain_id, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 232));
-  app.add_option("--qos", options.qos, "QoS: default, udp_only, discovery_client or an XML file")->capture_default_str();
+  AddQosOption(app, options.qos);
   app.add_option("--log-level", options.log_level, "trace, debug, info, warn, error, off")->capture_default_str();
   app.add_flag("--lockstep,!--real-time", options.lockstep, "lockstep (default) or 50 Hz real time");
   app.add_option("--rt-priority", options.rt_priority,
                  "real-time scheduling (SCHED_FIFO) at this priority, 1-99; needs CAP_SYS_NICE (0: normal scheduling)")
       ->check(CLI::Range(0, 99))
+      ->capture_default_str();
+}
+
+CLI::Option* AddQosOption(CLI::App& app, std::string& qos) {
+  return app.add_option("--qos", qos, "QoS profile: default, udp_only, discovery_client (deploy/qos/) or an XML file")
       ->capture_default_str();
 }
 

@@ -26,6 +26,10 @@ struct ServiceOptions {
 /// Adds the common options to a service's CLI11 app (with ranges: domain 0..232, drone id 1..64 chars).
 void AddServiceOptions(CLI::App& app, ServiceOptions& options);
 
+/// Adds `--qos NAME|FILE` (default, udp_only, discovery_client or an XML file; deploy/qos/) to `app`: the one
+/// spelling of that option for every service and tool.
+CLI::Option* AddQosOption(CLI::App& app, std::string& qos);
+
 /// Participant options for a service: its name on the bus is "skyshield.<service>.<drone_id>".
 /// @throws std::invalid_argument if the QoS name/path is not valid.
 Participant::Options ParticipantOptionsFor(const std::string& service, const ServiceOptions& options);

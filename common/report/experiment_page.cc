@@ -68,10 +68,16 @@ void WriteHead(std::ostream& html, const nlohmann::json& summary) {
        << HtmlEscape(summary.at("scenario_file").get<std::string>()) << "</a>; numbers: <a href=\"summary.json\">summary.json</a>.</p>\n";
 }
 
-/// The per-mode table next to the paper's figures, and the learned-over-restrictive ratio.
+/// The paper's figures are for its canyon (deploy/scenarios/canyon.textproto, scenario name "canyon"): the
+/// page compares with them only for that scenario.
+bool IsThePapersCanyon(const nlohmann::json& summary) { return summary.at("scenario").get<std::string>() == "canyon"; }
+
+/// The per-mode table, next to the paper's figures for the paper's canyon, and the learned-over-restrictive
+/// ratio; a note says why a value is n/a.
 void WriteModeTable(std::ostream& html, const nlohmann::json& summary, const std::vector<std::string>& order) {
   const nlohmann::json& modes = summary.at("modes");
   const nlohmann::json& paper = summary.at("comparison").at("paper_canyon_safe_ratio");
+  const bool papers_canyon = IsThePapersCanyon(summary);
   html << "<h2>Summary per mode</h2>\n<table>\n<tr><th>measure</th>";
   for (const std::string& mode : order) html << "<th>" << HtmlEscape(mode) << "</th>";
   html << "</tr>\n";
@@ -82,9 +88,11 @@ void WriteModeTable(std::ostream& html, const nlohmann::json& summary, const std
   };
   row("canyon safe ratio (mean over non-empty 2 cm cells of the evaluation region)",
       [](const std::string&, const nlohmann::json& m) { return FormatPercent(m.at("canyon_safe_ratio")); });
-  row("paper, same measure (real Crazyflie)", [&](const std::string& mode, const nlohmann::json&) {
-    return paper.contains(mode) ? FormatPercent(paper.at(mode)) : std::string("n/a");
-  });
+  if (papers_canyon) {
+    row("paper, same measure (real Crazyflie)", [&](const std::string& mode, const nlohmann::json&) {
+      return paper.contains(mode) ? FormatPercent(paper.at(mode)) : std::string("n/a");
+    });
+  }
   row("non-empty cells in the region", [](const std::string&, const nlohmann::json& m) {
     return std::to_string(m.at("canyon").at("nonempty_cells").get<long long>());
   });
@@ -108,9 +116,28 @@ void WriteModeTable(std::ostream& html, const nlohmann::json& summary, const std
   row("loop latency p50 / p99", [](const std::string&, const nlohmann::json& m) {
     return FormatNumber(m.at("loop_latency_ms_p50"), "%.2f") + " / " + FormatNumber(m.at("loop_latency_ms_p99"), "%.2f") + " ms";
   });
-  html << "</table>\n<p>Learned over restrictive canyon safe ratio: "
-       << FormatNumber(summary.at("comparison").at("learned_over_restrictive"), "%.2f×") << " (paper: "
-       << FormatNumber(summary.at("comparison").at("paper_learned_over_restrictive"), "%.2f×") << ").</p>\n";
+  const nlohmann::json& ratio = summary.at("comparison").at("learned_over_restrictive");
+  html << "</table>\n<p>Learned over restrictive canyon safe ratio: " << FormatNumber(ratio, "%.2f×");
+  if (papers_canyon) {
+    html << " (paper: " << FormatNumber(summary.at("comparison").at("paper_learned_over_restrictive"), "%.2f×") << ")";
+  }
+  html << ".";
+  if (ratio.is_null()) {
+    html << " It is n/a because the restrictive ratio is 0 or missing (no restrictive flight, or none of its "
+            "verdicts inside the evaluation region): the quotient is undefined.";
+  }
+  html << "</p>\n";
+  bool region_empty = false;
+  for (const std::string& mode : order) region_empty = region_empty || modes.at(mode).at("canyon_safe_ratio").is_null();
+  if (region_empty) {
+    html << "<p>A canyon safe ratio of n/a means that no verdict of that mode fell into the evaluation region (no "
+            "non-empty 2 cm cell there), e.g. a flight that ended before the canyon.</p>\n";
+  }
+  if (!papers_canyon) {
+    html << "<p>This is not the paper's canyon (scenario " << HtmlEscape(summary.at("scenario").get<std::string>())
+         << "), so its figures are not compared with the paper's (24.99 % restrictive, 63.1 % learned, measured in "
+            "the paper's canyon with a real Crazyflie; deploy/scenarios/canyon.textproto is that canyon).</p>\n";
+  }
 }
 
 /// The heatmaps (paper Figs. 4–5) and the training figure.

@@ -25,13 +25,14 @@ class InputError : public BadInput {
 
   /// An error about the file or stream `path` as a whole: "<path>: <problem>".
   static InputError ForFile(const std::string& path, const std::string& problem) {
-    return InputError(path, problem, FileTag{});
+    return InputError(path, path + ": " + problem, Message{});
   }
+  /// This error as found in the file `path`: "<path>: field 'x': <problem>"; field() is unchanged.
+  InputError InFile(const std::string& path) const { return InputError(field_, path + ": " + what(), Message{}); }
 
  private:
-  struct FileTag {};
-  InputError(const std::string& path, const std::string& problem, FileTag)
-      : BadInput(path + ": " + problem), field_(path) {}
+  struct Message {};
+  InputError(const std::string& field, const std::string& message, Message) : BadInput(message), field_(field) {}
   std::string field_;
 };
 

@@ -1,9 +1,13 @@
 #pragma once
 
+#include "util/run_main.h"
+
+// The CLI's exit codes are the project's (util/run_main.h): 0 done, 1 the job ran and failed, 2 bad input.
+
 namespace skyshield::cli {
 
-inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailure = 1;   ///< the job ran and failed (e.g. a service died, a flight collided).
-inline constexpr int kExitBadInput = 2;  ///< malformed input: arguments, files, cases.
+using util::kExitBadInput;
+using util::kExitFailure;
+using util::kExitOk;
 
 }  // namespace skyshield::cli

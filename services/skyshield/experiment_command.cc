@@ -13,6 +13,7 @@
 
 #include "config/scenario_loader.h"
 #include "dds/codec.h"
+#include "dds/service_runtime.h"
 #include "dds/msg/skyshieldPubSubTypes.h"
 #include "dds/participant.h"
 #include "dds/qos_profiles.h"
@@ -344,10 +345,11 @@ void AddExperimentCommand(CLI::App& app) {
   cmd->add_option("-s,--scenario", options->scenario_path, "scenario file (text format)")->capture_default_str()->check(CLI::ExistingFile);
   cmd->add_option("--flights", options->flights, "flights per mode (default: the scenario's experiment.flights_per_mode)")
       ->check(CLI::Range(1, 1000));
-  cmd->add_option("--seed", options->seed, "seed of each mode's first flight; flight i uses seed + i (default: the scenario's)");
+  cmd->add_option("--seed", options->seed, "seed of each mode's first flight, 0 to 2^63-1; flight i uses seed + i (default: the scenario's)")
+      ->check(CLI::Range(std::uint64_t{0}, static_cast<std::uint64_t>(INT64_MAX)));
   cmd->add_option("--out", options->out_dir, "run directory (default: results/<UTC timestamp>)");
   cmd->add_option("--domain", options->domain_id, "DDS domain id of the flights")->check(CLI::Range(0, 232))->capture_default_str();
-  cmd->add_option("--qos", options->qos, "QoS: default, udp_only, discovery_client or an XML file")->capture_default_str();
+  dds::AddQosOption(*cmd, options->qos);
   cmd->add_flag("--real-time", options->real_time, "50 Hz wall clock instead of lockstep (a full canyon flight takes ~5 min)");
   cmd->add_option("--rt-priority", options->rt_priority, "run the services SCHED_FIFO at this priority (root)")->check(CLI::Range(0, 99));
   cmd->add_flag("--no-progress", *quiet, "no progress line");

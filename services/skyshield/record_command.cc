@@ -3,6 +3,7 @@
 #include "all_topic_readers.h"
 
 #include <chrono>
+#include <climits>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -20,6 +21,7 @@
 #include "dds/participant.h"
 #include "dds/qos_profiles.h"
 #include "dds/recording_codec.h"
+#include "dds/service_runtime.h"
 #include "dds/typed_endpoints.h"
 #include "exit_codes.h"
 #include "recording/recording_format.h"
@@ -254,13 +256,15 @@ void AddRecordCommand(CLI::App& app) {
   cmd->add_option("--drone-id", options->drone_id, "the run's drone (header; stop conditions)")
       ->capture_default_str()
       ->check([](const std::string& id) { return id.empty() || id.size() > 64 ? std::string("1 to 64 characters") : std::string(); });
-  cmd->add_option("--qos", options->qos, "QoS: default, udp_only, discovery_client or an XML file")->capture_default_str();
+  dds::AddQosOption(*cmd, options->qos);
   cmd->add_option("--duration-s", options->duration_s, "stop after this many seconds")->check(CLI::PositiveNumber);
   cmd->add_flag("--until-complete", options->until_complete,
-                "stop 1 s after a goal with plan_complete, or when the gateway reports its flight finished");
+                "stop 1 s after the first goal with plan_complete, or 300 ms after the gateway reports its flight "
+                "finished, whichever comes first");
   cmd->add_option("--mode", options->mode, "shield mode of the run (default: the scenario's)")
       ->check(CLI::IsMember({"learned", "restrictive"}));
-  cmd->add_option("--seed", options->seed, "simulation seed of the run (default: the scenario's)");
+  cmd->add_option("--seed", options->seed, "simulation seed of the run, 0 to 2^63-1 (default: the scenario's)")
+      ->check(CLI::Range(std::uint64_t{0}, static_cast<std::uint64_t>(INT64_MAX)));
   cmd->add_flag("--lockstep,!--real-time", options->lockstep, "how the run's services step (stored in the header for replay)");
   cmd->add_flag("--announce-ready", options->announce_ready,
                 "publish health as service 'record', ready once every loop topic has a writer (for a gateway's --wait-for)");

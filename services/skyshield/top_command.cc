@@ -10,6 +10,7 @@
 
 #include "dds/codec.h"
 #include "dds/health_publisher.h"
+#include "dds/service_runtime.h"
 #include "dds/msg/skyshieldPubSubTypes.h"
 #include "dds/participant.h"
 #include "dds/qos_profiles.h"
@@ -115,7 +116,7 @@ void AddTopCommand(CLI::App& app) {
   auto plain = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand("top", "Live view of the topics per drone: rates, latency, verdicts, fail-safes, bounds, health");
   cmd->add_option("--domain", options->domain_id, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 232));
-  cmd->add_option("--qos", options->qos, "QoS: default, udp_only, discovery_client or an XML file")->capture_default_str();
+  dds::AddQosOption(*cmd, options->qos);
   cmd->add_option("--drone-id", options->drone_id, "show only this drone");
   cmd->add_option("--duration-s", options->duration_s, "exit after this many seconds")->check(CLI::PositiveNumber);
   cmd->add_option("--interval-s", options->interval_s, "seconds per snapshot")->check(CLI::Range(0.01, 3600.0))->capture_default_str();

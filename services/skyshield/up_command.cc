@@ -6,8 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "exit_codes.h"
 #include "config/scenario_loader.h"
+#include "dds/service_runtime.h"
+#include "exit_codes.h"
 #include "local_stack.h"
 #include "mode_option.h"
 #include "util/signal_stop.h"
@@ -87,7 +88,7 @@ void AddUpCommand(CLI::App& app) {
   up->add_option("--seed", options->seed, "simulation seed (default: the scenario's)")->check(CLI::Range(int64_t{0}, INT64_MAX));
   up->add_option("--domain", options->stack.domain_id, "DDS domain id")->check(CLI::Range(0, 232))->capture_default_str();
   up->add_option("--drone-id", options->stack.drone_id, "drone id")->capture_default_str();
-  up->add_option("--qos", options->stack.qos, "default, udp_only, discovery_client or an XML file")->capture_default_str();
+  dds::AddQosOption(*up, options->stack.qos);
   up->add_flag("--lockstep,!--real-time", options->stack.lockstep, "lockstep (default) or 50 Hz real time");
   up->add_option("--rt-priority", options->stack.rt_priority, "run the services SCHED_FIFO at this priority (root)")
       ->check(CLI::Range(0, 99));

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -137,6 +138,18 @@ TEST(ScenarioLoaderTest, FileThatCannotBeReadNamesThePath) {
   } catch (const util::InputError& e) {
     EXPECT_EQ(e.field(), kScenarios + "does_not_exist.textproto");
     EXPECT_STREQ(e.what(), (kScenarios + "does_not_exist.textproto: does not exist").c_str());
+  }
+}
+
+TEST(ScenarioLoaderTest, AFieldErrorInAFileNamesTheFileAndTheField) {
+  const std::string path = ::testing::TempDir() + "/scenario_field_error.textproto";
+  std::ofstream(path) << "name: \"x\"\nshield { horizon_steps: 0 }\n";
+  try {
+    LoadScenarioFile(path);
+    ADD_FAILURE();
+  } catch (const util::InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(path + ": field '", 0), 0u) << e.what();
+    EXPECT_NE(e.field(), path);  // still the field's path
   }
 }
 

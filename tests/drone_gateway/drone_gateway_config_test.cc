@@ -1,5 +1,5 @@
 // The scenario → DroneGatewayConfig mapping and the scenario's simulated drone, on the shipped canyon scenario.
-#include "drone_gateway_config.h"
+#include "drone_gateway/drone_gateway_config.h"
 
 #include <cmath>
 

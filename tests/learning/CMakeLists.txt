@@ -14,13 +14,4 @@ skyshield_add_test(learning_test
 target_compile_definitions(learning_test PRIVATE
   SKYSHIELD_LEARNING_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden/learning")
 
-# The `skyshield dlu` sub-command's code lives in services/skyshield (wired into the CLI by that
-# service); it is compiled and tested here against a bare CLI::App.
-skyshield_add_test(dlu_command_test
-  SOURCES
-    dlu_command_test.cc
-    ${PROJECT_SOURCE_DIR}/services/skyshield/dlu_command.cc
-  DEPS skyshield::report CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_include_directories(dlu_command_test PRIVATE ${PROJECT_SOURCE_DIR}/services)
-
 skyshield_add_benchmark(learning_benchmark SOURCES learning_benchmark.cc DEPS skyshield::learning)

@@ -1,6 +1,6 @@
 // The scenario → MissionConfig mapping, on the shipped canyon scenario: the plan, and the world sample the
 // verifier builds its shield from (every wall, the footprint, the evaluation region).
-#include "mission_config.h"
+#include "mission/mission_config.h"
 
 #include <gtest/gtest.h>
 

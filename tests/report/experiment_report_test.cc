@@ -120,6 +120,25 @@ TEST(ExperimentReportTest, BadRunDirectoriesAreClearErrors) {
   // The exit codes of `skyshield report` on the same run directories: tests/skyshield/report_command_test.cc.
 }
 
+TEST(ExperimentPageTest, ComparesWithThePaperOnlyForThePapersCanyonAndExplainsNotApplicable) {
+  const std::string dir = MakeSyntheticRunDirectory("report_page_paper");
+  nlohmann::json summary = WriteExperimentReport(dir, LoadValidatedRecording).summary;
+  ASSERT_EQ(summary["scenario"], "canyon_small");
+  std::string page = RenderExperimentPage(summary);
+  EXPECT_EQ(page.find("paper, same measure"), std::string::npos);
+  EXPECT_NE(page.find("This is not the paper's canyon (scenario canyon_small)"), std::string::npos);
+  summary["scenario"] = "canyon";
+  page = RenderExperimentPage(summary);
+  EXPECT_NE(page.find("paper, same measure"), std::string::npos);
+  EXPECT_EQ(page.find("not the paper's canyon"), std::string::npos);
+  // An undefined quotient and an empty region are explained, not just printed as n/a.
+  summary["comparison"]["learned_over_restrictive"] = nullptr;
+  summary["modes"]["learned"]["canyon_safe_ratio"] = nullptr;
+  page = RenderExperimentPage(summary);
+  EXPECT_NE(page.find("the restrictive ratio is 0 or missing"), std::string::npos);
+  EXPECT_NE(page.find("no verdict of that mode fell into the evaluation region"), std::string::npos);
+}
+
 TEST(ExperimentPageTest, EscapesEverythingItQuotes) {
   EXPECT_EQ(HtmlEscape("<a href=\"x\">&'</a>"), "&lt;a href=&quot;x&quot;&gt;&amp;&#39;&lt;/a&gt;");
   const std::string dir = MakeSyntheticRunDirectory("report_escape");

@@ -3,7 +3,7 @@ skyshield_add_test(safety_verifier_test
   DEPS safety_verifier_core)
 
 # A synthetic run of the verifier (the live node's timing simulated), for the replay driver's tests here and for
-# `skyshield replay`'s tests and benchmark in tests/skyshield_tools.
+# `skyshield replay`'s tests and benchmark in tests/skyshield.
 add_library(safety_verifier_test_support STATIC synthetic_run.cc)
 target_include_directories(safety_verifier_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(safety_verifier_test_support PUBLIC safety_verifier_replay skyshield::config)

@@ -13,11 +13,6 @@ skyshield_add_test(sim_test
 target_compile_definitions(sim_test PRIVATE SKYSHIELD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The `skyshield fly` sub-command lives in services/skyshield (library skyshield_fly).
-skyshield_add_test(fly_command_test
-  SOURCES fly_command_test.cc
-  DEPS skyshield_fly)
-target_compile_definitions(fly_command_test PRIVATE SKYSHIELD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-
 skyshield_add_benchmark(sim_benchmark SOURCES sim_benchmark.cc DEPS skyshield::sim skyshield::config)
 target_compile_definitions(sim_benchmark PRIVATE SKYSHIELD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

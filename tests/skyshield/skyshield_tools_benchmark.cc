@@ -1,5 +1,5 @@
 // The tools' per-sample costs: recording codec (CDR ↔ loop sample) and the replay of one verifier step:
-//   build/tests/skyshield_tools/skyshield_tools_benchmark
+//   build/tests/skyshield/skyshield_tools_benchmark
 #include <benchmark/benchmark.h>
 
 #include "dds/recording_codec.h"
