@@ -66,12 +66,12 @@ TEST(ServiceExitCodes, ScenarioSyntaxErrorIsExitTwoNamingFileLineAndColumn) {
   }
 }
 
-TEST(ServiceExitCodes, InvalidScenarioIsExitTwoNamingTheField) {
+TEST(ServiceExitCodes, InvalidScenarioIsExitTwoNamingTheFileAndTheField) {
   const std::string path = WriteFile("invalid.textproto", "name: \"broken\"\n");  // mode, world, … missing
   for (const std::string& service : kServices) {
     const Outcome outcome = RunService(service, {"--scenario", path});
     EXPECT_EQ(outcome.status, 2) << service << ":\n" << outcome.output;
-    EXPECT_NE(outcome.output.find(service + ": field '"), std::string::npos) << service << ":\n" << outcome.output;
+    EXPECT_NE(outcome.output.find(service + ": " + path + ": field '"), std::string::npos) << service << ":\n" << outcome.output;
   }
 }
 
