@@ -6,6 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "util/number_text.h"
 #include "util/shape_text.h"
 
 namespace skyshield::control {
@@ -15,12 +16,6 @@ constexpr double kSymmetryTolerance = 1e-10;
 constexpr double kSemidefiniteTolerance = 1e-10;
 constexpr double kDefiniteTolerance = 1e-12;
 
-std::string Number(double value) {
-  std::ostringstream out;
-  out.precision(17);
-  out << value;
-  return out.str();
-}
 
 }  // namespace
 
@@ -44,7 +39,7 @@ void RequireSymmetric(const Eigen::Ref<const Eigen::MatrixXd>& m, const std::str
   }
   const double asymmetry = (m - m.transpose()).norm();
   if (asymmetry > kSymmetryTolerance * std::max(1.0, m.norm())) {
-    throw std::invalid_argument(what + " must be symmetric, ||M - M^T||_F = " + Number(asymmetry));
+    throw std::invalid_argument(what + " must be symmetric, ||M - M^T||_F = " + util::ExactNumberText(asymmetry));
   }
 }
 
@@ -57,7 +52,7 @@ void RequireSymmetricPositiveSemidefinite(const Eigen::Ref<const Eigen::MatrixXd
       Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(sym, Eigen::EigenvaluesOnly).eigenvalues()(0);
   if (lambda_min < -kSemidefiniteTolerance * std::max(1.0, m.norm())) {
     throw std::invalid_argument(what + " must be positive semidefinite, smallest eigenvalue " +
-                                Number(lambda_min));
+                                util::ExactNumberText(lambda_min));
   }
 }
 
@@ -72,7 +67,7 @@ void RequireSymmetricPositiveDefinite(const Eigen::Ref<const Eigen::MatrixXd>& m
       Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(sym, Eigen::EigenvaluesOnly).eigenvalues()(0);
   if (!(lambda_min > kDefiniteTolerance * m.norm())) {
     throw std::invalid_argument(what + " must be positive definite, smallest eigenvalue " +
-                                Number(lambda_min));
+                                util::ExactNumberText(lambda_min));
   }
 }
 

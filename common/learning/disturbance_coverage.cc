@@ -31,4 +31,10 @@ void CoverageCounts::Add(const State& w, const State& lower, const State& upper)
   if (all) ++inside_all;
 }
 
+void CoverageCounts::Merge(const CoverageCounts& other) {
+  steps += other.steps;
+  inside_all += other.inside_all;
+  for (int i = 0; i < kStateSize; ++i) inside[i] += other.inside[i];
+}
+
 }  // namespace skyshield::learning

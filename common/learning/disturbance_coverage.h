@@ -25,6 +25,8 @@ struct CoverageCounts {
   double Share(int dim) const;
   /// Counts one step: w against [lower, upper].
   void Add(const State& w, const State& lower, const State& upper);
+  /// Adds another sequence's counts (pooling flights).
+  void Merge(const CoverageCounts& other);
 };
 
 /// Coverage of one disturbance sequence.

@@ -4,17 +4,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "util/number_text.h"
+
 namespace skyshield::learning {
-namespace {
-
-std::string Num(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
-}
-
-}  // namespace
 
 const char* BoundsKindName(BoundsKind kind) {
   switch (kind) {
@@ -35,7 +27,7 @@ bool DisturbanceBounds::Contains(const State& w) const {
 void KSigmaCalibrationConfig::Validate() const {
   if (!(target_coverage > 0.0 && target_coverage < 1.0)) {
     throw std::invalid_argument("KSigmaCalibrationConfig: target_coverage must be in (0, 1), got " +
-                                Num(target_coverage));
+                                util::ExactNumberText(target_coverage));
   }
   if (window < 1) {
     throw std::invalid_argument("KSigmaCalibrationConfig: window must be >= 1, got " +
@@ -47,7 +39,7 @@ void KSigmaCalibrationConfig::Validate() const {
   }
   if (!std::isfinite(k_min) || !std::isfinite(k_max) || k_min <= 0.0 || k_max < k_min) {
     throw std::invalid_argument("KSigmaCalibrationConfig: need 0 < k_min <= k_max, got k_min = " +
-                                Num(k_min) + ", k_max = " + Num(k_max));
+                                util::ExactNumberText(k_min) + ", k_max = " + util::ExactNumberText(k_max));
   }
 }
 
@@ -68,14 +60,14 @@ void DluConfig::Validate() const {
     seen[d] = true;
   }
   if (!std::isfinite(k_sigma) || k_sigma <= 0.0) {
-    throw std::invalid_argument("DluConfig: k_sigma must be finite and > 0, got " + Num(k_sigma));
+    throw std::invalid_argument("DluConfig: k_sigma must be finite and > 0, got " + util::ExactNumberText(k_sigma));
   }
   for (int i = 0; i < kStateSize; ++i) {
     if (!std::isfinite(worst_case_lower(i)) || !std::isfinite(worst_case_upper(i)) ||
         worst_case_lower(i) > worst_case_upper(i)) {
       throw std::invalid_argument("DluConfig: worst-case envelope of " + std::string(kStateNames[i]) +
                                   " must be finite with lower <= upper, got [" +
-                                  Num(worst_case_lower(i)) + ", " + Num(worst_case_upper(i)) + "]");
+                                  util::ExactNumberText(worst_case_lower(i)) + ", " + util::ExactNumberText(worst_case_upper(i)) + "]");
     }
   }
   if (min_training_samples < 1) {
@@ -84,7 +76,7 @@ void DluConfig::Validate() const {
   }
   if (!std::isfinite(max_abs_value) || max_abs_value <= 0.0) {
     throw std::invalid_argument("DluConfig: max_abs_value must be finite and > 0, got " +
-                                Num(max_abs_value));
+                                util::ExactNumberText(max_abs_value));
   }
   if (log_capacity < 2 * horizon + 1) {
     throw std::invalid_argument("DluConfig: log_capacity must be >= 2 * horizon + 1 = " +

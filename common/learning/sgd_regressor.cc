@@ -5,31 +5,26 @@
 #include <sstream>
 #include <string>
 
+#include "util/number_text.h"
+
 namespace skyshield::learning {
 namespace {
 
 // sklearn _sgd_fast.pyx: MAX_DLOSS, the clip on the loss derivative.
 constexpr double kMaxDloss = 1e12;
 
-std::string Num(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
-}
-
 }  // namespace
 
 void SgdRegressorConfig::Validate() const {
   if (!std::isfinite(alpha) || alpha < 0.0) {
-    throw std::invalid_argument("SgdRegressorConfig: alpha must be finite and >= 0, got " + Num(alpha));
+    throw std::invalid_argument("SgdRegressorConfig: alpha must be finite and >= 0, got " + util::ExactNumberText(alpha));
   }
   if (!std::isfinite(eta0) || eta0 <= 0.0) {
-    throw std::invalid_argument("SgdRegressorConfig: eta0 must be finite and > 0, got " + Num(eta0));
+    throw std::invalid_argument("SgdRegressorConfig: eta0 must be finite and > 0, got " + util::ExactNumberText(eta0));
   }
   if (!std::isfinite(power_t) || power_t < 0.0) {
     throw std::invalid_argument("SgdRegressorConfig: power_t must be finite and >= 0, got " +
-                                Num(power_t));
+                                util::ExactNumberText(power_t));
   }
 }
 
@@ -44,7 +39,7 @@ SgdRegressor::SgdRegressor(int n_features, const SgdRegressorConfig& config) : c
 
 double SgdRegressor::InvscalingLearningRate(double eta0, double power_t, double t) {
   if (!(t >= 1.0)) {
-    throw std::invalid_argument("SgdRegressor::InvscalingLearningRate: t must be >= 1, got " + Num(t));
+    throw std::invalid_argument("SgdRegressor::InvscalingLearningRate: t must be >= 1, got " + util::ExactNumberText(t));
   }
   // sklearn: eta = eta0 / pow(t, power_t)
   return eta0 / std::pow(t, power_t);
@@ -60,7 +55,7 @@ void SgdRegressor::PartialFit(const Eigen::Ref<const Eigen::VectorXd>& x, double
                                 " features, expected " + std::to_string(coef_.size()));
   }
   if (!x.allFinite() || !std::isfinite(y)) {
-    throw std::invalid_argument("SgdRegressor::PartialFit: non-finite sample (y = " + Num(y) + ")");
+    throw std::invalid_argument("SgdRegressor::PartialFit: non-finite sample (y = " + util::ExactNumberText(y) + ")");
   }
   const double eta = NextLearningRate();
   // p = wᵀx + b with the weights before this step.
@@ -81,7 +76,7 @@ void SgdRegressor::PartialFit(const Eigen::Ref<const Eigen::VectorXd>& x, double
   }
   if (!next_coef.allFinite() || !std::isfinite(next_intercept)) {
     throw SgdDivergedError("SgdRegressor::PartialFit: floating-point overflow at step t = " +
-                           Num(t_) + " (learning rate " + Num(eta) +
+                           util::ExactNumberText(t_) + " (learning rate " + util::ExactNumberText(eta) +
                            "); scale the features or lower eta0");
   }
   coef_.swap(next_coef);

@@ -10,16 +10,6 @@
 
 namespace skyshield::metrics {
 
-namespace {
-
-void Merge(learning::CoverageCounts& into, const learning::CoverageCounts& from) {
-  into.steps += from.steps;
-  into.inside_all += from.inside_all;
-  for (int i = 0; i < learning::kStateSize; ++i) into.inside[i] += from.inside[i];
-}
-
-}  // namespace
-
 ModeSummary SummarizeMode(config::ShieldMode mode, const std::vector<const FlightAnalysis*>& flights, const XyRegion& region) {
   if (flights.empty()) throw std::invalid_argument(std::string("SummarizeMode: no flights for mode '") + config::ShieldModeName(mode) + "'");
   ModeSummary s;
@@ -45,9 +35,9 @@ ModeSummary SummarizeMode(config::ShieldMode mode, const std::vector<const Fligh
     }
     s.training_steps += f->training_steps;
     s.skipped_training_steps += f->skipped_training_steps;
-    Merge(s.coverage, f->coverage);
-    Merge(s.learned_coverage, f->learned_coverage);
-    Merge(s.worst_case_coverage, f->worst_case_coverage);
+    s.coverage.Merge(f->coverage);
+    s.learned_coverage.Merge(f->learned_coverage);
+    s.worst_case_coverage.Merge(f->worst_case_coverage);
     if (f->metrics.tracked_steps > 0) {
       tracking += f->metrics.tracking_error_m;
       ++tracking_flights;
