@@ -1,0 +1,3 @@
+skyshield_add_library(estimation
+  SOURCES linear_kalman_filter.cc axis_models.cc
+  DEPS skyshield::dynamics skyshield::util Eigen3::Eigen)
