@@ -67,4 +67,34 @@ LinearGaussianModel AttitudeLagAxis(double period_s, double time_constant_s, dou
   return m;
 }
 
+LinearGaussianModel AttitudeLagAirAxis(double period_s, double time_constant_s, double accel_per_attitude_mps2,
+                                       double air_correlation_time_s, double air_accel_std_mps2, double accel_std_mps2,
+                                       double attitude_std_rad, double measurement_std_m) {
+  RequirePositive(air_correlation_time_s, "air_correlation_time_s");
+  RequirePositive(air_accel_std_mps2, "air_accel_std_mps2");
+  const LinearGaussianModel lag =
+      AttitudeLagAxis(period_s, time_constant_s, accel_per_attitude_mps2, accel_std_mps2, attitude_std_rad, measurement_std_m);
+  // ṗ = v, v̇ = a_θ θ + a, θ̇ = (θ_c − θ)/τ, ȧ = −a/τ_a
+  dynamics::ContinuousLinearModel c;
+  c.A = Eigen::Matrix4d::Zero();
+  c.A(0, 1) = 1.0;
+  c.A(1, 2) = accel_per_attitude_mps2;
+  c.A(1, 3) = 1.0;
+  c.A(2, 2) = -1.0 / time_constant_s;
+  c.A(3, 3) = -1.0 / air_correlation_time_s;
+  c.B = Eigen::Vector4d(0.0, 0.0, 1.0 / time_constant_s, 0.0);
+  const dynamics::DiscreteLinearModel d = dynamics::DiscretizeZeroOrderHold(c, period_s);
+  LinearGaussianModel m;
+  m.F = d.A_d;
+  m.B = d.B_d;
+  m.Q = Eigen::MatrixXd::Zero(4, 4);
+  m.Q.topLeftCorner<3, 3>() = lag.Q;
+  // The exact one-step variance of an OU process: σ² (1 − e^{−2T/τ_a}).
+  m.Q(3, 3) = air_accel_std_mps2 * air_accel_std_mps2 * (1.0 - std::exp(-2.0 * period_s / air_correlation_time_s));
+  m.H = Eigen::RowVector4d(1.0, 0.0, 0.0, 0.0);
+  m.R = lag.R;
+  m.Validate();
+  return m;
+}
+
 }  // namespace skyshield::estimation

@@ -25,4 +25,17 @@ LinearGaussianModel WhiteNoiseAccelerationAxis(double period_s, double accel_std
 LinearGaussianModel AttitudeLagAxis(double period_s, double time_constant_s, double accel_per_attitude_mps2,
                                     double accel_std_mps2, double attitude_std_rad, double measurement_std_m);
 
+/// AttitudeLagAxis with the air's push as a fourth state: state [p, v, θ, a], input θ_c,
+///   ṗ = v,  v̇ = a_θ θ + a,  θ̇ = (θ_c − θ) / τ,  ȧ = −a / τ_a + white noise,
+/// the air's acceleration a a first-order Gauss–Markov (Ornstein–Uhlenbeck) process of correlation time τ_a and
+/// stationary standard deviation σ_air (the simulator's turbulence has this form, DESIGN §6). F and B are the exact
+/// zero-order-hold discretization; Q holds the exact per-step variance of a, σ_air² (1 − e^{−2T/τ_a}), on a alone
+/// (its integrated effect on p and v within the step is left to the white acceleration σ_a), σ_θ² on θ, and
+/// the white acceleration σ_a on [p, v] as in WhiteNoiseAccelerationAxis.
+/// @throws std::invalid_argument as AttitudeLagAxis, and unless air_correlation_time_s and air_accel_std_mps2
+///         are finite and > 0.
+LinearGaussianModel AttitudeLagAirAxis(double period_s, double time_constant_s, double accel_per_attitude_mps2,
+                                       double air_correlation_time_s, double air_accel_std_mps2, double accel_std_mps2,
+                                       double attitude_std_rad, double measurement_std_m);
+
 }  // namespace skyshield::estimation

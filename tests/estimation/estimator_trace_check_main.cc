@@ -22,7 +22,9 @@
 
 namespace {
 
+using skyshield::estimation::AttitudeLagAirAxis;
 using skyshield::estimation::AttitudeLagAxis;
+using skyshield::estimation::LinearGaussianModel;
 using skyshield::estimation::LinearKalmanFilter;
 
 struct Row {
@@ -94,12 +96,36 @@ int main(int argc, char** argv) {
     }
     std::printf("axis %s  alpha-beta (the simulator's): velocity error RMS %.1f mm/s, max %.1f mm/s\n", axis.name,
                 1e3 * alpha_beta.Rms(), 1e3 * alpha_beta.max_abs);
+    struct Variant {
+      std::string label;
+      LinearGaussianModel model;
+    };
+    std::vector<Variant> variants;
+    char label[160];
     for (const double accel_std : {0.1, 0.3, 1.0}) {
       for (const double attitude_std : {0.0005, 0.002}) {
-        LinearKalmanFilter f(AttitudeLagAxis(T, tau, axis.accel_per_attitude, accel_std, attitude_std, mocap));
+        std::snprintf(label, sizeof label, "attitude lag, sigma_a %.1f m/s^2, sigma_theta %.4f rad", accel_std, attitude_std);
+        variants.push_back({label, AttitudeLagAxis(T, tau, axis.accel_per_attitude, accel_std, attitude_std, mocap)});
+      }
+    }
+    // The air as a Gauss-Markov state, correlation time of the scenario's turbulence (0.2 s).
+    for (const double air_std : {0.1, 0.35, 1.0}) {
+      for (const double accel_std : {0.01, 0.1}) {
+        std::snprintf(label, sizeof label, "attitude lag + air state (tau_a 0.2 s, sigma_air %.2f), sigma_a %.2f, sigma_theta 0.0005",
+                      air_std, accel_std);
+        variants.push_back({label, AttitudeLagAirAxis(T, tau, axis.accel_per_attitude, 0.2, air_std, accel_std, 0.0005, mocap)});
+      }
+    }
+    for (const Variant& variant : variants) {
+      {
+        LinearKalmanFilter f(variant.model);
         const std::string p = std::string("meas_") + axis.name + "_m";
-        Eigen::Vector3d x0(rows[0].v.at(p), 0.0, 0.0);
-        f.Reset(x0, Eigen::Vector3d(mocap * mocap, 1e-4, 1e-4).asDiagonal());
+        const Eigen::Index n = variant.model.F.rows();
+        Eigen::VectorXd x0 = Eigen::VectorXd::Zero(n);
+        x0(0) = rows[0].v.at(p);
+        Eigen::VectorXd p0 = Eigen::VectorXd::Constant(n, 1e-4);
+        p0(0) = mocap * mocap;
+        f.Reset(x0, p0.asDiagonal());
         Errors kalman;
         for (size_t k = 1; k < rows.size(); ++k) {
           Eigen::VectorXd u(1);
@@ -110,8 +136,8 @@ int main(int argc, char** argv) {
           f.Update(z);
           if (rows[k].airborne) kalman.Add(f.state()(1) - rows[k].v.at(std::string("v") + axis.name + "_mps"));
         }
-        std::printf("axis %s  Kalman, attitude lag, sigma_a %.1f m/s^2, sigma_theta %.4f rad: RMS %.1f mm/s, max %.1f mm/s\n",
-                    axis.name, accel_std, attitude_std, 1e3 * kalman.Rms(), 1e3 * kalman.max_abs);
+        std::printf("axis %s  Kalman, %s: RMS %.1f mm/s, max %.1f mm/s\n", axis.name, variant.label.c_str(),
+                    1e3 * kalman.Rms(), 1e3 * kalman.max_abs);
       }
     }
   }

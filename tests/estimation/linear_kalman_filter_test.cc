@@ -194,5 +194,46 @@ TEST(AxisModels, TheLagModelIsTheExactDiscretizationOfItsODE) {
   EXPECT_NEAR(x1(0), p, 1e-14);
 }
 
+TEST(AxisModels, TheAirStateDecaysAsItsCorrelationTimeSaysAndPushesTheVelocity) {
+  const double T = 0.02, tau = 0.05, tau_a = 0.2, a = 9.81;
+  const LinearGaussianModel m = AttitudeLagAirAxis(T, tau, a, tau_a, 0.35, 0.1, 0.0, 0.001);
+  EXPECT_NEAR(m.F(3, 3), std::exp(-T / tau_a), 1e-14);
+  // With θ = θ_c = 0, v gains ∫ a0 e^{−s/τ_a} ds = a0 τ_a (1 − e^{−T/τ_a}).
+  const Eigen::Vector4d x1 = m.F * Eigen::Vector4d(0.0, 0.0, 0.0, 0.5);
+  EXPECT_NEAR(x1(1), 0.5 * tau_a * (1.0 - std::exp(-T / tau_a)), 1e-13);
+  EXPECT_NEAR(m.Q(3, 3), 0.35 * 0.35 * (1.0 - std::exp(-2.0 * T / tau_a)), 1e-15);
+  // The upper-left block is the lag model's.
+  const LinearGaussianModel lag = AttitudeLagAxis(T, tau, a, 0.1, 0.0, 0.001);
+  EXPECT_LT((m.F.topLeftCorner<3, 3>() - lag.F).norm(), 1e-13);
+  EXPECT_THROW(AttitudeLagAirAxis(T, tau, a, 0.0, 0.35, 0.1, 0.0, 0.001), std::invalid_argument);
+  EXPECT_THROW(AttitudeLagAirAxis(T, tau, a, tau_a, -0.35, 0.1, 0.0, 0.001), std::invalid_argument);
+}
+
+TEST(LinearKalmanFilter, ModellingTheAirBeatsTreatingItAsWhiteNoiseOnAPlantWithColouredAir) {
+  const double T = 0.02, tau = 0.05, tau_a = 0.2, g = 9.81, noise = 0.0003;
+  const LinearGaussianModel plant = AttitudeLagAirAxis(T, tau, g, tau_a, 0.35, 0.01, 0.0002, noise);
+  LinearKalmanFilter air(plant);
+  LinearKalmanFilter lag(AttitudeLagAxis(T, tau, g, 0.3, 0.0002, noise));
+  air.Reset(Eigen::Vector4d::Zero(), Eigen::Matrix4d::Identity() * 1e-6);
+  lag.Reset(Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity() * 1e-6);
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const Eigen::MatrixXd Lq = SqrtPsd(plant.Q);
+  Eigen::Vector4d x = Eigen::Vector4d::Zero();
+  double air_sq = 0.0, lag_sq = 0.0;
+  for (int k = 0; k < 5000; ++k) {
+    const Eigen::VectorXd u = Vec({0.02 * std::sin(0.05 * k)});
+    x = plant.F * x + plant.B * u + Lq * Eigen::Vector4d(normal(rng), normal(rng), normal(rng), normal(rng));
+    const Eigen::VectorXd z = Vec({x(0) + noise * normal(rng)});
+    air.Predict(u);
+    air.Update(z);
+    lag.Predict(u);
+    lag.Update(z);
+    air_sq += std::pow(air.state()(1) - x(1), 2);
+    lag_sq += std::pow(lag.state()(1) - x(1), 2);
+  }
+  EXPECT_LT(air_sq, lag_sq);
+}
+
 }  // namespace
 }  // namespace skyshield::estimation
