@@ -5,7 +5,9 @@
 #include "estimation/linear_kalman_filter.h"
 
 #include <cmath>
+#include <functional>
 #include <random>
+#include <vector>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -108,31 +110,54 @@ TEST(LinearKalmanFilter, IsConsistentOnTrajectoriesOfItsOwnModel) {
   }
 }
 
+/// A seeded run of `plant` (its own process noise) under the input u(k): the inputs, the measured positions
+/// and the true velocities.
+struct Trajectory {
+  std::vector<Eigen::VectorXd> u, z;
+  std::vector<double> v;
+};
+
+Trajectory Simulate(const LinearGaussianModel& plant, int steps, unsigned seed, const std::function<double(int)>& input) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const Eigen::Index n = plant.F.rows();
+  const Eigen::MatrixXd Lq = SqrtPsd(plant.Q);
+  const double noise = std::sqrt(plant.R(0, 0));
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+  Trajectory t;
+  for (int k = 0; k < steps; ++k) {
+    const Eigen::VectorXd u = Vec({input(k)});
+    Eigen::VectorXd w(n);
+    for (Eigen::Index i = 0; i < n; ++i) w(i) = normal(rng);
+    x = plant.F * x + plant.B * u + Lq * w;
+    t.u.push_back(u);
+    t.z.push_back(Vec({x(0) + noise * normal(rng)}));
+    t.v.push_back(x(1));
+  }
+  return t;
+}
+
+/// The velocity error RMS of a filter on `model` along `t` (fed the input only if the model has one).
+double VelocityErrorRms(const LinearGaussianModel& model, const Trajectory& t) {
+  LinearKalmanFilter f(model);
+  const Eigen::Index n = model.F.rows();
+  f.Reset(Eigen::VectorXd::Zero(n), Eigen::MatrixXd::Identity(n, n) * 1e-6);
+  double sum = 0.0;
+  for (size_t k = 0; k < t.v.size(); ++k) {
+    f.Predict(model.B.cols() > 0 ? t.u[k] : Eigen::VectorXd(0));
+    f.Update(t.z[k]);
+    sum += std::pow(f.state()(1) - t.v[k], 2);
+  }
+  return std::sqrt(sum / static_cast<double>(t.v.size()));
+}
+
 TEST(LinearKalmanFilter, TheAttitudeLagModelEstimatesVelocityBetterThanTheInputBlindTracker) {
   // The plant: the lag model with small noise, driven by a commanded attitude that steps every second.
   const double T = 0.02, tau = 0.05, g = 9.81, noise = 0.0005;
   const LinearGaussianModel plant = AttitudeLagAxis(T, tau, g, 0.1, 0.0005, noise);
-  LinearKalmanFilter lag(plant);
-  LinearKalmanFilter blind(WhiteNoiseAccelerationAxis(T, 2.0, noise));  // tuned for the manoeuvres' accelerations
-  lag.Reset(Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity() * 1e-6);
-  blind.Reset(Eigen::Vector2d::Zero(), Eigen::Matrix2d::Identity() * 1e-6);
-  std::mt19937_64 rng(7);
-  std::normal_distribution<double> normal(0.0, 1.0);
-  const Eigen::MatrixXd Lq = SqrtPsd(plant.Q);
-  Eigen::Vector3d x = Eigen::Vector3d::Zero();
-  double lag_sq = 0.0, blind_sq = 0.0;
-  for (int k = 0; k < 3000; ++k) {
-    const Eigen::VectorXd u = Vec({((k / 50) % 2 == 0 ? 0.05 : -0.05)});
-    x = plant.F * x + plant.B * u + Lq * Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
-    const Eigen::VectorXd z = Vec({x(0) + noise * normal(rng)});
-    lag.Predict(u);
-    lag.Update(z);
-    blind.Predict(Eigen::VectorXd(0));
-    blind.Update(z);
-    lag_sq += std::pow(lag.state()(1) - x(1), 2);
-    blind_sq += std::pow(blind.state()(1) - x(1), 2);
-  }
-  EXPECT_LT(std::sqrt(lag_sq / 3000), 0.5 * std::sqrt(blind_sq / 3000));
+  const Trajectory t = Simulate(plant, 3000, 7, [](int k) { return (k / 50) % 2 == 0 ? 0.05 : -0.05; });
+  // The input-blind tracker, tuned for the manoeuvres' accelerations.
+  EXPECT_LT(VelocityErrorRms(plant, t), 0.5 * VelocityErrorRms(WhiteNoiseAccelerationAxis(T, 2.0, noise), t));
 }
 
 TEST(LinearKalmanFilter, CovarianceStaysSymmetricPositiveDefinite) {
@@ -212,27 +237,8 @@ TEST(AxisModels, TheAirStateDecaysAsItsCorrelationTimeSaysAndPushesTheVelocity) 
 TEST(LinearKalmanFilter, ModellingTheAirBeatsTreatingItAsWhiteNoiseOnAPlantWithColouredAir) {
   const double T = 0.02, tau = 0.05, tau_a = 0.2, g = 9.81, noise = 0.0003;
   const LinearGaussianModel plant = AttitudeLagAirAxis(T, tau, g, tau_a, 0.35, 0.01, 0.0002, noise);
-  LinearKalmanFilter air(plant);
-  LinearKalmanFilter lag(AttitudeLagAxis(T, tau, g, 0.3, 0.0002, noise));
-  air.Reset(Eigen::Vector4d::Zero(), Eigen::Matrix4d::Identity() * 1e-6);
-  lag.Reset(Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity() * 1e-6);
-  std::mt19937_64 rng(11);
-  std::normal_distribution<double> normal(0.0, 1.0);
-  const Eigen::MatrixXd Lq = SqrtPsd(plant.Q);
-  Eigen::Vector4d x = Eigen::Vector4d::Zero();
-  double air_sq = 0.0, lag_sq = 0.0;
-  for (int k = 0; k < 5000; ++k) {
-    const Eigen::VectorXd u = Vec({0.02 * std::sin(0.05 * k)});
-    x = plant.F * x + plant.B * u + Lq * Eigen::Vector4d(normal(rng), normal(rng), normal(rng), normal(rng));
-    const Eigen::VectorXd z = Vec({x(0) + noise * normal(rng)});
-    air.Predict(u);
-    air.Update(z);
-    lag.Predict(u);
-    lag.Update(z);
-    air_sq += std::pow(air.state()(1) - x(1), 2);
-    lag_sq += std::pow(lag.state()(1) - x(1), 2);
-  }
-  EXPECT_LT(air_sq, lag_sq);
+  const Trajectory t = Simulate(plant, 5000, 11, [](int k) { return 0.02 * std::sin(0.05 * k); });
+  EXPECT_LT(VelocityErrorRms(plant, t), VelocityErrorRms(AttitudeLagAxis(T, tau, g, 0.3, 0.0002, noise), t));
 }
 
 }  // namespace
