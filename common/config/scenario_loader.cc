@@ -194,6 +194,9 @@ void ReadShield(const proto::Shield& s, shield::ShieldParams* out) {
     out->target_half_widths = FiniteVector(s.target_half_widths(), 6, p);
     for (int i = 0; i < 6; ++i) NonNegative(out->target_half_widths(i), IndexPath(p, i));
   }
+  if (s.has_estimate_error_sigmas()) {
+    out->estimate_error_sigmas = InClosed(s.estimate_error_sigmas(), 0.0, 100.0, JoinPath(path, "estimate_error_sigmas"));
+  }
 }
 
 // Strict convexity of a polygon given in either orientation (as zonotope::ConvexPrism demands),
@@ -347,14 +350,61 @@ void ReadSimulation(const proto::Simulation& s, sim::SimConfig* c, double* max_d
   if (s.has_mocap_noise_std_m())
     d.mocap_noise_std_m =
         InClosed(s.mocap_noise_std_m(), 0.0, 0.1, JoinPath(path, "mocap_noise_std_m"));
-  if (s.has_velocity_filter_accel_std_mps2())
-    d.velocity_filter_accel_std_mps2 = Positive(s.velocity_filter_accel_std_mps2(),
-                                                JoinPath(path, "velocity_filter_accel_std_mps2"));
+  if (s.has_velocity_filter_accel_std_mps2()) {
+    throw InputError(JoinPath(path, "velocity_filter_accel_std_mps2"),
+                     "moved: the estimator's σ_a is state_estimator.white_accel_std_mps2");
+  }
+  if (s.has_attitude_noise_std_rad())
+    d.attitude_noise_std_rad =
+        InClosed(s.attitude_noise_std_rad(), 0.0, 0.1, JoinPath(path, "attitude_noise_std_rad"));
   if (s.has_max_touchdown_speed_mps())
     d.max_touchdown_speed_mps =
         Positive(s.max_touchdown_speed_mps(), JoinPath(path, "max_touchdown_speed_mps"));
   if (s.has_max_duration_s())
     *max_duration_s = InClosed(s.max_duration_s(), 1e-3, 1e7, JoinPath(path, "max_duration_s"));
+}
+
+// The estimator's defaults follow what the scenario says of the sensors, the drone and the air.
+estimation::StateEstimatorConfig ReadStateEstimator(const proto::StateEstimator& e, const sim::SimConfig& sim) {
+  const std::string path = "state_estimator";
+  estimation::StateEstimatorConfig c;
+  switch (e.kind()) {
+    case proto::ESTIMATOR_KIND_UNSPECIFIED:
+    case proto::KALMAN:
+      c.kind = estimation::EstimatorKind::kKalman;
+      c.white_accel_std_mps2 = 0.1;
+      break;
+    case proto::ALPHA_BETA:
+      c.kind = estimation::EstimatorKind::kAlphaBeta;
+      c.white_accel_std_mps2 = 0.3;
+      break;
+    default:
+      throw InputError(JoinPath(path, "kind"), "unknown estimator kind " + std::to_string(e.kind()));
+  }
+  c.sample_period_s = sim.SubstepS() * sim.drone.mocap_period_substeps;
+  c.position_noise_std_m = e.has_position_noise_std_m()
+                               ? InClosed(e.position_noise_std_m(), 0.0, 0.1, JoinPath(path, "position_noise_std_m"))
+                               : sim.drone.mocap_noise_std_m;
+  c.attitude_noise_std_rad =
+      e.has_attitude_noise_std_rad()
+          ? InClosed(e.attitude_noise_std_rad(), 0.0, 0.1, JoinPath(path, "attitude_noise_std_rad"))
+          : sim.drone.attitude_noise_std_rad;
+  if (e.has_white_accel_std_mps2())
+    c.white_accel_std_mps2 = InClosed(e.white_accel_std_mps2(), 1e-6, 100.0, JoinPath(path, "white_accel_std_mps2"));
+  c.attitude_time_constant_s =
+      e.has_attitude_time_constant_s()
+          ? InClosed(e.attitude_time_constant_s(), 1e-4, 10.0, JoinPath(path, "attitude_time_constant_s"))
+          : sim.drone.attitude_time_constant_s;
+  if (e.has_attitude_process_std_rad())
+    c.attitude_process_std_rad =
+        InClosed(e.attitude_process_std_rad(), 0.0, 1.0, JoinPath(path, "attitude_process_std_rad"));
+  if (e.has_air_accel_std_mps2()) c.air_accel_std_mps2 = PositiveVec3(e.air_accel_std_mps2(), JoinPath(path, "air_accel_std_mps2"));
+  c.air_correlation_time_s =
+      e.has_air_correlation_time_s()
+          ? InClosed(e.air_correlation_time_s(), 1e-4, 100.0, JoinPath(path, "air_correlation_time_s"))
+          : sim.field.turbulence_correlation_time_s;
+  LibraryCheck(path, [&] { c.Validate(); });
+  return c;
 }
 
 mission::FlightPlanConfig ReadFlightPlan(const proto::FlightPlan& f, double rest_z_m) {
@@ -610,6 +660,7 @@ sim::FlightSetup Scenario::MakeFlightSetup() const {
   setup.plan = flight_plan;
   setup.lqr = lqr;
   setup.max_duration_s = max_duration_s;
+  setup.estimate_error_sigmas = shield.estimate_error_sigmas;
   if (has_worst_case_envelope) setup.envelope = worst_case_envelope;
   return setup;
 }
@@ -671,6 +722,7 @@ Scenario ScenarioFromProto(const proto::Scenario& s, bool require_envelope) {
   out.sim.world = ReadWorld(s.world());
   out.sim.field = ReadField(s.field());
   ReadSimulation(s.simulation(), &out.sim, &out.max_duration_s);
+  out.sim.estimator = ReadStateEstimator(s.state_estimator(), out.sim);
   LibraryCheck("simulation", [&] { out.sim.Validate(); });
 
   // The shield: its own section plus U, the footprint and the walls.

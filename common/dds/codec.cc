@@ -76,6 +76,7 @@ msg::State Encode(const loop::StateSample& s) {
   m.position_m(V3(s.x(0), s.x(1), s.x(2)));
   m.velocity_mps(V3(s.x(3), s.x(4), s.x(5)));
   m.attitude_rad(V3(s.attitude_rad));
+  m.position_std_m(V3(s.position_std_m));
   m.source(s.source == loop::StateSource::kSim     ? msg::STATE_SOURCE_SIM
            : s.source == loop::StateSource::kMocap ? msg::STATE_SOURCE_MOCAP
                                                    : msg::STATE_SOURCE_ONBOARD);
@@ -94,6 +95,7 @@ loop::StateSample Decode(const msg::State& m) {
   s.sim_time_s = m.sim_time_s();
   s.x << E3(m.position_m()), E3(m.velocity_mps());
   s.attitude_rad = E3(m.attitude_rad());
+  s.position_std_m = E3(m.position_std_m());
   s.source = m.source() == msg::STATE_SOURCE_MOCAP     ? loop::StateSource::kMocap
              : m.source() == msg::STATE_SOURCE_ONBOARD ? loop::StateSource::kOnboard
                                                        : loop::StateSource::kSim;

@@ -98,3 +98,32 @@ LinearGaussianModel AttitudeLagAirAxis(double period_s, double time_constant_s, 
 }
 
 }  // namespace skyshield::estimation
+
+namespace skyshield::estimation {
+
+LinearGaussianModel ThrustAirAxis(double period_s, double mass_kg, double air_correlation_time_s,
+                                  double air_accel_std_mps2, double accel_std_mps2, double measurement_std_m) {
+  RequirePositive(period_s, "period_s");
+  RequirePositive(mass_kg, "mass_kg");
+  RequirePositive(air_correlation_time_s, "air_correlation_time_s");
+  RequirePositive(air_accel_std_mps2, "air_accel_std_mps2");
+  RequirePositive(accel_std_mps2, "accel_std_mps2");
+  RequirePositive(measurement_std_m, "measurement_std_m");
+  // ṗ = v, v̇ = δf_T / m + a, ȧ = −a/τ_a
+  dynamics::ContinuousLinearModel c;
+  c.A = Eigen::Matrix3d{{0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}, {0.0, 0.0, -1.0 / air_correlation_time_s}};
+  c.B = Eigen::Vector3d(0.0, 1.0 / mass_kg, 0.0);
+  const dynamics::DiscreteLinearModel d = dynamics::DiscretizeZeroOrderHold(c, period_s);
+  LinearGaussianModel m;
+  m.F = d.A_d;
+  m.B = d.B_d;
+  m.Q = Eigen::MatrixXd::Zero(3, 3);
+  m.Q.topLeftCorner<2, 2>() = WhiteAccelerationCovariance(period_s, accel_std_mps2);
+  m.Q(2, 2) = air_accel_std_mps2 * air_accel_std_mps2 * (1.0 - std::exp(-2.0 * period_s / air_correlation_time_s));
+  m.H = Eigen::RowVector3d(1.0, 0.0, 0.0);
+  m.R = Eigen::MatrixXd::Constant(1, 1, measurement_std_m * measurement_std_m);
+  m.Validate();
+  return m;
+}
+
+}  // namespace skyshield::estimation

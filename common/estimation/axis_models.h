@@ -38,4 +38,14 @@ LinearGaussianModel AttitudeLagAirAxis(double period_s, double time_constant_s, 
                                        double air_correlation_time_s, double air_accel_std_mps2, double accel_std_mps2,
                                        double attitude_std_rad, double measurement_std_m);
 
+/// The vertical axis with the air's push as a Gauss–Markov state: state [p, v, a], input the thrust deviation
+/// δf_T = f_T − m g (N) of the hover linearization,
+///   ṗ = v,  v̇ = δf_T / m + a,  ȧ = −a / τ_a + white noise,
+/// discretized exactly (zero-order hold); Q as in AttitudeLagAirAxis (white acceleration σ_a on [p, v], the exact
+/// OU step variance σ_air² (1 − e^{−2T/τ_a}) on a); H = [1 0 0], R = σ_n². The ground effect's extra thrust and the
+/// tilt's loss of lift are pushes the air state absorbs.
+/// @throws std::invalid_argument unless every argument is finite and > 0.
+LinearGaussianModel ThrustAirAxis(double period_s, double mass_kg, double air_correlation_time_s,
+                                  double air_accel_std_mps2, double accel_std_mps2, double measurement_std_m);
+
 }  // namespace skyshield::estimation

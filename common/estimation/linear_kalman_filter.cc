@@ -79,9 +79,27 @@ void LinearKalmanFilter::Predict(const Eigen::VectorXd& u) {
 
 Eigen::VectorXd LinearKalmanFilter::Update(const Eigen::VectorXd& z) {
   RequireShape(z, model_.H.rows(), 1, "z");
-  const Eigen::MatrixXd& H = model_.H;
+  return UpdateChecked(z, model_.H, model_.R);
+}
+
+Eigen::VectorXd LinearKalmanFilter::Update(const Eigen::VectorXd& z, const Eigen::MatrixXd& H,
+                                           const Eigen::MatrixXd& R) {
+  const Eigen::Index p = H.rows();
+  if (p < 1) throw std::invalid_argument("Kalman filter: H must be p x n with p >= 1, got " + util::ShapeText(H));
+  RequireShape(H, p, model_.F.rows(), "H");
+  RequireShape(R, p, p, "R");
+  RequireShape(z, p, 1, "z");
+  RequireSymmetric(R, "R");
+  if (Eigen::LLT<Eigen::MatrixXd>(R).info() != Eigen::Success) {
+    throw std::invalid_argument("Kalman filter: R must be positive definite");
+  }
+  return UpdateChecked(z, H, R);
+}
+
+Eigen::VectorXd LinearKalmanFilter::UpdateChecked(const Eigen::VectorXd& z, const Eigen::MatrixXd& H,
+                                                  const Eigen::MatrixXd& R) {
   // S = H P⁻ Hᵀ + R,  K = P⁻ Hᵀ S⁻¹
-  const Eigen::MatrixXd S = H * P_ * H.transpose() + model_.R;
+  const Eigen::MatrixXd S = H * P_ * H.transpose() + R;
   const Eigen::LLT<Eigen::MatrixXd> S_llt(S);
   K_ = S_llt.solve(H * P_).transpose();
   // x̂ = x⁻ + K (z − H x⁻)
@@ -89,7 +107,7 @@ Eigen::VectorXd LinearKalmanFilter::Update(const Eigen::VectorXd& z) {
   x_ += K_ * innovation;
   // P = (I − K H) P⁻ (I − K H)ᵀ + K R Kᵀ
   const Eigen::MatrixXd I_KH = Eigen::MatrixXd::Identity(P_.rows(), P_.cols()) - K_ * H;
-  P_ = I_KH * P_ * I_KH.transpose() + K_ * model_.R * K_.transpose();
+  P_ = I_KH * P_ * I_KH.transpose() + K_ * R * K_.transpose();
   P_ = 0.5 * (P_ + P_.transpose());
   return innovation;
 }

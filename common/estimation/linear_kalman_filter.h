@@ -43,6 +43,12 @@ class LinearKalmanFilter {
   /// wrong size or a non-finite z (the estimate is left unchanged).
   Eigen::VectorXd Update(const Eigen::VectorXd& z);
 
+  /// One measurement z = H x + n, n ~ N(0, R), of a sensor other than the model's own (e.g. an attitude
+  /// sensor beside the position one); the same update with this H and R. Returns the innovation z − H x⁻.
+  /// @throws std::invalid_argument on a wrong size, a non-finite entry, or an R that is not symmetric
+  ///         positive definite (the estimate is left unchanged).
+  Eigen::VectorXd Update(const Eigen::VectorXd& z, const Eigen::MatrixXd& H, const Eigen::MatrixXd& R);
+
   const Eigen::VectorXd& state() const { return x_; }
   const Eigen::MatrixXd& covariance() const { return P_; }
   /// The gain K of the last Update (n × p; zero before the first).
@@ -50,6 +56,8 @@ class LinearKalmanFilter {
   const LinearGaussianModel& model() const { return model_; }
 
  private:
+  Eigen::VectorXd UpdateChecked(const Eigen::VectorXd& z, const Eigen::MatrixXd& H, const Eigen::MatrixXd& R);
+
   LinearGaussianModel model_;
   Eigen::VectorXd x_;
   Eigen::MatrixXd P_;

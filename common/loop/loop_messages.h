@@ -32,6 +32,9 @@ struct StateSample {
   double sim_time_s = 0.0;
   dynamics::State x = dynamics::State::Zero();
   Eigen::Vector3d attitude_rad = Eigen::Vector3d::Zero();
+  /// Standard deviation of the position estimate's error per axis, m (the estimator's covariance; DESIGN §3: the
+  /// shield grows the footprint by a multiple of it).
+  Eigen::Vector3d position_std_m = Eigen::Vector3d::Zero();
   StateSource source = StateSource::kSim;
   dynamics::Input applied = dynamics::Input::Zero();
   CommandSource applied_source = CommandSource::kNone;

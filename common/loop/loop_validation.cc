@@ -30,6 +30,9 @@ std::optional<std::string> CheckState(const StateSample& s, const std::string& d
   if (auto e = CheckDrone(s.drone_id, drone_id, limits)) return e;
   if (auto e = CheckMotion(s.x, limits, "state")) return e;
   if (!Within(s.attitude_rad, limits.max_abs_angle_rad)) return "attitude non-finite or out of range";
+  if (!Within(s.position_std_m, limits.max_position_std_m) || (s.position_std_m.array() < 0.0).any()) {
+    return "position_std_m non-finite, negative or out of range";
+  }
   if (!std::isfinite(s.sim_time_s) || s.sim_time_s < 0.0) return "sim_time_s non-finite or negative";
   if (!s.applied.allFinite() || (s.applied.array().abs() > 1e3).any()) return "applied input non-finite or out of range";
   return std::nullopt;

@@ -16,6 +16,7 @@ struct SampleLimits {
   double max_abs_velocity_mps = 100.0;
   double max_abs_angle_rad = 3.5;
   double max_abs_disturbance = 100.0;  ///< per-step bound magnitude (m or m/s per step)
+  double max_position_std_m = 1.0;     ///< the state's position estimate standard deviation
   size_t max_drone_id_length = 64;
   size_t max_obstacles = 256;
   size_t max_polygon_vertices = 64;

@@ -19,6 +19,7 @@ FlightAnalysis AnalyzeFlight(const FlightRun& run, const std::vector<loop::Timed
   a.metrics = ComputeFlightMetrics(samples, mission::FlightPlan(scenario.flight_plan).plan_length(), &timings);
   a.verify_time_us = std::move(timings.verify_time_us);
   a.loop_latency_ms = std::move(timings.loop_latency_ms);
+  a.estimate = MeasureEstimateAccuracy(samples, scenario.shield.estimate_error_sigmas);
   const sim::DisturbanceEnvelope& envelope = scenario.worst_case_envelope;
   uint64_t last_version = 0;
   for (const FlightStep& step : trace.steps) {

@@ -7,6 +7,7 @@
 #include "config/scenario.h"
 #include "learning/disturbance_coverage.h"
 #include "loop/loop_sample.h"
+#include "metrics/estimate_accuracy.h"
 #include "metrics/flight_metrics.h"
 #include "metrics/flight_trace.h"
 #include "metrics/safe_ratio_grid.h"
@@ -46,6 +47,9 @@ struct FlightAnalysis {
   learning::CoverageCounts coverage;
   learning::CoverageCounts learned_coverage;  ///< the steps whose bounds were LEARNED (the DLU's own figure)
   learning::CoverageCounts worst_case_coverage;
+  /// The state estimate against the truth (simulation only; no steps otherwise), κ = the scenario's
+  /// shield.estimate_error_sigmas.
+  EstimateAccuracy estimate;
   std::vector<double> verify_time_us;         ///< per command
   std::vector<double> loop_latency_ms;        ///< state stamp → command stamp, per command
   TimeSeries training_loss;                   ///< the loss of each training step (at the next proposal's time)

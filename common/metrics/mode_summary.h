@@ -31,6 +31,7 @@ struct ModeSummary {
   learning::CoverageCounts coverage;
   learning::CoverageCounts learned_coverage;
   learning::CoverageCounts worst_case_coverage;
+  EstimateAccuracy estimate;           ///< the state estimate against the truth, all flights
   double tracking_error_m = 0.0;       ///< mean of the RMS tracking errors of the flights that tracked any step; NaN if none
   double min_clearance_m = 0.0;        ///< smallest of the flights with truth; NaN if none had truth
   double verify_time_us_p50 = 0.0, verify_time_us_p99 = 0.0;    ///< over all commands of the mode

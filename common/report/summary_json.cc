@@ -32,6 +32,21 @@ nlohmann::json CoverageToJson(const learning::CoverageCounts& c) {
   return {{"steps", c.steps}, {"all_components", NumberOrNull(c.Share())}, {"per_component", per_component}};
 }
 
+nlohmann::json EstimateAccuracyToJson(const metrics::EstimateAccuracy& a) {
+  const auto vec = [](const Eigen::Vector3d& v) {
+    nlohmann::json out = nlohmann::json::array();
+    for (int i = 0; i < 3; ++i) out.push_back(NumberOrNull(v(i)));
+    return out;
+  };
+  const bool any = a.steps > 0;
+  return {{"steps", a.steps},
+          {"velocity_error_rms_mps", vec(a.VelocityErrorRms())},
+          {"velocity_error_max_mps", any ? vec(a.velocity_error_max_mps) : nlohmann::json(nullptr)},
+          {"position_error_rms_m", vec(a.PositionErrorRms())},
+          {"position_error_max_m", any ? vec(a.position_error_max_m) : nlohmann::json(nullptr)},
+          {"outside_footprint_margin_share", NumberOrNull(a.OutsideBoundShare())}};
+}
+
 nlohmann::json RegionRatioToJson(const metrics::SafeRatioGrid::RegionRatio& r) {
   return {{"mean_cell_safe_ratio", NumberOrNull(r.mean_ratio)},
           {"nonempty_cells", r.nonempty_cells},
@@ -54,6 +69,7 @@ nlohmann::json ModeSummaryToJson(const metrics::ModeSummary& s) {
           {"coverage_detail", CoverageToJson(s.coverage)},
           {"learned_coverage", CoverageToJson(s.learned_coverage)},
           {"worst_case_coverage", CoverageToJson(s.worst_case_coverage)},
+          {"state_estimate", EstimateAccuracyToJson(s.estimate)},
           {"tracking_error_m", NumberOrNull(s.tracking_error_m)},
           {"min_clearance_m", NumberOrNull(s.min_clearance_m)},
           {"verify_time_us_p50", s.verify_time_us_p50},
@@ -81,6 +97,7 @@ nlohmann::json FlightAnalysisToJson(const metrics::FlightAnalysis& f) {
   j["coverage"] = NumberOrNull(f.coverage.Share());
   j["learned_coverage"] = NumberOrNull(f.learned_coverage.Share());
   j["worst_case_coverage"] = NumberOrNull(f.worst_case_coverage.Share());
+  j["state_estimate"] = EstimateAccuracyToJson(f.estimate);
   return j;
 }
 

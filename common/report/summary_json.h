@@ -21,6 +21,9 @@ namespace skyshield::report {
 nlohmann::json FlightMetricsToJson(const metrics::FlightMetrics& metrics);
 /// {steps, all_components, per_component: [6]}; shares null where no step was counted.
 nlohmann::json CoverageToJson(const learning::CoverageCounts& coverage);
+/// The state estimate against the truth: velocity and position error RMS and max per axis, and the share of steps
+/// whose true position left the shield's grown footprint margin (nulls without truth).
+nlohmann::json EstimateAccuracyToJson(const metrics::EstimateAccuracy& accuracy);
 /// {mean_cell_safe_ratio, nonempty_cells, verdicts, safe_verdicts}.
 nlohmann::json RegionRatioToJson(const metrics::SafeRatioGrid::RegionRatio& region);
 /// One mode's object of summary.json "modes".

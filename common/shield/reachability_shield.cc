@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <exception>
 #include <optional>
 #include <stdexcept>
@@ -68,6 +69,7 @@ ReachabilityShield::ReachabilityShield(Eigen::MatrixXd A_d, Eigen::MatrixXd B_d,
   params_.Validate(state_dim(), input_dim());
 
   blocks_ = DecoupledStateBlocks(A_d_, B_d_);
+  footprint_ = params_.footprint_half_extents_m;
   positions_separable_ = true;
   for (const StateBlock& block : blocks_) {
     BlockModel model;
@@ -229,9 +231,18 @@ void ReachabilityShield::BuildRecoverableSets(size_t b) const {
   }
 }
 
+void ReachabilityShield::SetPositionUncertainty(const Eigen::Vector3d& position_std_m) noexcept {
+  if (!position_std_m.allFinite() || (position_std_m.array() < 0.0).any()) {
+    // Fail closed: an unknown estimate error is an unbounded footprint, which touches every obstacle.
+    footprint_.setConstant(std::numeric_limits<double>::infinity());
+    return;
+  }
+  footprint_ = params_.footprint_half_extents_m + params_.estimate_error_sigmas * position_std_m;
+}
+
 ReachabilityShield::PositionSet ReachabilityShield::PositionSetAt(int k) const {
   const auto ks = static_cast<size_t>(k);
-  const Eigen::Vector3d& footprint = params_.footprint_half_extents_m;
+  const Eigen::Vector3d& footprint = footprint_;
   if (positions_separable_) {
     PositionBox box;
     for (size_t b = 0; b < block_models_.size(); ++b) {

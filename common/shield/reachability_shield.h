@@ -45,6 +45,14 @@ class ReachabilityShield final : public SafetyFunction {
   SafetyVerdict Evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Ref<const Eigen::VectorXd>& delta_u,
                          const zonotope::Box& W) const noexcept override;
 
+  /// Grows the footprint of the following evaluations to footprint_half_extents_m + κ σ per axis (κ =
+  /// params().estimate_error_sigmas, σ the standard deviation of the position estimate's error): the proof is
+  /// about the estimated state, the walls are hit by the true one (DESIGN §3). A non-finite or negative σ fails
+  /// closed (an unbounded footprint: every verdict with an obstacle is unsafe). σ = 0 restores the footprint.
+  void SetPositionUncertainty(const Eigen::Vector3d& position_std_m) noexcept;
+  /// The footprint half extents in use, m.
+  const Eigen::Vector3d& footprint_half_extents_m() const { return footprint_; }
+
   const ShieldParams& params() const { return params_; }
   const std::vector<StateBlock>& blocks() const { return blocks_; }
   int state_dim() const { return static_cast<int>(A_d_.rows()); }
@@ -110,6 +118,7 @@ class ReachabilityShield final : public SafetyFunction {
   Eigen::MatrixXd A_d_;
   Eigen::MatrixXd B_d_;
   ShieldParams params_;
+  Eigen::Vector3d footprint_;  ///< footprint_half_extents_m grown by SetPositionUncertainty.
   std::vector<StateBlock> blocks_;
   std::vector<BlockModel> block_models_;
   bool positions_separable_ = false;  ///< every position coordinate in its own block.

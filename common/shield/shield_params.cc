@@ -1,5 +1,6 @@
 #include "shield/shield_params.h"
 
+#include <cmath>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -29,6 +30,10 @@ void ShieldParams::Validate(int state_dim, int input_dim) const {
   }
   if (!footprint_half_extents_m.allFinite() || (footprint_half_extents_m.array() < 0.0).any()) {
     throw std::invalid_argument("ShieldParams: footprint_half_extents_m must be finite and non-negative");
+  }
+  if (!std::isfinite(estimate_error_sigmas) || estimate_error_sigmas < 0.0) {
+    throw std::invalid_argument("ShieldParams: estimate_error_sigmas must be finite and >= 0, got " +
+                                std::to_string(estimate_error_sigmas));
   }
 }
 

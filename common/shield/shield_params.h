@@ -24,13 +24,19 @@ struct ShieldParams {
   std::vector<int> position_indices = {0, 1, 2};
   /// Half extents of the drone's axis-aligned footprint box around its centre, m (x, y, z).
   Eigen::Vector3d footprint_half_extents_m = Eigen::Vector3d(0.05, 0.05, 0.03);
+  /// κ: the footprint is grown by κ times the state's position estimate standard deviation per axis
+  /// (ReachabilityShield::SetPositionUncertainty), so that the obstacle test, which is about the estimated
+  /// state, covers the true position too (DESIGN §3). >= 0; default 4 (a Gaussian error leaves ±4σ with
+  /// probability 6e-5 per axis).
+  double estimate_error_sigmas = 4.0;
   /// The unsafe regions Obs of paper eq. (14).
   std::vector<zonotope::ConvexPrism> obstacles;
 
   /// Checks sizes and ranges against a model with `state_dim` states and `input_dim` inputs.
   /// @throws std::invalid_argument horizon_steps not in [1, 200]; target_half_widths of the wrong size,
   ///         negative or non-finite; deviation_input_box of the wrong dimension; position_indices not three
-  ///         distinct indices in range; footprint non-finite or negative.
+  ///         distinct indices in range; footprint non-finite or negative; estimate_error_sigmas non-finite or
+  ///         negative.
   void Validate(int state_dim, int input_dim) const;
 };
 

@@ -4,9 +4,8 @@ skyshield_add_library(sim
     prism_distance.cc
     world.cc
     disturbance_field.cc
-    alpha_beta_filter.cc
     sim_config.cc
     simulated_drone.cc
     disturbance_envelope.cc
     closed_loop_flight.cc
-  DEPS skyshield::mission skyshield::control skyshield::dynamics skyshield::zonotope Eigen3::Eigen)
+  DEPS skyshield::estimation skyshield::mission skyshield::control skyshield::dynamics skyshield::zonotope Eigen3::Eigen)

@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "dynamics/linear_model.h"
 
@@ -33,6 +34,44 @@ struct RegionAccumulator {
   }
 };
 
+// Accumulates EstimateErrors over the airborne steps.
+struct EstimateAccumulator {
+  double sigmas = 4.0;
+  std::int64_t steps = 0, outside = 0;
+  Eigen::Vector3d v_squares = Eigen::Vector3d::Zero(), p_squares = Eigen::Vector3d::Zero();
+  EstimateErrors result;
+  std::vector<double> w_p[3];
+
+  void Add(const FlightStepRecord& r) {
+    const Eigen::Vector3d e_p = (r.measured.head<3>() - r.true_state.head<3>()).cwiseAbs();
+    const Eigen::Vector3d e_v = (r.measured.tail<3>() - r.true_state.tail<3>()).cwiseAbs();
+    ++steps;
+    p_squares += e_p.cwiseAbs2();
+    v_squares += e_v.cwiseAbs2();
+    result.position_error_max_m = result.position_error_max_m.cwiseMax(e_p);
+    result.velocity_error_max_mps = result.velocity_error_max_mps.cwiseMax(e_v);
+    outside += (e_p.array() > sigmas * r.position_std_m.array()).any() ? 1 : 0;
+    for (int i = 0; i < 3; ++i) w_p[i].push_back(std::abs(r.measured_w(i)));
+  }
+  EstimateErrors Result() {
+    result.steps = steps;
+    if (steps == 0) return result;
+    const double n = static_cast<double>(steps);
+    result.velocity_error_rms_mps = (v_squares / n).cwiseSqrt();
+    result.position_error_rms_m = (p_squares / n).cwiseSqrt();
+    result.outside_margin_share = static_cast<double>(outside) / n;
+    for (int i = 0; i < 3; ++i) {
+      std::vector<double>& w = w_p[i];
+      std::sort(w.begin(), w.end());
+      result.position_w_max_m(i) = w.back();
+      // Nearest rank: the smallest value with at least 99.9 % of the values at or below it.
+      const auto rank = static_cast<size_t>(std::ceil(0.999 * static_cast<double>(w.size())));
+      result.position_w_p999_m(i) = w[std::max<size_t>(rank, 1) - 1];
+    }
+    return result;
+  }
+};
+
 }  // namespace
 
 void FlightSetup::Validate() const {
@@ -44,6 +83,10 @@ void FlightSetup::Validate() const {
                                 std::to_string(max_duration_s));
   }
   if (envelope) envelope->Validate();
+  if (!std::isfinite(estimate_error_sigmas) || estimate_error_sigmas < 0.0) {
+    throw std::invalid_argument("FlightSetup: estimate_error_sigmas must be finite and >= 0, got " +
+                                std::to_string(estimate_error_sigmas));
+  }
 }
 
 Controller MakeLqrController(const control::LqrBackupController& lqr) {
@@ -76,6 +119,8 @@ FlightSummary FlyClosedLoop(const FlightSetup& setup, std::uint64_t seed,
   FlightSummary summary;
   summary.plan_length = plan.plan_length();
   RegionAccumulator open_space, narrow_part;
+  EstimateAccumulator estimate;
+  estimate.sigmas = setup.estimate_error_sigmas;
   double tracking_squares = 0.0;
   std::int64_t tracking_steps = 0;
 
@@ -95,6 +140,7 @@ FlightSummary FlyClosedLoop(const FlightSetup& setup, std::uint64_t seed,
     record.step = step;
     record.time_s = t;
     record.measured = measurement.state;
+    record.position_std_m = measurement.position_std_m;
     record.true_state = drone.truth().state;
     record.plan = plan_step;
     record.command = controller(measurement, plan_step);
@@ -117,6 +163,7 @@ FlightSummary FlyClosedLoop(const FlightSetup& setup, std::uint64_t seed,
     if (!record.ground_contact && setup.envelope) {
       summary.envelope_check.Add(*setup.envelope, record.measured_w);
     }
+    if (!record.ground_contact) estimate.Add(record);
     if (plan_step.phase == mission::FlightPhase::kTraverse) {
       const double error = (record.true_state.head<3>() - plan_step.goal.head<3>()).norm();
       tracking_squares += error * error;
@@ -148,6 +195,7 @@ FlightSummary FlyClosedLoop(const FlightSetup& setup, std::uint64_t seed,
       tracking_steps > 0 ? std::sqrt(tracking_squares / static_cast<double>(tracking_steps)) : 0.0;
   summary.open_space = open_space.Result();
   summary.narrow_part = narrow_part.Result();
+  summary.estimate = estimate.Result();
   return summary;
 }
 

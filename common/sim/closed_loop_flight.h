@@ -27,9 +27,11 @@ struct FlightSetup {
   double max_duration_s = 900.0;
   /// When set, each measured w_t is checked against it (FlightSummary::envelope_check).
   std::optional<DisturbanceEnvelope> envelope;
+  /// κ of the shield's grown footprint (ShieldParams::estimate_error_sigmas), for EstimateErrors (>= 0).
+  double estimate_error_sigmas = 4.0;
 
-  /// @throws std::invalid_argument if sim, plan or lqr is invalid or max_duration_s is not finite
-  ///         and > 0.
+  /// @throws std::invalid_argument if sim, plan or lqr is invalid, max_duration_s is not finite
+  ///         and > 0, or estimate_error_sigmas is not finite and >= 0.
   void Validate() const;
 };
 
@@ -48,6 +50,8 @@ struct FlightStepRecord {
   double time_s = 0.0;
   /// x̂_t, the measurement the command was computed from.
   dynamics::State measured = dynamics::State::Zero();
+  /// σ̂ of the position estimate of `measured`, per axis, m.
+  Eigen::Vector3d position_std_m = Eigen::Vector3d::Zero();
   /// x_t, the true state then.
   dynamics::State true_state = dynamics::State::Zero();
   mission::PlanStep plan;
@@ -76,6 +80,21 @@ struct RegionDisturbance {
   Eigen::Vector3d true_accel_rms_mps2 = Eigen::Vector3d::Zero();
 };
 
+/// The state estimate x̂ against the true state over a flight's airborne steps, per axis x, y, z.
+struct EstimateErrors {
+  std::int64_t steps = 0;
+  Eigen::Vector3d velocity_error_rms_mps = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity_error_max_mps = Eigen::Vector3d::Zero();
+  Eigen::Vector3d position_error_rms_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d position_error_max_m = Eigen::Vector3d::Zero();
+  /// The position part of the measured w_t: maximum and 99.9th percentile (nearest rank) of |w_p|, m per step.
+  Eigen::Vector3d position_w_max_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d position_w_p999_m = Eigen::Vector3d::Zero();
+  /// Steps whose true position left x̂ ± κ σ̂ on some axis (κ = FlightSetup::estimate_error_sigmas, σ̂ the
+  /// estimator's position standard deviation), over steps.
+  double outside_margin_share = 0.0;
+};
+
 struct FlightSummary {
   /// The plan finished (landed) without collision.
   bool completed = false;
@@ -101,6 +120,8 @@ struct FlightSummary {
   RegionDisturbance narrow_part;
   /// Measured w_t of the airborne steps against FlightSetup::envelope (empty counts without one).
   EnvelopeCheck envelope_check;
+  /// The gateway's state estimate against the truth over the airborne steps (DESIGN §3, §6).
+  EstimateErrors estimate;
 };
 
 /// Flies the plan: the drone starts at rest on the floor at the plan's (x₀, y₀); each step the plan

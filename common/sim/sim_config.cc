@@ -37,12 +37,16 @@ void SimConfig::Validate() const {
                                 std::to_string(drone.mocap_period_substeps));
   }
   RequirePositive(drone.attitude_time_constant_s, "attitude_time_constant_s");
-  RequirePositive(drone.velocity_filter_accel_std_mps2, "velocity_filter_accel_std_mps2");
   RequirePositive(drone.max_touchdown_speed_mps, "max_touchdown_speed_mps");
   if (!std::isfinite(drone.mocap_noise_std_m) || drone.mocap_noise_std_m < 0.0) {
     throw std::invalid_argument("SimConfig: mocap_noise_std_m must be finite and >= 0, got " +
                                 std::to_string(drone.mocap_noise_std_m));
   }
+  if (!std::isfinite(drone.attitude_noise_std_rad) || drone.attitude_noise_std_rad < 0.0) {
+    throw std::invalid_argument("SimConfig: attitude_noise_std_rad must be finite and >= 0, got " +
+                                std::to_string(drone.attitude_noise_std_rad));
+  }
+  estimator.Validate();
   if (!drone.footprint_half_extents_m.allFinite() ||
       (drone.footprint_half_extents_m.array() <= 0.0).any()) {
     throw std::invalid_argument("SimConfig: footprint_half_extents_m must be finite and > 0");

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 
 #include "dynamics/quadrotor_params.h"
+#include "estimation/state_estimator.h"
 #include "sim/disturbance_field.h"
 #include "sim/world.h"
 
@@ -23,8 +24,9 @@ struct DroneSimConfig {
   int mocap_period_substeps = 2;
   /// Standard deviation of the motion-capture position noise per axis, m (>= 0): sub-millimetre.
   double mocap_noise_std_m = 3e-4;
-  /// σ_a of the α-β velocity tracker's model (AlphaBetaGainsFromTrackingIndex), m/s² (> 0).
-  double velocity_filter_accel_std_mps2 = 0.3;
+  /// Standard deviation of the attitude sensor's roll and pitch noise, rad (>= 0): the onboard attitude
+  /// estimate, sampled with the motion capture.
+  double attitude_noise_std_rad = 1e-3;
   /// A floor contact faster than this (downwards) is a crash, m/s (> 0).
   double max_touchdown_speed_mps = 0.5;
   /// Half extents of the drone's axis-aligned footprint box, m (> 0): the Crazyflie's 92 mm
@@ -37,6 +39,8 @@ struct SimConfig {
   /// The control period (one Step), s; the paper's 50 Hz.
   double control_period_s = 0.02;
   DroneSimConfig drone;
+  /// The gateway's state estimator (its sample_period_s is overridden by the motion capture's period).
+  estimation::StateEstimatorConfig estimator;
   DisturbanceFieldConfig field;
   World world{0.0, {}};
 
@@ -49,9 +53,9 @@ struct SimConfig {
   /// s.
   /// @throws std::invalid_argument if mocap_period_substeps < 1 or does not divide
   /// substeps_per_period.
-  /// @throws std::invalid_argument if attitude_time_constant_s, velocity_filter_accel_std_mps2 or
-  ///         max_touchdown_speed_mps is not finite and > 0, or mocap_noise_std_m is negative or
-  ///         non-finite.
+  /// @throws std::invalid_argument if attitude_time_constant_s or max_touchdown_speed_mps is not finite
+  ///         and > 0, or mocap_noise_std_m or attitude_noise_std_rad is negative or non-finite.
+  /// @throws std::invalid_argument if estimator is invalid (StateEstimatorConfig::Validate).
   /// @throws std::invalid_argument if footprint_half_extents_m is not finite and > 0.
   void Validate() const;
 };

@@ -11,20 +11,16 @@
 namespace skyshield::sim {
 namespace {
 
-// The α-β gains use at least this measurement noise (a noise-free setup would give α = 1, β = 2,
-// the marginally stable finite difference).
-constexpr double kMinFilterNoiseStdM = 1e-4;
-
 // The footprint within this of the floor touches it.
 constexpr double kTouchingM = 1e-9;
 
-AlphaBetaFilter MakeFilter(const SimConfig& c) {
+
+estimation::StateEstimator MakeEstimator(const SimConfig& c) {
   c.Validate();
-  const double period_s = c.SubstepS() * c.drone.mocap_period_substeps;
-  const double noise_m = std::max(c.drone.mocap_noise_std_m, kMinFilterNoiseStdM);
-  return AlphaBetaFilter(
-      AlphaBetaGainsFromTrackingIndex(c.drone.velocity_filter_accel_std_mps2, noise_m, period_s),
-      period_s);
+  estimation::StateEstimatorConfig e = c.estimator;
+  // The estimator's sample period is the motion capture's.
+  e.sample_period_s = c.SubstepS() * c.drone.mocap_period_substeps;
+  return estimation::StateEstimator(e, c.quadrotor);
 }
 
 }  // namespace
@@ -35,7 +31,8 @@ SimulatedDrone::SimulatedDrone(const SimConfig& config, const Eigen::Vector3d& s
       field_(config.field, config.world, SplitMix64(seed, 0)),
       model_(dynamics::DiscretizeHoverModel(config.quadrotor, config.control_period_s)),
       noise_(SplitMix64(seed, 1)),
-      filter_(MakeFilter(config)) {
+      attitude_noise_(SplitMix64(seed, 2)),
+      estimator_(MakeEstimator(config)) {
   if (!start_position_m.allFinite()) {
     throw std::invalid_argument("SimulatedDrone: start_position_m has a non-finite entry");
   }
@@ -60,9 +57,9 @@ SimulatedDrone::SimulatedDrone(const SimConfig& config, const Eigen::Vector3d& s
   truth_.on_ground = clearance.floor_clearance_m <= kTouchingM;
   truth_.ground_contact_in_step = truth_.on_ground;
   truth_.confinement = field_.Sample(start_position_m).confinement;
-  SampleMocap();
-  filter_.Reset(measurement_.state.head<3>());
-  measurement_.state.tail<3>().setZero();
+  SampleSensors();
+  estimator_.Reset(mocap_position_m_, attitude_sample_rad_);
+  Publish(0.0);
 }
 
 SimulatedDrone::Vector8 SimulatedDrone::Derivative(const Vector8& s, const dynamics::Input& u,
@@ -86,9 +83,20 @@ SimulatedDrone::Vector8 SimulatedDrone::Derivative(const Vector8& s, const dynam
   return d;
 }
 
-void SimulatedDrone::SampleMocap() {
+void SimulatedDrone::SampleSensors() {
   const double sigma = config_.drone.mocap_noise_std_m;
-  for (int i = 0; i < 3; ++i) measurement_.state(i) = s_(i) + sigma * noise_.Next();
+  for (int i = 0; i < 3; ++i) mocap_position_m_(i) = s_(i) + sigma * noise_.Next();
+  const double sigma_att = config_.drone.attitude_noise_std_rad;
+  for (int i = 0; i < 2; ++i) attitude_sample_rad_(i) = s_(6 + i) + sigma_att * attitude_noise_.Next();
+}
+
+void SimulatedDrone::Publish(double time_s) {
+  const estimation::StateEstimate& e = estimator_.estimate();
+  measurement_.time_s = time_s;
+  measurement_.state = e.state;
+  measurement_.attitude_rad = e.attitude_rad;
+  measurement_.position_std_m = e.position_std_m;
+  measurement_.mocap_position_m = mocap_position_m_;
 }
 
 Measurement SimulatedDrone::Step(const dynamics::Input& command) {
@@ -134,8 +142,8 @@ Measurement SimulatedDrone::Step(const dynamics::Input& command) {
     }
     field_.AdvanceTurbulence(h);
     if (k % config_.drone.mocap_period_substeps == 0) {
-      SampleMocap();
-      filter_.Update(measurement_.state.head<3>());
+      SampleSensors();
+      estimator_.Step(u, mocap_position_m_, attitude_sample_rad_);
     }
   }
   ++steps_;
@@ -154,9 +162,7 @@ Measurement SimulatedDrone::Step(const dynamics::Input& command) {
   truth_.floor_clearance_m = (s_(2) - half.z()) - config_.world.floor_z_m();
   truth_.confinement = field_.Sample(s_.head<3>()).confinement;
 
-  measurement_.time_s = time_s;
-  measurement_.state.tail<3>() = filter_.velocity();
-  measurement_.attitude_rad = s_.tail<2>();
+  Publish(time_s);
   return measurement_;
 }
 

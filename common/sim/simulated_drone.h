@@ -5,7 +5,7 @@
 
 #include "dynamics/linear_model.h"
 #include "dynamics/quadrotor_params.h"
-#include "sim/alpha_beta_filter.h"
+#include "estimation/state_estimator.h"
 #include "sim/disturbance_field.h"
 #include "sim/random_source.h"
 #include "sim/sim_config.h"
@@ -14,14 +14,18 @@
 
 namespace skyshield::sim {
 
-/// What a real setup measures: motion-capture position and an estimated velocity.
+/// What the gateway knows: its state estimate (estimation::StateEstimator) after the step's last sensor sample.
 struct Measurement {
   double time_s = 0.0;
-  /// [p̂; v̂]: p̂ the latest motion-capture sample (true position + N(0, σ_n² I)), v̂ the α-β tracker's
-  /// velocity (m, m/s).
+  /// [p̂; v̂], m and m/s: the Kalman filter's estimate, or for the α-β kind the latest motion-capture sample and
+  /// the tracker's velocity.
   dynamics::State state = dynamics::State::Zero();
-  /// Roll and pitch as the onboard estimator reports them (here: the true attitude), rad.
+  /// Roll and pitch of the estimate, rad.
   Eigen::Vector2d attitude_rad = Eigen::Vector2d::Zero();
+  /// Standard deviation of the position estimate's error per axis, m.
+  Eigen::Vector3d position_std_m = Eigen::Vector3d::Zero();
+  /// The latest motion-capture sample (true position + N(0, σ_n² I)), m.
+  Eigen::Vector3d mocap_position_m = Eigen::Vector3d::Zero();
 };
 
 enum class CollisionKind { kNone, kWall, kFloor };
@@ -72,11 +76,13 @@ struct Truth {
 /// the drone (z ≥ floor + h_z; a contact faster than max_touchdown_speed_mps is a crash) and the
 /// footprint box is tested against every wall (clearance ≤ 0 is a collision). A collided drone
 /// stays where it hit, motionless. Every mocap_period_substeps substeps the position is sampled
-/// with noise and fed to the α-β tracker (gains from AlphaBetaGainsFromTrackingIndex with σ_n
-/// floored at 0.1 mm, so that a noise-free setup keeps a well-damped tracker).
+/// with noise N(0, σ_n²) and the roll and pitch with noise N(0, σ_att²) (the onboard attitude estimate), and
+/// both are fed with the applied input to the gateway's estimator (estimation::StateEstimator, configured by
+/// SimConfig::estimator; its sample period is the motion capture's). The floor's push is not in the
+/// estimator's model: its air state absorbs it while the drone rests, and sheds it within about τ_a of take-off.
 ///
-/// Deterministic per seed: the turbulence and the measurement noise draw from two streams seeded
-/// with SplitMix64(seed, 0) and SplitMix64(seed, 1).
+/// Deterministic per seed: the turbulence, the position noise and the attitude noise draw from three streams
+/// seeded with SplitMix64(seed, 0), SplitMix64(seed, 1) and SplitMix64(seed, 2).
 class SimulatedDrone {
  public:
   /// Starts at rest at start_position_m with zero attitude.
@@ -106,13 +112,17 @@ class SimulatedDrone {
 
   Vector8 Derivative(const Vector8& s, const dynamics::Input& u,
                      Eigen::Vector3d* disturbance) const;
-  void SampleMocap();
+  void SampleSensors();
+  void Publish(double time_s);
 
   SimConfig config_;
   DisturbanceField field_;
   dynamics::DiscreteLinearModel model_;
   GaussianSource noise_;
-  AlphaBetaFilter filter_;
+  GaussianSource attitude_noise_;
+  estimation::StateEstimator estimator_;
+  Eigen::Vector3d mocap_position_m_ = Eigen::Vector3d::Zero();
+  Eigen::Vector2d attitude_sample_rad_ = Eigen::Vector2d::Zero();
   Vector8 s_ = Vector8::Zero();
   double rest_z_m_ = 0.0;
   std::int64_t steps_ = 0;

@@ -13,6 +13,7 @@ loop::StateSample SimBackend::Measure() const {
   loop::StateSample s;
   s.x = m.state;
   s.attitude_rad = Eigen::Vector3d(m.attitude_rad(0), m.attitude_rad(1), 0.0);
+  s.position_std_m = m.position_std_m;
   s.sim_time_s = m.time_s;
   s.source = loop::StateSource::kSim;
   return s;

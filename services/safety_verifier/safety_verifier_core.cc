@@ -197,6 +197,8 @@ void SafetyVerifierCore::ChooseCommand(const loop::StateSample& state, const dyn
     command.reason = unverifiable;
     return;
   }
+  // The walls are hit by the true position: grow the footprint by the estimate's error bound (DESIGN §3).
+  shield_->SetPositionUncertainty(state.position_std_m);
   const shield::ShieldDecision decision = replacement_->Decide(state.x, goal, proposal->u, W_);
   command.u = decision.command;
   command.source = decision.source == shield::CommandSource::kPolicy ? loop::CommandSource::kPolicy : loop::CommandSource::kBackup;

@@ -59,6 +59,18 @@ const char* CollisionName(sim::CollisionKind kind) {
   return "none";
 }
 
+nlohmann::json EstimateJson(const sim::EstimateErrors& e) {
+  const auto vec = [](const Eigen::Vector3d& v) { return nlohmann::json::array({v(0), v(1), v(2)}); };
+  return {{"steps", e.steps},
+          {"velocity_error_rms_mps", vec(e.velocity_error_rms_mps)},
+          {"velocity_error_max_mps", vec(e.velocity_error_max_mps)},
+          {"position_error_rms_m", vec(e.position_error_rms_m)},
+          {"position_error_max_m", vec(e.position_error_max_m)},
+          {"position_w_max_m", vec(e.position_w_max_m)},
+          {"position_w_p999_m", vec(e.position_w_p999_m)},
+          {"outside_footprint_margin_share", e.outside_margin_share}};
+}
+
 nlohmann::json SummaryJson(const config::Scenario& scenario, const FlyCommandOptions& options,
                            std::uint64_t seed, const sim::FlightSummary& s) {
   nlohmann::json ratio = nlohmann::json::array();
@@ -94,6 +106,7 @@ nlohmann::json SummaryJson(const config::Scenario& scenario, const FlyCommandOpt
            {{"open_space", RegionJson(s.open_space)},
             {"narrow_part", RegionJson(s.narrow_part)},
             {"narrow_to_open_ratio", ratio}}},
+          {"state_estimate", EstimateJson(s.estimate)},
           {"envelope",
            {{"steps", e.steps()},
             {"outside_steps", e.outside_steps()},

@@ -22,6 +22,7 @@ loop::StateSample AState() {
   s.sim_time_s = 2469.13578;
   s.x << 0.1, -0.2, 0.3, -0.4, 0.5, -0.6;
   s.attitude_rad << 0.01, -0.02, 3.1;
+  s.position_std_m << 1.5e-4, 2.5e-4, 3.5e-4;
   s.source = loop::StateSource::kMocap;
   s.applied << 0.31, -0.05, 0.07;
   s.applied_source = loop::CommandSource::kFailsafe;
@@ -148,6 +149,7 @@ void ExpectEqual(const loop::LoopSample& a, const loop::LoopSample& b) {
     EXPECT_EQ(s->sim_time_s, t.sim_time_s);
     EXPECT_EQ(s->x, t.x);
     EXPECT_EQ(s->attitude_rad, t.attitude_rad);
+    EXPECT_EQ(s->position_std_m, t.position_std_m);
     EXPECT_EQ(s->source, t.source);
     EXPECT_EQ(s->applied, t.applied);
     EXPECT_EQ(s->applied_source, t.applied_source);

@@ -1,5 +1,5 @@
 skyshield_add_test(estimation_test
-  SOURCES linear_kalman_filter_test.cc
+  SOURCES linear_kalman_filter_test.cc alpha_beta_filter_test.cc state_estimator_test.cc
   DEPS skyshield::estimation skyshield::sim)
 
 # Analysis tool (not a test): the attitude-lag Kalman filter against the simulator's α-β tracker on a

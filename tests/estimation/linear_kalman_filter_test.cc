@@ -14,7 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "estimation/axis_models.h"
-#include "sim/alpha_beta_filter.h"
+#include "estimation/alpha_beta_filter.h"
 
 namespace skyshield::estimation {
 namespace {
@@ -58,7 +58,7 @@ TEST(LinearKalmanFilter, WhiteNoiseAccelerationGainIsTheAlphaBetaTrackersForAnyT
         f.Predict(Eigen::VectorXd(0));
         f.Update(Vec({0.0}));
       }
-      const sim::AlphaBetaGains ab = sim::AlphaBetaGainsFromTrackingIndex(accel_std, noise_std, T);
+      const AlphaBetaGains ab = AlphaBetaGainsFromTrackingIndex(accel_std, noise_std, T);
       EXPECT_NEAR(f.gain()(0, 0), ab.alpha, 1e-9 * std::max(1.0, ab.alpha)) << accel_std << " " << noise_std;
       EXPECT_NEAR(f.gain()(1, 0) * T, ab.beta, 1e-9 * std::max(1.0, ab.beta)) << accel_std << " " << noise_std;
     }

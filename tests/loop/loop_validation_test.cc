@@ -117,5 +117,15 @@ TEST(AcceptStateTest, CountsEachRejectionUnderState) {
   EXPECT_TRUE(AcceptState(State(2), "cf1", gate, rejections));
 }
 
+TEST(CheckStateTest, RejectsABadPositionStandardDeviation) {
+  StateSample s = State(3);
+  s.position_std_m << 1e-4, 1e-4, 1e-4;
+  EXPECT_EQ(CheckState(s, "cf1"), std::nullopt);
+  for (const double bad : {kNaN, kInf, -1e-4, 2.0}) {
+    s.position_std_m(1) = bad;
+    EXPECT_NE(CheckState(s, "cf1"), std::nullopt) << bad;
+  }
+}
+
 }  // namespace
 }  // namespace skyshield::loop

@@ -243,6 +243,39 @@ TEST(ShieldParams, ValidatePreconditionsThrow) {
   p = good;
   p.footprint_half_extents_m(0) = -0.01;
   EXPECT_THROW(p.Validate(6, 3), std::invalid_argument);
+  p = good;
+  p.estimate_error_sigmas = -1.0;
+  EXPECT_THROW(p.Validate(6, 3), std::invalid_argument);
+  p.estimate_error_sigmas = kNaN;
+  EXPECT_THROW(p.Validate(6, 3), std::invalid_argument);
+}
+
+TEST(ReachabilityShield, ThePositionEstimateErrorGrowsTheFootprint) {
+  // Hovering with the footprint's edge 2 mm from a wall (y + 0.05 = 0.348 vs the wall at 0.35), W = 0: safe with
+  // an exact estimate; with σ_y = 1 mm and κ = 4 the grown footprint reaches 4 mm past the edge: unsafe.
+  ShieldParams params = DroneShieldParams();
+  params.obstacles.push_back(WallAtY(0.35));
+  params.estimate_error_sigmas = 4.0;
+  ReachabilityShield shield(DroneModel().A_d, DroneModel().B_d, params);
+  const Eigen::VectorXd x = Hovering(0.0, 0.298, 1.0);
+  const Box W = SymmetricW(0.0, 0.0);
+  EXPECT_TRUE(shield.Evaluate(x, Eigen::Vector3d::Zero(), W).safe);
+  shield.SetPositionUncertainty(Eigen::Vector3d(0.0, 0.001, 0.0));
+  EXPECT_EQ(shield.footprint_half_extents_m(), params.footprint_half_extents_m + Eigen::Vector3d(0.0, 0.004, 0.0));
+  SafetyVerdict verdict = shield.Evaluate(x, Eigen::Vector3d::Zero(), W);
+  EXPECT_FALSE(verdict.safe);
+  EXPECT_EQ(verdict.reason, SafetyReason::kObstacle);
+  EXPECT_EQ(verdict.step, 0);
+  // σ along x only does not reach the wall in y.
+  shield.SetPositionUncertainty(Eigen::Vector3d(0.001, 0.0, 0.0));
+  EXPECT_TRUE(shield.Evaluate(x, Eigen::Vector3d::Zero(), W).safe);
+  // A σ that is not a number fails closed; σ = 0 restores the footprint.
+  shield.SetPositionUncertainty(Eigen::Vector3d(kNaN, 0.0, 0.0));
+  EXPECT_FALSE(shield.Evaluate(Hovering(0.0, 0.0, 1.0), Eigen::Vector3d::Zero(), W).safe);
+  shield.SetPositionUncertainty(Eigen::Vector3d(0.0, -1e-3, 0.0));
+  EXPECT_FALSE(shield.Evaluate(Hovering(0.0, 0.0, 1.0), Eigen::Vector3d::Zero(), W).safe);
+  shield.SetPositionUncertainty(Eigen::Vector3d::Zero());
+  EXPECT_TRUE(shield.Evaluate(x, Eigen::Vector3d::Zero(), W).safe);
 }
 
 TEST(DecoupledStateBlocks, FindsPermutedBlocksAndRejectsBadShapes) {

@@ -5,7 +5,6 @@ skyshield_add_test(sim_test
     prism_distance_test.cc
     world_test.cc
     disturbance_field_test.cc
-    alpha_beta_filter_test.cc
     simulated_drone_test.cc
     disturbance_envelope_test.cc
     closed_loop_flight_test.cc

@@ -25,6 +25,7 @@ SimConfig CalmConfig() {
   c.field.wall_turbulence_std_mps2.setZero();
   c.field.ground_effect = false;
   c.drone.mocap_noise_std_m = 0.0;
+  c.drone.attitude_noise_std_rad = 0.0;
   return c;
 }
 
@@ -142,17 +143,32 @@ TEST(SimulatedDroneTest, DeterministicPerSeed) {
 TEST(SimulatedDroneTest, MotionCaptureNoiseHasTheConfiguredStandardDeviation) {
   SimConfig c = CalmConfig();
   c.drone.mocap_noise_std_m = 3e-4;
-  SimulatedDrone drone(c, Eigen::Vector3d(0.0, 0.0, 0.5), 4);
-  double sum2 = 0.0, velocity2 = 0.0;
-  const int n = 20000;
-  for (int k = 0; k < n; ++k) {
-    const Measurement m = drone.Step(c.quadrotor.HoverInput());
-    sum2 += (m.state.head<3>() - drone.truth().state.head<3>()).squaredNorm();
-    velocity2 += m.state.tail<3>().squaredNorm();
+  c.estimator.position_noise_std_m = 3e-4;
+  for (const estimation::EstimatorKind kind : {estimation::EstimatorKind::kKalman, estimation::EstimatorKind::kAlphaBeta}) {
+    SCOPED_TRACE(estimation::EstimatorKindName(kind));
+    c.estimator.kind = kind;
+    SimulatedDrone drone(c, Eigen::Vector3d(0.0, 0.0, 0.5), 4);
+    double sample2 = 0.0, estimate2 = 0.0, velocity2 = 0.0;
+    const int n = 20000;
+    for (int k = 0; k < n; ++k) {
+      const Measurement m = drone.Step(c.quadrotor.HoverInput());
+      sample2 += (m.mocap_position_m - drone.truth().state.head<3>()).squaredNorm();
+      estimate2 += (m.state.head<3>() - drone.truth().state.head<3>()).squaredNorm();
+      velocity2 += m.state.tail<3>().squaredNorm();
+    }
+    EXPECT_NEAR(std::sqrt(sample2 / (3 * n)), 3e-4, 3e-4 * 0.02);
+    if (kind == estimation::EstimatorKind::kKalman) {
+      // The filter's position is better than one sample, and as good as its covariance says (±20 %).
+      const double rms = std::sqrt(estimate2 / (3 * n));
+      EXPECT_LT(rms, 0.7 * 3e-4);
+      const Eigen::Vector3d predicted = drone.measurement().position_std_m;
+      EXPECT_NEAR(rms, predicted.norm() / std::sqrt(3.0), 0.2 * rms);
+    } else {
+      EXPECT_EQ(estimate2, sample2);  // the α-β estimate's position is the raw sample
+    }
+    // The velocity at hover: a few mm/s of noise.
+    EXPECT_LT(std::sqrt(velocity2 / (3 * n)), 0.006);
   }
-  EXPECT_NEAR(std::sqrt(sum2 / (3 * n)), 3e-4, 3e-4 * 0.02);
-  // The α-β velocity at hover: a few mm/s of noise.
-  EXPECT_LT(std::sqrt(velocity2 / (3 * n)), 0.004);
 }
 
 TEST(SimulatedDroneTest, SaturatesTheCommandIntoU) {

@@ -1,4 +1,4 @@
-#include "sim/alpha_beta_filter.h"
+#include "estimation/alpha_beta_filter.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <tuple>
 
-namespace skyshield::sim {
+namespace skyshield::estimation {
 namespace {
 
 // The steady-state Kalman gain of x_{k+1} = F x_k + w, z = H x + n for the discrete white-noise
@@ -93,4 +93,4 @@ TEST(AlphaBetaFilterTest, ThrowsOutsideTheStabilityRegionOrOnBadInput) {
 }
 
 }  // namespace
-}  // namespace skyshield::sim
+}  // namespace skyshield::estimation

@@ -1,10 +1,10 @@
-#include "sim/alpha_beta_filter.h"
+#include "estimation/alpha_beta_filter.h"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-namespace skyshield::sim {
+namespace skyshield::estimation {
 
 AlphaBetaGains AlphaBetaGainsFromTrackingIndex(double process_accel_std_mps2,
                                                double measurement_std_m, double period_s) {
@@ -57,4 +57,4 @@ void AlphaBetaFilter::Update(const Eigen::Vector3d& z) {
   velocity_ += (gains_.beta / period_s_) * residual;
 }
 
-}  // namespace skyshield::sim
+}  // namespace skyshield::estimation

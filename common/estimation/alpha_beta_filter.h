@@ -5,7 +5,7 @@
 // The velocity estimate from motion-capture positions (DESIGN §6: "a velocity estimate as a real
 // setup would give"): a constant-gain α-β tracker per axis.
 
-namespace skyshield::sim {
+namespace skyshield::estimation {
 
 /// Gains of the α-β tracker.
 struct AlphaBetaGains {
@@ -55,4 +55,4 @@ class AlphaBetaFilter {
   Eigen::Vector3d velocity_ = Eigen::Vector3d::Zero();
 };
 
-}  // namespace skyshield::sim
+}  // namespace skyshield::estimation
