@@ -7,6 +7,7 @@ skyshield_add_library(learning
     dlu_samples.cc
     dlu_config.cc
     disturbance_coverage.cc
+    window_validity.cc
     k_sigma_calibrator.cc
     disturbance_learning_unit.cc
     gaussian_mlp_policy.cc

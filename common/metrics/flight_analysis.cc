@@ -48,6 +48,7 @@ FlightAnalysis AnalyzeFlight(const FlightRun& run, const std::vector<loop::Timed
     }
   }
   a.canyon = a.grid.InRegion(EvaluationRegionOf(scenario));
+  a.validity = MeasureVerdictValidity(trace, scenario.shield.horizon_steps, scenario);
   return a;
 }
 

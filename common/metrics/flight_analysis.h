@@ -10,9 +10,10 @@
 #include "metrics/flight_metrics.h"
 #include "metrics/flight_trace.h"
 #include "metrics/safe_ratio_grid.h"
+#include "metrics/verdict_validity.h"
 
 // The experiment's measures of one flight (paper §VI, DESIGN §7), computed from its recording alone: the
-// safe-ratio grid of its verdicts, bounds coverage of the measured disturbance, training progress and timings.
+// safe-ratio grid of its verdicts, bounds coverage of the measured disturbance, verdict validity, training progress and timings.
 // mode_summary.h combines the flights of one shield mode.
 
 namespace skyshield::metrics {
@@ -46,6 +47,8 @@ struct FlightAnalysis {
   learning::CoverageCounts coverage;
   learning::CoverageCounts learned_coverage;  ///< the steps whose bounds were LEARNED (the DLU's own figure)
   learning::CoverageCounts worst_case_coverage;
+  /// Safe verdicts whose next N measured w_k all lay in the box they used (DESIGN §3), per region.
+  RegionValidity validity;
   std::vector<double> verify_time_us;         ///< per command
   std::vector<double> loop_latency_ms;        ///< state stamp → command stamp, per command
   TimeSeries training_loss;                   ///< the loss of each training step (at the next proposal's time)

@@ -38,6 +38,7 @@ ModeSummary SummarizeMode(config::ShieldMode mode, const std::vector<const Fligh
     s.coverage.Merge(f->coverage);
     s.learned_coverage.Merge(f->learned_coverage);
     s.worst_case_coverage.Merge(f->worst_case_coverage);
+    s.validity.Merge(f->validity);
     if (f->metrics.tracked_steps > 0) {
       tracking += f->metrics.tracking_error_m;
       ++tracking_flights;

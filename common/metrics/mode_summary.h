@@ -9,7 +9,7 @@
 #include "metrics/safe_ratio_grid.h"
 
 // The experiment's measures of one shield mode (paper §VI, DESIGN §7): its flights' verdicts in one grid (the
-// paper's canyon safe ratio), coverage, training, tracking and timings. report/summary_json.h writes it into
+// paper's canyon safe ratio), coverage, verdict validity, training, tracking and timings. report/summary_json.h writes it into
 // summary.json; `skyshield experiment` prints from it.
 
 namespace skyshield::metrics {
@@ -31,6 +31,8 @@ struct ModeSummary {
   learning::CoverageCounts coverage;
   learning::CoverageCounts learned_coverage;
   learning::CoverageCounts worst_case_coverage;
+  /// Verdict validity of all flights' safe verdicts, per region (verdict_validity.h).
+  RegionValidity validity;
   double tracking_error_m = 0.0;       ///< mean of the RMS tracking errors of the flights that tracked any step; NaN if none
   double min_clearance_m = 0.0;        ///< smallest of the flights with truth; NaN if none had truth
   double verify_time_us_p50 = 0.0, verify_time_us_p99 = 0.0;    ///< over all commands of the mode

@@ -108,6 +108,23 @@ void WriteModeTable(std::ostream& html, const nlohmann::json& summary, const std
     return std::to_string(m.at("skipped_training_steps").get<long long>());
   });
   row("bounds coverage of measured w_k", [](const std::string&, const nlohmann::json& m) { return FormatPercent(m.at("coverage")); });
+  // DESIGN §3: the proof of a safe verdict at k assumes all of w_k … w_{k+N−1} in the box it used.
+  const auto validity = [](const char* region) {
+    return [region](const std::string&, const nlohmann::json& m) {
+      const nlohmann::json& v = m.at("verdict_validity_detail").at(region);
+      return FormatPercent(v.at("validity")) + " of " + std::to_string(v.at("valid").get<long long>() + v.at("invalid").get<long long>());
+    };
+  };
+  row("verdict validity: safe verdicts whose next N measured w_k all lay in their box, whole flight", validity("whole_flight"));
+  row("verdict validity, open space", validity("open_space"));
+  row("verdict validity, narrow part", validity("narrow_part"));
+  row("safe verdicts undecidable (window not fully observed)", [](const std::string&, const nlohmann::json& m) {
+    return std::to_string(m.at("verdict_validity_detail").at("whole_flight").at("undecidable").get<long long>());
+  });
+  row("per-value miss rate (measured / implied by validity)", [](const std::string&, const nlohmann::json& m) {
+    const nlohmann::json& v = m.at("verdict_validity_detail").at("whole_flight");
+    return FormatNumber(v.at("per_value_miss_rate"), "%.2e") + " / " + FormatNumber(v.at("implied_per_value_miss_rate"), "%.2e");
+  });
   row("tracking error RMS", [](const std::string&, const nlohmann::json& m) { return FormatNumber(m.at("tracking_error_m"), "%.1f cm", 100.0); });
   row("smallest wall clearance", [](const std::string&, const nlohmann::json& m) { return FormatNumber(m.at("min_clearance_m"), "%.1f cm", 100.0); });
   row("verify time p50 / p99", [](const std::string&, const nlohmann::json& m) {
@@ -157,7 +174,7 @@ void WriteFlightRow(std::ostream& html, const nlohmann::json& f) {
   const std::string recording = HtmlEscape(f.at("recording").get<std::string>());
   if (!f.at("usable").get<bool>()) {
     html << "<tr><td>" << HtmlEscape(f.at("mode").get<std::string>()) << " " << f.at("index").get<int>() + 1 << "</td><td>"
-         << f.at("seed").get<unsigned long long>() << "</td><td colspan=\"9\"><b>not usable:</b> "
+         << f.at("seed").get<unsigned long long>() << "</td><td colspan=\"10\"><b>not usable:</b> "
          << HtmlEscape(f.at("problem").get<std::string>()) << "</td><td>" << recording << "</td></tr>\n";  // it may not exist
     return;
   }
@@ -169,7 +186,8 @@ void WriteFlightRow(std::ostream& html, const nlohmann::json& f) {
        << "</td><td>" << (f.at("collided").get<bool>() ? "<b>yes</b>" : "no") << "</td><td>"
        << FormatPercent(f.at("canyon_safe_ratio")) << "</td><td>" << FormatPercent(f.at("safe_share")) << "</td><td>"
        << f.at("training_steps").get<long long>() << "</td><td>" << f.at("skipped_training_steps").get<long long>()
-       << "</td><td>" << FormatPercent(f.at("coverage")) << "</td><td>" << FormatNumber(f.at("tracking_error_m"), "%.1f cm", 100.0)
+       << "</td><td>" << FormatPercent(f.at("coverage")) << "</td><td>" << FormatPercent(f.at("verdict_validity"))
+       << "</td><td>" << FormatNumber(f.at("tracking_error_m"), "%.1f cm", 100.0)
        << "</td><td>" << FormatNumber(f.at("duration_s"), "%.0f s") << "</td><td><a href=\"" << recording << "\">" << recording
        << "</a>" << flags << "</td></tr>\n";
 }
@@ -178,7 +196,7 @@ void WriteFlightRow(std::ostream& html, const nlohmann::json& f) {
 void WriteFlightTable(std::ostream& html, const nlohmann::json& summary) {
   html << "<h2>Flights</h2>\n<table>\n<tr><th>flight</th><th>seed</th><th>completed</th><th>collided</th>"
        << "<th>canyon safe ratio</th><th>safe share</th><th>training steps</th><th>skipped</th><th>coverage</th>"
-       << "<th>tracking RMS</th><th>duration</th><th>recording</th></tr>\n";
+       << "<th>verdict validity</th><th>tracking RMS</th><th>duration</th><th>recording</th></tr>\n";
   for (const nlohmann::json& f : summary.at("flights")) WriteFlightRow(html, f);
   html << "</table>\n";
 }

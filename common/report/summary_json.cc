@@ -32,6 +32,39 @@ nlohmann::json CoverageToJson(const learning::CoverageCounts& c) {
   return {{"steps", c.steps}, {"all_components", NumberOrNull(c.Share())}, {"per_component", per_component}};
 }
 
+nlohmann::json ValidityToJson(const learning::ValidityCounts& c) {
+  nlohmann::json missed = nlohmann::json::array();
+  for (int i = 0; i < learning::kStateSize; ++i) {
+    missed.push_back(c.decided() > 0 ? nlohmann::json(static_cast<double>(c.missed[i]) / static_cast<double>(c.decided()))
+                                     : nlohmann::json(nullptr));
+  }
+  // The values of one window (6 N), as counted: the implied rate is the per-value miss rate that would give
+  // this validity with independent values.
+  const int values_per_window = c.decided() > 0 ? static_cast<int>(c.values_checked / c.decided()) : 0;
+  return {{"validity", NumberOrNull(c.Validity())},
+          {"safe_verdicts", c.verdicts},
+          {"valid", c.valid},
+          {"invalid", c.invalid},
+          {"undecidable", c.undecidable()},
+          {"undecidable_share", NumberOrNull(c.UndecidableShare())},
+          {"undecidable_reasons",
+           {{"end_of_flight", c.undecidable_end},
+            {"missing_state", c.undecidable_missing},
+            {"ground_contact", c.undecidable_ground},
+            {"unknown_box", c.undecidable_unknown_box}}},
+          {"missed_per_component", missed},
+          {"per_value_miss_rate", NumberOrNull(c.PerValueMissRate())},
+          {"implied_per_value_miss_rate",
+           values_per_window > 0 ? NumberOrNull(learning::ImpliedPerValueMissRate(c.Validity(), values_per_window))
+                                 : nlohmann::json(nullptr)}};
+}
+
+nlohmann::json RegionValidityToJson(const metrics::RegionValidity& v) {
+  return {{"whole_flight", ValidityToJson(v.whole_flight)},
+          {"open_space", ValidityToJson(v.open_space)},
+          {"narrow_part", ValidityToJson(v.narrow_part)}};
+}
+
 nlohmann::json RegionRatioToJson(const metrics::SafeRatioGrid::RegionRatio& r) {
   return {{"mean_cell_safe_ratio", NumberOrNull(r.mean_ratio)},
           {"nonempty_cells", r.nonempty_cells},
@@ -54,6 +87,8 @@ nlohmann::json ModeSummaryToJson(const metrics::ModeSummary& s) {
           {"coverage_detail", CoverageToJson(s.coverage)},
           {"learned_coverage", CoverageToJson(s.learned_coverage)},
           {"worst_case_coverage", CoverageToJson(s.worst_case_coverage)},
+          {"verdict_validity", NumberOrNull(s.validity.whole_flight.Validity())},
+          {"verdict_validity_detail", RegionValidityToJson(s.validity)},
           {"tracking_error_m", NumberOrNull(s.tracking_error_m)},
           {"min_clearance_m", NumberOrNull(s.min_clearance_m)},
           {"verify_time_us_p50", s.verify_time_us_p50},
@@ -81,6 +116,8 @@ nlohmann::json FlightAnalysisToJson(const metrics::FlightAnalysis& f) {
   j["coverage"] = NumberOrNull(f.coverage.Share());
   j["learned_coverage"] = NumberOrNull(f.learned_coverage.Share());
   j["worst_case_coverage"] = NumberOrNull(f.worst_case_coverage.Share());
+  j["verdict_validity"] = NumberOrNull(f.validity.whole_flight.Validity());
+  j["verdict_validity_detail"] = RegionValidityToJson(f.validity);
   return j;
 }
 

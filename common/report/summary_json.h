@@ -21,6 +21,12 @@ namespace skyshield::report {
 nlohmann::json FlightMetricsToJson(const metrics::FlightMetrics& metrics);
 /// {steps, all_components, per_component: [6]}; shares null where no step was counted.
 nlohmann::json CoverageToJson(const learning::CoverageCounts& coverage);
+/// {validity, safe_verdicts, valid, invalid, undecidable, undecidable_share, undecidable_reasons {end_of_flight,
+///  missing_state, ground_contact, unknown_box}, missed_per_component [6] (share of the decided windows that
+///  missed in component i), per_value_miss_rate, implied_per_value_miss_rate}; shares null where undefined.
+nlohmann::json ValidityToJson(const learning::ValidityCounts& validity);
+/// {whole_flight, open_space, narrow_part}: ValidityToJson of each.
+nlohmann::json RegionValidityToJson(const metrics::RegionValidity& validity);
 /// {mean_cell_safe_ratio, nonempty_cells, verdicts, safe_verdicts}.
 nlohmann::json RegionRatioToJson(const metrics::SafeRatioGrid::RegionRatio& region);
 /// One mode's object of summary.json "modes".

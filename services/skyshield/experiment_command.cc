@@ -274,7 +274,10 @@ bool PrintOutcome(const report::ExperimentReport& report, std::ostream& out, std
   for (const metrics::ModeSummary& m : report.modes) {
     out << "  " << config::ShieldModeName(m.mode) << ": canyon safe ratio " << report::FormatPercent(m.canyon.mean_ratio)
         << ", collisions " << m.collisions << ", training steps " << m.training_steps << ", coverage "
-        << report::FormatPercent(m.coverage.Share()) << '\n';
+        << report::FormatPercent(m.coverage.Share()) << ", verdict validity "
+        << report::FormatPercent(m.validity.whole_flight.Validity()) << " (open space "
+        << report::FormatPercent(m.validity.open_space.Validity()) << ", narrow part "
+        << report::FormatPercent(m.validity.narrow_part.Validity()) << ")\n";
   }
   const std::vector<std::string> incomplete = report::IncompleteFlights(report);
   for (const std::string& problem : incomplete) err << "skyshield experiment: " << problem << '\n';

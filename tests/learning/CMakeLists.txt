@@ -6,6 +6,7 @@ skyshield_add_test(learning_test
     experience_log_test.cc
     dlu_samples_test.cc
     k_sigma_calibrator_test.cc
+    window_validity_test.cc
     disturbance_learning_unit_test.cc
     gaussian_mlp_policy_test.cc
     learning_controller_test.cc

@@ -6,5 +6,5 @@ target_link_libraries(metrics_test_support PUBLIC skyshield::metrics skyshield::
 target_compile_definitions(metrics_test_support PRIVATE SKYSHIELD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 skyshield_add_test(metrics_test
-  SOURCES flight_analysis_test.cc safe_ratio_grid_test.cc
+  SOURCES flight_analysis_test.cc safe_ratio_grid_test.cc verdict_validity_test.cc
   DEPS metrics_test_support skyshield::report)

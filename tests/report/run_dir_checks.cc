@@ -77,6 +77,20 @@ nlohmann::json CheckRunDirectory(const std::string& run_dir) {
                             "tracking_error_m", "verify_time_us_p50", "verify_time_us_p99", "loop_latency_ms_p99", "seeds"}) {
       EXPECT_TRUE(summary["modes"][mode].contains(key)) << mode << "." << key;
     }
+    // Verdict validity (DESIGN §3): a share in [0, 1], or null where no safe verdict's window was decided.
+    const nlohmann::json& validity = summary["modes"][mode]["verdict_validity"];
+    EXPECT_TRUE(validity.is_null() || (validity.get<double>() >= 0.0 && validity.get<double>() <= 1.0)) << mode << ": " << validity;
+    for (const char* region : {"whole_flight", "open_space", "narrow_part"}) {
+      const nlohmann::json& r = summary["modes"][mode]["verdict_validity_detail"][region];
+      for (const char* key : {"validity", "undecidable_share", "per_value_miss_rate", "implied_per_value_miss_rate"}) {
+        EXPECT_TRUE(r.contains(key)) << mode << "." << region << "." << key;
+        const nlohmann::json& v = r[key];
+        EXPECT_TRUE(v.is_null() || (v.get<double>() >= 0.0 && v.get<double>() <= 1.0)) << mode << "." << region << "." << key << ": " << v;
+      }
+      EXPECT_EQ(r["safe_verdicts"].get<long long>(),
+                r["valid"].get<long long>() + r["invalid"].get<long long>() + r["undecidable"].get<long long>())
+          << mode << "." << region;
+    }
   }
   EXPECT_TRUE(summary.contains("scenario"));
   EXPECT_TRUE(summary.contains("seeds"));

@@ -31,6 +31,13 @@ metrics::ModeSummary AModeSummary() {
   s.coverage.steps = 4;
   s.coverage.inside_all = 2;
   for (int i = 0; i < learning::kStateSize; ++i) s.coverage.inside[i] = 4;
+  s.validity.whole_flight.verdicts = 5;
+  s.validity.whole_flight.valid = 3;
+  s.validity.whole_flight.invalid = 1;
+  s.validity.whole_flight.undecidable_end = 1;
+  s.validity.whole_flight.missed[4] = 1;
+  s.validity.whole_flight.values_checked = 4 * 60;
+  s.validity.whole_flight.values_outside = 2;
   s.tracking_error_m = kNaN;  // no flight tracked a step
   s.min_clearance_m = 0.125;
   s.verify_time_us_p50 = 10.0;
@@ -44,6 +51,17 @@ TEST(SummaryJsonTest, ModeSummaryHasEveryKeyOfSummaryJson) {
   const nlohmann::json none = nullptr;
   const nlohmann::json empty_coverage = {
       {"steps", 0}, {"all_components", none}, {"per_component", {none, none, none, none, none, none}}};
+  const nlohmann::json empty_validity = {
+      {"validity", none},
+      {"safe_verdicts", 0},
+      {"valid", 0},
+      {"invalid", 0},
+      {"undecidable", 0},
+      {"undecidable_share", none},
+      {"undecidable_reasons", {{"end_of_flight", 0}, {"missing_state", 0}, {"ground_contact", 0}, {"unknown_box", 0}}},
+      {"missed_per_component", {none, none, none, none, none, none}},
+      {"per_value_miss_rate", none},
+      {"implied_per_value_miss_rate", none}};
   const nlohmann::json expected = {
       {"canyon_safe_ratio", 0.25},
       {"canyon", {{"mean_cell_safe_ratio", 0.25}, {"nonempty_cells", 4}, {"verdicts", 40}, {"safe_verdicts", 10}}},
@@ -59,6 +77,21 @@ TEST(SummaryJsonTest, ModeSummaryHasEveryKeyOfSummaryJson) {
       {"coverage_detail", {{"steps", 4}, {"all_components", 0.5}, {"per_component", {1.0, 1.0, 1.0, 1.0, 1.0, 1.0}}}},
       {"learned_coverage", empty_coverage},
       {"worst_case_coverage", empty_coverage},
+      {"verdict_validity", 0.75},
+      {"verdict_validity_detail",
+       {{"whole_flight",
+         {{"validity", 0.75},
+          {"safe_verdicts", 5},
+          {"valid", 3},
+          {"invalid", 1},
+          {"undecidable", 1},
+          {"undecidable_share", 0.2},
+          {"undecidable_reasons", {{"end_of_flight", 1}, {"missing_state", 0}, {"ground_contact", 0}, {"unknown_box", 0}}},
+          {"missed_per_component", {0.0, 0.0, 0.0, 0.0, 0.25, 0.0}},
+          {"per_value_miss_rate", 2.0 / 240.0},
+          {"implied_per_value_miss_rate", 1.0 - std::pow(0.75, 1.0 / 60.0)}}},
+        {"open_space", empty_validity},
+        {"narrow_part", empty_validity}}},
       {"tracking_error_m", none},
       {"min_clearance_m", 0.125},
       {"verify_time_us_p50", 10.0},

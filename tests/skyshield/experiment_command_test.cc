@@ -73,6 +73,12 @@ TEST_F(ExperimentCommandTest, ShortExperimentWritesACompleteRunAndTheSameSeedGiv
   }
   // Restrictive: the worst-case bounds; every proposal it replaces is a training step skipped.
   EXPECT_EQ(summary_a["modes"]["restrictive"]["coverage"].get<double>(), 1.0);
+  // The learned mode has safe verdicts whose windows closed inside the flight: its validity is a share.
+  const nlohmann::json& learned_validity = summary_a["modes"]["learned"]["verdict_validity_detail"]["whole_flight"];
+  EXPECT_GT(learned_validity["valid"].get<long long>() + learned_validity["invalid"].get<long long>(), 0);
+  ASSERT_TRUE(summary_a["modes"]["learned"]["verdict_validity"].is_number());
+  EXPECT_GE(summary_a["modes"]["learned"]["verdict_validity"].get<double>(), 0.0);
+  EXPECT_LE(summary_a["modes"]["learned"]["verdict_validity"].get<double>(), 1.0);
   EXPECT_GE(summary_a["modes"]["learned"]["training_steps"].get<int>(), summary_a["modes"]["restrictive"]["training_steps"].get<int>());
 
   // Lockstep: the same seeds fly the same flights, so every measure but the machine's timing agrees.
