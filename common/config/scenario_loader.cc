@@ -420,6 +420,49 @@ mission::FlightPlanConfig ReadFlightPlan(const proto::FlightPlan& f, double rest
   return c;
 }
 
+/// dlu.bound_rule, with calibration.enabled its older spelling of WINDOWED_COVERAGE, and
+/// dlu.validity_calibration.
+void ReadBoundRule(const proto::Dlu& d, learning::DluConfig* c) {
+  const std::string path = "dlu";
+  const bool windowed_flag = d.has_calibration() && d.calibration().has_enabled() && d.calibration().enabled();
+  switch (d.bound_rule()) {
+    case proto::BOUND_RULE_UNSPECIFIED:
+      c->bound_rule = windowed_flag ? learning::BoundRule::kWindowedCoverage : learning::BoundRule::kPaperK3;
+      break;
+    case proto::PAPER_K3:
+      c->bound_rule = learning::BoundRule::kPaperK3;
+      break;
+    case proto::WINDOWED_COVERAGE:
+      c->bound_rule = learning::BoundRule::kWindowedCoverage;
+      break;
+    case proto::CALIBRATED:
+      c->bound_rule = learning::BoundRule::kCalibrated;
+      break;
+    default:
+      throw InputError(JoinPath(path, "bound_rule"), "unknown bound rule " + std::to_string(d.bound_rule()));
+  }
+  if (windowed_flag && c->bound_rule != learning::BoundRule::kWindowedCoverage) {
+    throw InputError(JoinPath(JoinPath(path, "calibration"), "enabled"),
+                     std::string("true selects WINDOWED_COVERAGE, but bound_rule is ") + learning::BoundRuleName(c->bound_rule));
+  }
+  if (!d.has_validity_calibration()) return;
+  const proto::ValidityCalibration& v = d.validity_calibration();
+  const std::string vp = JoinPath(path, "validity_calibration");
+  learning::ValidityCalibrationConfig& o = c->validity_calibration;
+  if (v.has_target_validity()) {
+    o.target_validity = Finite(v.target_validity(), JoinPath(vp, "target_validity"));
+    if (!(o.target_validity > 0.0 && o.target_validity < 1.0)) {
+      throw InputError(JoinPath(vp, "target_validity"), "must be in (0, 1), got " + Num(o.target_validity));
+    }
+  }
+  if (v.has_gamma()) o.gamma = Positive(v.gamma(), JoinPath(vp, "gamma"));
+  if (v.has_k_min()) o.k_min = Positive(v.k_min(), JoinPath(vp, "k_min"));
+  if (v.has_k_max()) o.k_max = Positive(v.k_max(), JoinPath(vp, "k_max"));
+  if (o.k_max < o.k_min) {
+    throw InputError(JoinPath(vp, "k_max"), "must be >= k_min = " + Num(o.k_min) + ", got " + Num(o.k_max));
+  }
+}
+
 learning::DluConfig ReadDlu(const proto::Dlu& d, int horizon_steps) {
   const std::string path = "dlu";
   learning::DluConfig c;
@@ -464,7 +507,6 @@ learning::DluConfig ReadDlu(const proto::Dlu& d, int horizon_steps) {
     const auto& k = d.calibration();
     const std::string kp = JoinPath(path, "calibration");
     auto& o = c.calibration;
-    if (k.has_enabled()) o.enabled = k.enabled();
     if (k.has_target_coverage()) {
       o.target_coverage = Finite(k.target_coverage(), JoinPath(kp, "target_coverage"));
       if (!(o.target_coverage > 0.0 && o.target_coverage < 1.0)) {
@@ -489,6 +531,7 @@ learning::DluConfig ReadDlu(const proto::Dlu& d, int horizon_steps) {
                        "must be >= k_min = " + Num(o.k_min) + ", got " + Num(o.k_max));
     }
   }
+  ReadBoundRule(d, &c);
   return c;
 }
 

@@ -9,6 +9,7 @@ skyshield_add_library(learning
     disturbance_coverage.cc
     window_validity.cc
     k_sigma_calibrator.cc
+    adaptive_conformal_scale.cc
     disturbance_learning_unit.cc
     gaussian_mlp_policy.cc
     adam_optimizer.cc

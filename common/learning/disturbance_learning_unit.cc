@@ -13,18 +13,46 @@ DisturbanceLearningUnit::DisturbanceLearningUnit(const DluConfig& config,
                                                  const Eigen::Ref<const Eigen::MatrixXd>& A_d,
                                                  const Eigen::Ref<const Eigen::MatrixXd>& B_d,
                                                  const Input& u_hover)
-    : config_((config.Validate(), config)), log_(config.log_capacity, A_d, B_d, u_hover) {
+    : config_((config.Validate(), config)),
+      log_(config.log_capacity, A_d, B_d, u_hover),
+      box_windows_(config.horizon) {
   const int n_features = DluFeatureCount(config_.horizon);
   models_.reserve(config_.learned_dimensions.size());
   for (int dim : config_.learned_dimensions) {
     models_.push_back(DimensionModel{dim, OnlineStandardScaler(n_features),
                                      SgdRegressor(n_features, config_.sgd),
                                      SgdRegressor(n_features, config_.sgd),
-                                     KSigmaCalibrator(config_.calibration, config_.k_sigma)});
+                                     KSigmaCalibrator(config_.calibration, config_.k_sigma),
+                                     MakeValidityScale()});
   }
   features_.resize(n_features);
   standardized_.resize(n_features);
   bounds_ = WorstCaseBounds(config_.restrictive ? BoundsKind::WORST_CASE : BoundsKind::WARMUP);
+}
+
+AdaptiveConformalScale DisturbanceLearningUnit::MakeValidityScale() const {
+  const ValidityCalibrationConfig& v = config_.validity_calibration;
+  return AdaptiveConformalScale(config_.PerDimensionWindowMissTarget(), v.gamma, config_.k_sigma, v.k_min, v.k_max);
+}
+
+double DisturbanceLearningUnit::ScaleOf(const DimensionModel& m) const {
+  switch (config_.bound_rule) {
+    case BoundRule::kPaperK3:
+      break;
+    case BoundRule::kWindowedCoverage:
+      return m.calibrator.k();
+    case BoundRule::kCalibrated:
+      return m.validity_scale.k();
+  }
+  return config_.k_sigma;
+}
+
+void DisturbanceLearningUnit::ScoreClosedWindows(const State& w) {
+  // w_{t−1} joins the windows of the LEARNED boxes for steps t−N … t−1; the box for t−N has now seen
+  // w_{t−N} … w_{t−1}: miss_i = some of them left [lower_i, upper_i].
+  for (const WindowOutcome& outcome : box_windows_.Observe(w)) {
+    for (DimensionModel& m : models_) m.validity_scale.Update(outcome.missed[m.dim]);
+  }
 }
 
 DisturbanceBounds DisturbanceLearningUnit::WorstCaseBounds(BoundsKind kind) const {
@@ -61,17 +89,21 @@ void DisturbanceLearningUnit::Observe(const State& x, const Input& u_applied) {
     coverage_.worst_case.Add(w, config_.worst_case_lower, config_.worst_case_upper);
     if (bounds_.kind == BoundsKind::LEARNED) {
       coverage_.learned.Add(w, bounds_.lower, bounds_.upper);
-      if (config_.calibration.enabled) {
+      if (config_.bound_rule == BoundRule::kWindowedCoverage) {
         for (DimensionModel& m : models_) {
           m.calibrator.Record(w(m.dim), bounds_.mean(m.dim), bounds_.std(m.dim));
         }
       }
     }
+    if (config_.bound_rule == BoundRule::kCalibrated) ScoreClosedWindows(w);
   }
   log_.Append(x, u_applied);
   ++statistics_.observations;
   Train();
   bounds_ = ComputeBounds();
+  if (config_.bound_rule == BoundRule::kCalibrated && bounds_.kind == BoundsKind::LEARNED) {
+    box_windows_.Open(static_cast<std::uint64_t>(statistics_.observations), bounds_.lower, bounds_.upper);
+  }
 }
 
 void DisturbanceLearningUnit::Train() {
@@ -110,6 +142,7 @@ void DisturbanceLearningUnit::FailModel(DimensionModel* model) {
   model->mean_model.Reset();
   model->std_model.Reset();
   model->calibrator = KSigmaCalibrator(config_.calibration, config_.k_sigma);
+  model->validity_scale = MakeValidityScale();
   model->mean_target_mean = 0.0;
   model->std_target_mean = 0.0;
   model->samples_trained = 0;
@@ -147,7 +180,7 @@ DisturbanceBounds DisturbanceLearningUnit::ComputeBounds() {
     }
     // σ̂ >= 0; W_i = [μ̂ − kσ̂, μ̂ + kσ̂] ∩ envelope (clipped).
     const double sigma = std::max(0.0, sigma_raw);
-    const double k = config_.calibration.enabled ? m.calibrator.k() : config_.k_sigma;
+    const double k = ScaleOf(m);
     b.mean(m.dim) = mu;
     b.std(m.dim) = sigma;
     b.lower(m.dim) = std::clamp(mu - k * sigma, lo, hi);
@@ -158,6 +191,7 @@ DisturbanceBounds DisturbanceLearningUnit::ComputeBounds() {
 
 void DisturbanceLearningUnit::ResetHistory() {
   log_.Clear();
+  box_windows_.Abandon();  // no w is measured across the gap: the open windows cannot be decided
   ++statistics_.history_resets;
   bounds_ = ComputeBounds();
 }
@@ -170,9 +204,10 @@ const DisturbanceLearningUnit::DimensionModel& DisturbanceLearningUnit::Model(in
                               " has no learned model");
 }
 
-double DisturbanceLearningUnit::k_sigma(int dim) const {
-  const DimensionModel& m = Model(dim);
-  return config_.calibration.enabled ? m.calibrator.k() : config_.k_sigma;
+double DisturbanceLearningUnit::k_sigma(int dim) const { return ScaleOf(Model(dim)); }
+
+const AdaptiveConformalScale& DisturbanceLearningUnit::validity_scale(int dim) const {
+  return Model(dim).validity_scale;
 }
 
 const SgdRegressor& DisturbanceLearningUnit::mean_model(int dim) const {

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include "learning/adaptive_conformal_scale.h"
 #include "learning/disturbance_coverage.h"
 #include "learning/dlu_config.h"
 #include "learning/experience_log.h"
@@ -12,6 +13,7 @@
 #include "learning/learning_types.h"
 #include "learning/online_standard_scaler.h"
 #include "learning/sgd_regressor.h"
+#include "learning/window_validity.h"
 
 // The disturbance learning unit (DLU) of paper §IV-C (DESIGN §4): learns online, from the flight's
 // own measured disturbances, a per-step disturbance box for the next N steps.
@@ -46,7 +48,11 @@ struct DluStatistics {
 ///    config.center_targets, the default);
 /// 4. computes the bounds for step t from the features at t:
 ///    [μ̂_i − k σ̂_i, μ̂_i + k σ̂_i] with σ̂_i clipped at 0, clipped into the worst-case envelope;
-///    dimensions without a model keep the envelope.
+///    dimensions without a model keep the envelope. k per config.bound_rule: k_sigma (the paper's), the
+///    windowed split-conformal k (KSigmaCalibrator), or the adaptive conformal k (BoundRule::kCalibrated):
+///    there step 1 also adds w_{t−1} to the N-step windows of the LEARNED boxes published for steps
+///    t−N … t−1 (WindowValidityTracker); the window of the box for t−N closes and updates k_i with
+///    miss_i (ValidityCalibrationConfig), and the new LEARNED box for step t opens a window.
 ///
 /// Why centred targets (a deliberate addition to the sklearn pipeline): the regressors start at
 /// w = 0, b = 0 and the intercept learns only at rate η_t while the 9N + 8 standardized features
@@ -97,7 +103,11 @@ class DisturbanceLearningUnit {
   const DluConfig& config() const { return config_; }
   const ExperienceLog& log() const { return log_; }
 
-  /// The k currently used for learned dimension `dim` (config.k_sigma unless calibration is on).
+  /// kCalibrated: the outcome of the closed windows of learned dimension `dim` (updates, misses, k).
+  /// @throws std::invalid_argument if dim is not a learned dimension.
+  const AdaptiveConformalScale& validity_scale(int dim) const;
+
+  /// The k currently used for learned dimension `dim` (config.k_sigma under BoundRule::kPaperK3).
   /// @throws std::invalid_argument if dim is not a learned dimension.
   double k_sigma(int dim) const;
   /// The μ̂ and σ̂ regressors and the feature standardizer of learned dimension `dim`.
@@ -113,6 +123,7 @@ class DisturbanceLearningUnit {
     SgdRegressor mean_model;
     SgdRegressor std_model;
     KSigmaCalibrator calibrator;
+    AdaptiveConformalScale validity_scale;
     double mean_target_mean = 0.0;     // running means of the μ̂ and σ̂ targets
     double std_target_mean = 0.0;
     std::int64_t samples_trained = 0;  // since construction or the last failure
@@ -120,6 +131,9 @@ class DisturbanceLearningUnit {
   };
 
   const DimensionModel& Model(int dim) const;
+  AdaptiveConformalScale MakeValidityScale() const;
+  double ScaleOf(const DimensionModel& model) const;
+  void ScoreClosedWindows(const State& w);
   void Train();
   void FailModel(DimensionModel* model);
   DisturbanceBounds ComputeBounds();
@@ -129,6 +143,7 @@ class DisturbanceLearningUnit {
   std::vector<DimensionModel> models_;
   DisturbanceBounds bounds_;
   Coverage coverage_;
+  WindowValidityTracker box_windows_;  // kCalibrated: the open windows of the LEARNED boxes
   DluStatistics statistics_;
   Eigen::VectorXd features_;
   Eigen::VectorXd standardized_;

@@ -20,6 +20,48 @@ const char* BoundsKindName(BoundsKind kind) {
   return "UNKNOWN";
 }
 
+const char* BoundRuleName(BoundRule rule) {
+  switch (rule) {
+    case BoundRule::kPaperK3:
+      return "PAPER_K3";
+    case BoundRule::kWindowedCoverage:
+      return "WINDOWED_COVERAGE";
+    case BoundRule::kCalibrated:
+      return "CALIBRATED";
+  }
+  return "UNKNOWN";
+}
+
+bool ParseBoundRule(const std::string& name, BoundRule* rule) {
+  for (BoundRule r : {BoundRule::kPaperK3, BoundRule::kWindowedCoverage, BoundRule::kCalibrated}) {
+    if (name == BoundRuleName(r)) {
+      *rule = r;
+      return true;
+    }
+  }
+  return false;
+}
+
+void ValidityCalibrationConfig::Validate() const {
+  if (!(target_validity > 0.0 && target_validity < 1.0)) {
+    throw std::invalid_argument("ValidityCalibrationConfig: target_validity must be in (0, 1), got " +
+                                util::ExactNumberText(target_validity));
+  }
+  if (!std::isfinite(gamma) || gamma <= 0.0) {
+    throw std::invalid_argument("ValidityCalibrationConfig: gamma must be finite and > 0, got " +
+                                util::ExactNumberText(gamma));
+  }
+  if (!std::isfinite(k_min) || !std::isfinite(k_max) || k_min <= 0.0 || k_max < k_min) {
+    throw std::invalid_argument("ValidityCalibrationConfig: need 0 < k_min <= k_max, got k_min = " +
+                                util::ExactNumberText(k_min) + ", k_max = " + util::ExactNumberText(k_max));
+  }
+}
+
+double DluConfig::PerDimensionWindowMissTarget() const {
+  const double dims = learned_dimensions.empty() ? 1.0 : static_cast<double>(learned_dimensions.size());
+  return (1.0 - validity_calibration.target_validity) / dims;
+}
+
 bool DisturbanceBounds::Contains(const State& w) const {
   return (w.array() >= lower.array()).all() && (w.array() <= upper.array()).all();
 }
@@ -85,6 +127,7 @@ void DluConfig::Validate() const {
   }
   sgd.Validate();
   calibration.Validate();
+  validity_calibration.Validate();
 }
 
 }  // namespace skyshield::learning

@@ -45,13 +45,51 @@ struct DisturbanceBounds {
   bool Contains(const State& w) const;
 };
 
-/// Optional online calibration of k (beyond the paper, off by default): per learned dimension,
+/// How the learned bounds' scale k of [μ̂ − kσ̂, μ̂ + kσ̂] is chosen, per learned dimension (the learned mode's
+/// bound rule; the restrictive mode ignores it). Clipped into the worst-case envelope whatever the rule.
+enum class BoundRule {
+  /// The paper's rule (§IV-C): k = k_sigma, 3 by default.
+  kPaperK3,
+  /// A sliding-window split-conformal k aimed at per-step coverage (KSigmaCalibrationConfig).
+  kWindowedCoverage,
+  /// Adaptive conformal inference aimed at verdict validity (ValidityCalibrationConfig, DESIGN §3–§4).
+  kCalibrated,
+};
+
+/// "PAPER_K3", "WINDOWED_COVERAGE" or "CALIBRATED" (the scenario's spelling). With ParseBoundRule, the one
+/// conversion between a rule and its text.
+const char* BoundRuleName(BoundRule rule);
+/// The rule named by BoundRuleName (exact spelling); false, and `rule` untouched, for any other text.
+bool ParseBoundRule(const std::string& name, BoundRule* rule);
+
+/// Online calibration of k aimed at verdict validity (beyond the paper; BoundRule::kCalibrated), per learned
+/// dimension i, by adaptive conformal inference (AdaptiveConformalScale, Gibbs & Candès 2021):
+///     k_i ← clamp(k_i + γ (miss_i − α), k_min, k_max),   α = (1 − target_validity) / (learned dimensions),
+/// evaluated when the N-step window of a past LEARNED box closes: miss_i = 1 iff any of the N disturbances
+/// w_{t..t+N−1} measured after the box W_t was published has its component i outside [W_t.lower_i,
+/// W_t.upper_i] (the box as published, after clipping). A safe verdict's proof needs all N w in W_t (DESIGN §3);
+/// by the union bound over the learned dimensions a per-dimension window miss rate α gives a box validity of at
+/// least 1 − (learned dimensions) α = target_validity, if the fixed bounds of the other dimensions hold.
+/// Every LEARNED box is scored, not only those of safe verdicts (the DLU does not see verdicts). k starts at
+/// k_sigma.
+struct ValidityCalibrationConfig {
+  double target_validity = 0.99;
+  double gamma = 0.05;
+  double k_min = 0.5;
+  double k_max = 20.0;
+
+  /// @throws std::invalid_argument if target_validity is not in (0, 1).
+  /// @throws std::invalid_argument if gamma is not finite and > 0.
+  /// @throws std::invalid_argument if k_min is not > 0 or k_max < k_min (or either is non-finite).
+  void Validate() const;
+};
+
+/// Optional online calibration of k (beyond the paper; BoundRule::kWindowedCoverage): per learned dimension,
 /// k is the smallest value such that at least `target_coverage` of the normalized residuals
 /// |w_t − μ̂_t| / σ̂_t of the last `window` steps with learned bounds fall within k (a split-conformal
 /// quantile, Vovk et al. 2005, over a sliding window), clamped into [k_min, k_max]. Until `min_samples`
 /// residuals are in the window the configured k is used.
 struct KSigmaCalibrationConfig {
-  bool enabled = false;
   double target_coverage = 0.99;
   int window = 200;
   int min_samples = 50;
@@ -72,8 +110,10 @@ struct DluConfig {
   /// Disturbance components with a learned model (indices into x = [x y z vx vy vz]); the others
   /// keep the envelope. Default: the three velocity components.
   std::vector<int> learned_dimensions = {3, 4, 5};
-  /// k of [μ̂ − kσ̂, μ̂ + kσ̂] (the paper's 3).
+  /// k of [μ̂ − kσ̂, μ̂ + kσ̂] (the paper's 3); the initial and fallback k of the calibrated rules.
   double k_sigma = 3.0;
+  /// How k is chosen (the paper's fixed k_sigma by default).
+  BoundRule bound_rule = BoundRule::kPaperK3;
   /// Always publish the worst-case envelope (the paper's restrictive baseline).
   bool restrictive = false;
   /// A-priori worst-case per-step disturbance envelope (m and m/s per step). Placeholders: derive
@@ -94,7 +134,14 @@ struct DluConfig {
   bool center_targets = true;
   /// The SGD regressors' hyper-parameters (one regressor for μ̂ and one for σ̂ per dimension).
   SgdRegressorConfig sgd;
+  /// BoundRule::kWindowedCoverage's parameters.
   KSigmaCalibrationConfig calibration;
+  /// BoundRule::kCalibrated's parameters.
+  ValidityCalibrationConfig validity_calibration;
+
+  /// The per-dimension window miss target α of BoundRule::kCalibrated: (1 − target_validity) / (number of
+  /// learned dimensions), or 1 − target_validity without learned dimensions.
+  double PerDimensionWindowMissTarget() const;
 
   /// @throws std::invalid_argument if horizon < 1.
   /// @throws std::invalid_argument if learned_dimensions has an index outside [0, 6) or a repeat.
@@ -103,7 +150,8 @@ struct DluConfig {
   /// @throws std::invalid_argument if min_training_samples < 1.
   /// @throws std::invalid_argument if max_abs_value is not finite and > 0.
   /// @throws std::invalid_argument if log_capacity < 2 * horizon + 1.
-  /// @throws std::invalid_argument if sgd.Validate() or calibration.Validate() throws.
+  /// @throws std::invalid_argument if sgd.Validate(), calibration.Validate() or validity_calibration.Validate()
+  ///         throws.
   void Validate() const;
 };
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "config/scenario.h"
@@ -18,6 +19,9 @@ namespace skyshield::metrics {
 /// one 2 cm grid, the mean over its non-empty cells in the evaluation region of safe / all.
 struct ModeSummary {
   config::ShieldMode mode = config::ShieldMode::kLearned;
+  /// The learned mode's bound rule (the scenario's dlu.bound_rule); empty for the restrictive mode, whose bounds
+  /// are always the worst-case envelope.
+  std::optional<learning::BoundRule> bound_rule;
   std::vector<uint64_t> seeds;
   int flights = 0;
   int completed = 0;
@@ -40,7 +44,9 @@ struct ModeSummary {
 };
 
 /// @param region the evaluation region (EvaluationRegionOf).
+/// @param bound_rule the DLU's bound rule; recorded for the learned mode only.
 /// @throws std::invalid_argument if `flights` is empty or the flights are not all of `mode`.
-ModeSummary SummarizeMode(config::ShieldMode mode, const std::vector<const FlightAnalysis*>& flights, const XyRegion& region);
+ModeSummary SummarizeMode(config::ShieldMode mode, const std::vector<const FlightAnalysis*>& flights, const XyRegion& region,
+                          learning::BoundRule bound_rule = learning::BoundRule::kPaperK3);
 
 }  // namespace skyshield::metrics

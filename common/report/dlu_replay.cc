@@ -184,7 +184,7 @@ DluReplayConfig ParseDluReplayConfigJson(const nlohmann::json& j, DluReplayConfi
   CheckKeys(j, "",
             {"horizon", "k_sigma", "restrictive", "learned_dimensions", "worst_case_lower",
              "worst_case_upper", "min_training_samples", "log_capacity", "center_targets", "sgd",
-             "calibration",
+             "calibration", "bound_rule", "validity_calibration",
              "dt_s", "mass_kg", "gravity_mps2"});
   DluReplayConfig c = base;
   if (j.contains("horizon")) c.dlu.horizon = GetInt(j, "horizon");
@@ -224,12 +224,27 @@ DluReplayConfig ParseDluReplayConfigJson(const nlohmann::json& j, DluReplayConfi
     CheckKeys(s, "calibration.",
               {"enabled", "target_coverage", "window", "min_samples", "k_min", "k_max"});
     auto& cal = c.dlu.calibration;
-    if (s.contains("enabled")) cal.enabled = Get<bool>(s, "enabled");
+    // The older spelling of bound_rule WINDOWED_COVERAGE.
+    if (s.contains("enabled") && Get<bool>(s, "enabled")) c.dlu.bound_rule = learning::BoundRule::kWindowedCoverage;
     if (s.contains("target_coverage")) cal.target_coverage = GetDouble(s, "target_coverage");
     if (s.contains("window")) cal.window = GetInt(s, "window");
     if (s.contains("min_samples")) cal.min_samples = GetInt(s, "min_samples");
     if (s.contains("k_min")) cal.k_min = GetDouble(s, "k_min");
     if (s.contains("k_max")) cal.k_max = GetDouble(s, "k_max");
+  }
+  if (j.contains("bound_rule")) {
+    if (!learning::ParseBoundRule(Get<std::string>(j, "bound_rule"), &c.dlu.bound_rule)) {
+      throw std::invalid_argument("DLU config: key 'bound_rule' must be PAPER_K3, WINDOWED_COVERAGE or CALIBRATED");
+    }
+  }
+  if (j.contains("validity_calibration")) {
+    const nlohmann::json& s = j.at("validity_calibration");
+    CheckKeys(s, "validity_calibration.", {"target_validity", "gamma", "k_min", "k_max"});
+    auto& v = c.dlu.validity_calibration;
+    if (s.contains("target_validity")) v.target_validity = GetDouble(s, "target_validity");
+    if (s.contains("gamma")) v.gamma = GetDouble(s, "gamma");
+    if (s.contains("k_min")) v.k_min = GetDouble(s, "k_min");
+    if (s.contains("k_max")) v.k_max = GetDouble(s, "k_max");
   }
   if (j.contains("dt_s")) c.dt_s = GetDouble(j, "dt_s");
   if (j.contains("mass_kg")) c.mass_kg = GetDouble(j, "mass_kg");

@@ -72,8 +72,9 @@ struct DluReplayConfig {
 /// Reads a JSON object into `base` (fields absent keep base's values). Keys: horizon, k_sigma,
 /// restrictive, learned_dimensions, worst_case_lower, worst_case_upper (6 numbers each),
 /// min_training_samples, log_capacity, center_targets, sgd {alpha, eta0, power_t, fit_intercept},
-/// calibration {enabled, target_coverage, window, min_samples, k_min, k_max}, dt_s, mass_kg,
-/// gravity_mps2.
+/// calibration {enabled (true: bound_rule WINDOWED_COVERAGE), target_coverage, window, min_samples, k_min,
+/// k_max}, bound_rule ("PAPER_K3", "WINDOWED_COVERAGE" or "CALIBRATED"), validity_calibration {target_validity,
+/// gamma, k_min, k_max}, dt_s, mass_kg, gravity_mps2.
 /// @throws std::invalid_argument naming the key if a key is unknown or has the wrong type or size.
 DluReplayConfig ParseDluReplayConfigJson(const nlohmann::json& j, DluReplayConfig base = {});
 

@@ -86,6 +86,9 @@ void WriteModeTable(std::ostream& html, const nlohmann::json& summary, const std
     for (const std::string& mode : order) html << "<td>" << cell(mode, modes.at(mode)) << "</td>";
     html << "</tr>\n";
   };
+  row("bounds (the learned mode's bound rule)", [](const std::string&, const nlohmann::json& m) {
+    return m.at("bound_rule").is_null() ? std::string("worst case") : HtmlEscape(m.at("bound_rule").get<std::string>());
+  });
   row("canyon safe ratio (mean over non-empty 2 cm cells of the evaluation region)",
       [](const std::string&, const nlohmann::json& m) { return FormatPercent(m.at("canyon_safe_ratio")); });
   if (papers_canyon) {

@@ -119,7 +119,8 @@ std::vector<ModeSummary> SummarizeModes(const RunInputs& in, const std::vector<c
       if (a->run.mode == mode) of_mode.push_back(a);
     }
     if (of_mode.empty()) continue;
-    modes.push_back(metrics::SummarizeMode(mode, of_mode, metrics::EvaluationRegionOf(in.scenario)));
+    modes.push_back(metrics::SummarizeMode(mode, of_mode, metrics::EvaluationRegionOf(in.scenario),
+                                           in.scenario.DluConfigFor(mode).bound_rule));
     const std::string stem = std::string("figures/safe_ratio_") + config::ShieldModeName(mode);
     DrawSafeRatioHeatmap(modes.back(), in.scenario, footprints[mode], (in.dir / stem).string());
     out.figures["heatmaps"][config::ShieldModeName(mode)] = stem;

@@ -73,7 +73,8 @@ nlohmann::json RegionRatioToJson(const metrics::SafeRatioGrid::RegionRatio& r) {
 }
 
 nlohmann::json ModeSummaryToJson(const metrics::ModeSummary& s) {
-  return {{"canyon_safe_ratio", NumberOrNull(s.canyon.mean_ratio)},
+  return {{"bound_rule", s.bound_rule ? nlohmann::json(learning::BoundRuleName(*s.bound_rule)) : nlohmann::json(nullptr)},
+          {"canyon_safe_ratio", NumberOrNull(s.canyon.mean_ratio)},
           {"canyon", RegionRatioToJson(s.canyon)},
           {"flights", s.flights},
           {"completed", s.completed},

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
 #include "dds/codec.h"
@@ -32,12 +33,18 @@ DisturbancePredictorNode::DisturbancePredictorNode(const dds::Participant::Optio
 }
 
 int DisturbancePredictorNode::Run() {
+  const learning::DluConfig& config = core_.dlu().config();
   spdlog::info("disturbance predictor running on domain {}{}", node_.participant().domain_id(),
-               core_.dlu().config().restrictive ? " (restrictive: worst case only)" : "");
+               config.restrictive ? " (restrictive: worst case only)"
+                                  : std::string(" (bound rule ") + learning::BoundRuleName(config.bound_rule) + ")");
   node_.Run();
   const auto& c = core_.counters();
-  spdlog::info("disturbance predictor stopped: {} bounds ({} learned, {} worst case, {} warm-up), coverage {}, {} rejected samples",
-               c.bounds, c.learned, c.worst_case, c.warmup, Share(core_.dlu().coverage().in_force.Share()),
+  std::string scales;
+  for (int dim : config.learned_dimensions) {
+    scales += fmt::format(" {}={:.3f}", learning::kStateNames[dim], core_.dlu().k_sigma(dim));
+  }
+  spdlog::info("disturbance predictor stopped: {} bounds ({} learned, {} worst case, {} warm-up), coverage {}, k{}, {} rejected samples",
+               c.bounds, c.learned, c.worst_case, c.warmup, Share(core_.dlu().coverage().in_force.Share()), scales,
                core_.rejections().total());
   return 0;
 }

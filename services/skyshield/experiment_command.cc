@@ -272,7 +272,8 @@ int FlyAllFlights(const ExperimentOptions& options, const ExperimentPlan& plan, 
 /// free (the reason on `err` where not).
 bool PrintOutcome(const report::ExperimentReport& report, std::ostream& out, std::ostream& err) {
   for (const metrics::ModeSummary& m : report.modes) {
-    out << "  " << config::ShieldModeName(m.mode) << ": canyon safe ratio " << report::FormatPercent(m.canyon.mean_ratio)
+    out << "  " << config::ShieldModeName(m.mode) << (m.bound_rule ? std::string(" (") + learning::BoundRuleName(*m.bound_rule) + ")" : "")
+        << ": canyon safe ratio " << report::FormatPercent(m.canyon.mean_ratio)
         << ", collisions " << m.collisions << ", training steps " << m.training_steps << ", coverage "
         << report::FormatPercent(m.coverage.Share()) << ", verdict validity "
         << report::FormatPercent(m.validity.whole_flight.Validity()) << " (open space "

@@ -238,6 +238,32 @@ TEST(ScenarioValidationTest, OutOfRangeValues) {
                    "worst_case_envelope.margin", "[1, 100]");
 }
 
+TEST(ScenarioValidationTest, BoundRuleAndItsValidityCalibration) {
+  EXPECT_EQ(ParseScenario(kMinimal, "t").dlu.bound_rule, learning::BoundRule::kPaperK3);
+  const Scenario calibrated = ParseScenario(
+      With("dlu { bound_rule: CALIBRATED validity_calibration { target_validity: 0.95 gamma: 0.1 k_min: 1 k_max: 8 } }"), "t");
+  EXPECT_EQ(calibrated.dlu.bound_rule, learning::BoundRule::kCalibrated);
+  EXPECT_EQ(calibrated.dlu.validity_calibration.target_validity, 0.95);
+  EXPECT_EQ(calibrated.dlu.validity_calibration.gamma, 0.1);
+  EXPECT_EQ(calibrated.dlu.validity_calibration.k_min, 1.0);
+  EXPECT_EQ(calibrated.dlu.validity_calibration.k_max, 8.0);
+  EXPECT_EQ(calibrated.DluConfigFor(ShieldMode::kLearned).bound_rule, learning::BoundRule::kCalibrated);
+  EXPECT_EQ(ParseScenario(With("dlu { calibration { enabled: true } }"), "t").dlu.bound_rule,
+            learning::BoundRule::kWindowedCoverage);
+  EXPECT_EQ(ParseScenario(With("dlu { bound_rule: PAPER_K3 }"), "t").dlu.bound_rule, learning::BoundRule::kPaperK3);
+  ExpectFieldError(With("dlu { bound_rule: CALIBRATED calibration { enabled: true } }"), "dlu.calibration.enabled",
+                   "WINDOWED_COVERAGE");
+  ExpectFieldError(With("dlu { validity_calibration { target_validity: 1.0 } }"),
+                   "dlu.validity_calibration.target_validity", "(0, 1)");
+  ExpectFieldError(With("dlu { validity_calibration { target_validity: 0 } }"),
+                   "dlu.validity_calibration.target_validity", "(0, 1)");
+  ExpectFieldError(With("dlu { validity_calibration { gamma: 0 } }"), "dlu.validity_calibration.gamma", "> 0");
+  ExpectFieldError(With("dlu { validity_calibration { k_min: -1 } }"), "dlu.validity_calibration.k_min", "> 0");
+  ExpectFieldError(With("dlu { validity_calibration { k_min: 5 k_max: 4 } }"), "dlu.validity_calibration.k_max",
+                   ">= k_min");
+  ExpectSyntaxError(With("dlu { bound_rule: K3 }"), 15, "K3");
+}
+
 TEST(ScenarioValidationTest, WrongSizes) {
   ExpectFieldError(With("shield { target_half_widths: [0.1, 0.1] }"), "shield.target_half_widths",
                    "expected 6 values, got 2");

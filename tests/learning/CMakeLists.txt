@@ -7,6 +7,8 @@ skyshield_add_test(learning_test
     dlu_samples_test.cc
     k_sigma_calibrator_test.cc
     window_validity_test.cc
+    adaptive_conformal_scale_test.cc
+    dlu_validity_calibration_test.cc
     disturbance_learning_unit_test.cc
     gaussian_mlp_policy_test.cc
     learning_controller_test.cc

@@ -221,7 +221,7 @@ TEST(DisturbanceLearningUnitTest, CalibratedKKeepsCoverageAtTarget) {
   DluConfig cfg = SyntheticConfig();
   cfg.k_sigma = 1.0;
   DluConfig calibrated = cfg;
-  calibrated.calibration.enabled = true;
+  calibrated.bound_rule = BoundRule::kWindowedCoverage;
   calibrated.calibration.target_coverage = 0.95;
   DisturbanceLearningUnit plain = MakeDlu(cfg, f);
   DisturbanceLearningUnit cal = MakeDlu(calibrated, f);
@@ -312,7 +312,25 @@ TEST(DisturbanceLearningUnitTest, ConfigValidateThrowsPerPrecondition) {
   expect_bad([](DluConfig* c) { c->calibration.window = 0; });
   expect_bad([](DluConfig* c) { c->calibration.min_samples = 500; });
   expect_bad([](DluConfig* c) { c->calibration.k_max = 0.5; });
+  expect_bad([](DluConfig* c) { c->validity_calibration.target_validity = 1.0; });
+  expect_bad([](DluConfig* c) { c->validity_calibration.target_validity = 0.0; });
+  expect_bad([](DluConfig* c) { c->validity_calibration.gamma = 0.0; });
+  expect_bad([](DluConfig* c) { c->validity_calibration.gamma = NAN; });
+  expect_bad([](DluConfig* c) { c->validity_calibration.k_min = 0.0; });
+  expect_bad([](DluConfig* c) { c->validity_calibration.k_max = 0.1; });  // < k_min = 0.5
+  expect_bad([](DluConfig* c) { c->validity_calibration.k_max = INFINITY; });
   EXPECT_NO_THROW(DluConfig{}.Validate());
+}
+
+TEST(DisturbanceLearningUnitTest, BoundRuleNamesRoundTrip) {
+  for (BoundRule r : {BoundRule::kPaperK3, BoundRule::kWindowedCoverage, BoundRule::kCalibrated}) {
+    BoundRule parsed = BoundRule::kPaperK3;
+    EXPECT_TRUE(ParseBoundRule(BoundRuleName(r), &parsed));
+    EXPECT_EQ(parsed, r);
+  }
+  BoundRule untouched = BoundRule::kCalibrated;
+  EXPECT_FALSE(ParseBoundRule("paper_k3", &untouched));
+  EXPECT_EQ(untouched, BoundRule::kCalibrated);
 }
 
 TEST(DisturbanceLearningUnitTest, ConstructorAndAccessorsThrowOnBadArguments) {
@@ -332,6 +350,7 @@ TEST(DisturbanceLearningUnitTest, ConstructorAndAccessorsThrowOnBadArguments) {
   EXPECT_THROW(dlu.mean_model(1), std::invalid_argument);
   EXPECT_THROW(dlu.std_model(2), std::invalid_argument);
   EXPECT_THROW(dlu.feature_scaler(7), std::invalid_argument);
+  EXPECT_THROW(dlu.validity_scale(0), std::invalid_argument);
   EXPECT_THROW(dlu.coverage().in_force.Share(6), std::invalid_argument);
   EXPECT_TRUE(std::isnan(dlu.coverage().in_force.Share()));
   EXPECT_STREQ(BoundsKindName(BoundsKind::WARMUP), "WARMUP");

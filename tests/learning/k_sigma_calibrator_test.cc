@@ -9,7 +9,6 @@ namespace {
 
 KSigmaCalibrationConfig Config(double target, int window, int min_samples) {
   KSigmaCalibrationConfig c;
-  c.enabled = true;
   c.target_coverage = target;
   c.window = window;
   c.min_samples = min_samples;

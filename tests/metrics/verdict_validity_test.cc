@@ -156,6 +156,11 @@ TEST_F(VerdictValidityTest, TheSummaryCarriesValidityPerRegionAndMode) {
               1e-15);
   EXPECT_DOUBLE_EQ(detail.at("whole_flight").at("missed_per_component")[4].get<double>(), 0.5);
   EXPECT_DOUBLE_EQ(report::FlightAnalysisToJson(a).at("verdict_validity").get<double>(), 0.5);
+  EXPECT_EQ(j.at("bound_rule"), "PAPER_K3");
+  EXPECT_EQ(report::ModeSummaryToJson(SummarizeMode(config::ShieldMode::kLearned, {&a}, EvaluationRegionOf(scenario_),
+                                                    learning::BoundRule::kCalibrated))
+                .at("bound_rule"),
+            "CALIBRATED");
 }
 
 }  // namespace

@@ -158,7 +158,7 @@ TEST(DluReplayTest, ConfigJsonOverridesAndRejectsUnknownOrMistypedKeys) {
   EXPECT_EQ(c.dlu.log_capacity, 64);
   EXPECT_EQ(c.dlu.sgd.power_t, 0.3);
   EXPECT_FALSE(c.dlu.sgd.fit_intercept);
-  EXPECT_TRUE(c.dlu.calibration.enabled);
+  EXPECT_EQ(c.dlu.bound_rule, learning::BoundRule::kWindowedCoverage);
   EXPECT_EQ(c.dlu.calibration.window, 30);
   EXPECT_EQ(c.dt_s, 0.01);
   EXPECT_EQ(c.gravity_mps2, 9.8);
@@ -177,6 +177,14 @@ TEST(DluReplayTest, ConfigJsonOverridesAndRejectsUnknownOrMistypedKeys) {
   bad(R"({"sgd": {"eta": 1}})");
   bad(R"({"sgd": 3})");
   bad(R"({"calibration": {"enabled": 1}})");
+  bad(R"({"bound_rule": "K3"})");
+  bad(R"({"validity_calibration": {"alpha": 0.1}})");
+  const DluReplayConfig calibrated = ParseDluReplayConfigJson(nlohmann::json::parse(
+      R"({"bound_rule": "CALIBRATED", "validity_calibration": {"target_validity": 0.95, "gamma": 0.1, "k_min": 1, "k_max": 9}})"));
+  EXPECT_EQ(calibrated.dlu.bound_rule, learning::BoundRule::kCalibrated);
+  EXPECT_EQ(calibrated.dlu.validity_calibration.target_validity, 0.95);
+  EXPECT_EQ(calibrated.dlu.validity_calibration.gamma, 0.1);
+  EXPECT_EQ(calibrated.dlu.validity_calibration.k_max, 9.0);
   bad(R"({"restrictive": "yes"})");
   bad(R"({"learned_dimensions": [1.5]})");
   bad(R"([1, 2])");

@@ -19,6 +19,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 metrics::ModeSummary AModeSummary() {
   metrics::ModeSummary s;
   s.mode = config::ShieldMode::kLearned;
+  s.bound_rule = learning::BoundRule::kPaperK3;
   s.seeds = {1, 2};
   s.flights = 2;
   s.completed = 1;
@@ -63,6 +64,7 @@ TEST(SummaryJsonTest, ModeSummaryHasEveryKeyOfSummaryJson) {
       {"per_value_miss_rate", none},
       {"implied_per_value_miss_rate", none}};
   const nlohmann::json expected = {
+      {"bound_rule", "PAPER_K3"},
       {"canyon_safe_ratio", 0.25},
       {"canyon", {{"mean_cell_safe_ratio", 0.25}, {"nonempty_cells", 4}, {"verdicts", 40}, {"safe_verdicts", 10}}},
       {"flights", 2},

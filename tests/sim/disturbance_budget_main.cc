@@ -811,7 +811,7 @@ void PrintCoverage(const config::Scenario& scenario, std::uint64_t seed) {
   variants.push_back({"as configured (k = 3)", base});
   for (double target : {0.95, 0.99}) {
     learning::DluConfig c = base;
-    c.calibration.enabled = true;
+    c.bound_rule = learning::BoundRule::kWindowedCoverage;
     c.calibration.target_coverage = target;
     variants.push_back({"k calibration, target " + Fixed(target, 2) + ", window 200", c});
   }

@@ -100,6 +100,31 @@ TEST_F(ExperimentCommandTest, ShortExperimentWritesACompleteRunAndTheSameSeedGiv
   EXPECT_EQ(testing::CheckRunDirectory(a), summary_a);
 }
 
+TEST_F(ExperimentCommandTest, AScenarioCopyWithTheCalibratedBoundRuleFliesEndToEnd) {
+  // The small canyon with bound_rule CALIBRATED, the learned mode only: the predictor flies the rule the
+  // scenario names, and the report says which rule it was.
+  std::string text = Slurp(kSmallCanyon);
+  const std::string paper = "bound_rule: PAPER_K3";
+  ASSERT_NE(text.find(paper), std::string::npos);
+  text.replace(text.find(paper), paper.size(), "bound_rule: CALIBRATED");
+  const std::string both = "modes: [SHIELD_MODE_RESTRICTIVE, SHIELD_MODE_LEARNED]";
+  ASSERT_NE(text.find(both), std::string::npos);
+  text.replace(text.find(both), both.size(), "modes: [SHIELD_MODE_LEARNED]");
+  const std::string scenario = (root_ / "calibrated.textproto").string();
+  std::ofstream(scenario) << text;
+  const std::string out = (root_ / "calibrated").string();
+  const int code = RunSkyshield("experiment --scenario " + scenario + " --flights 1 --seed 3 --no-progress --domain " +
+                                    std::to_string(lease_.id()) + " --out " + out,
+                                out + ".log");
+  ASSERT_EQ(code, 0) << Slurp(out + ".log");
+  const nlohmann::json summary = testing::CheckRunDirectory(out);
+  ASSERT_TRUE(summary["modes"].contains("learned"));
+  EXPECT_FALSE(summary["modes"].contains("restrictive"));
+  EXPECT_EQ(summary["modes"]["learned"]["bound_rule"], "CALIBRATED");
+  EXPECT_NE(Slurp(out + ".log").find("learned (CALIBRATED)"), std::string::npos) << Slurp(out + ".log");
+  EXPECT_NE(Slurp(out + "/logs/learned-1/disturbance_predictor.log").find("bound rule CALIBRATED"), std::string::npos);
+}
+
 TEST_F(ExperimentCommandTest, ADomainWhereAnotherStackFliesIsRefused) {
   // A real-time flight of the small canyon (about 25 s) on the same domain, in the background.
   const std::string up_log = (root_ / "up.log").string();
