@@ -49,6 +49,8 @@ FlightAnalysis AnalyzeFlight(const FlightRun& run, const std::vector<loop::Timed
   }
   a.canyon = a.grid.InRegion(EvaluationRegionOf(scenario));
   a.validity = MeasureVerdictValidity(trace, scenario.shield.horizon_steps, scenario);
+  a.learned_box_validity =
+      MeasureVerdictValidity(trace, scenario.shield.horizon_steps, scenario, WindowSelection::kLearnedBoxes);
   return a;
 }
 

@@ -49,6 +49,8 @@ struct FlightAnalysis {
   learning::CoverageCounts worst_case_coverage;
   /// Safe verdicts whose next N measured w_k all lay in the box they used (DESIGN §3), per region.
   RegionValidity validity;
+  /// The same over every step with LEARNED bounds, whatever its verdict (what the CALIBRATED rule aims at).
+  RegionValidity learned_box_validity;
   std::vector<double> verify_time_us;         ///< per command
   std::vector<double> loop_latency_ms;        ///< state stamp → command stamp, per command
   TimeSeries training_loss;                   ///< the loss of each training step (at the next proposal's time)

@@ -41,6 +41,7 @@ ModeSummary SummarizeMode(config::ShieldMode mode, const std::vector<const Fligh
     s.learned_coverage.Merge(f->learned_coverage);
     s.worst_case_coverage.Merge(f->worst_case_coverage);
     s.validity.Merge(f->validity);
+    s.learned_box_validity.Merge(f->learned_box_validity);
     if (f->metrics.tracked_steps > 0) {
       tracking += f->metrics.tracking_error_m;
       ++tracking_flights;

@@ -37,6 +37,7 @@ struct ModeSummary {
   learning::CoverageCounts worst_case_coverage;
   /// Verdict validity of all flights' safe verdicts, per region (verdict_validity.h).
   RegionValidity validity;
+  RegionValidity learned_box_validity;  ///< every LEARNED box's window, whatever the verdict
   double tracking_error_m = 0.0;       ///< mean of the RMS tracking errors of the flights that tracked any step; NaN if none
   double min_clearance_m = 0.0;        ///< smallest of the flights with truth; NaN if none had truth
   double verify_time_us_p50 = 0.0, verify_time_us_p99 = 0.0;    ///< over all commands of the mode

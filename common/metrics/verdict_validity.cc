@@ -57,7 +57,8 @@ bool NearGroundBetween(const FlightStep& step, const FlightStep& next, double re
   return z_of(step) <= rest_z_m + kGroundMarginM || z_of(next) <= rest_z_m + kGroundMarginM;
 }
 
-RegionValidity MeasureVerdictValidity(const FlightTrace& trace, int horizon, const config::Scenario& scenario) {
+RegionValidity MeasureVerdictValidity(const FlightTrace& trace, int horizon, const config::Scenario& scenario,
+                                      WindowSelection selection) {
   if (horizon < 1) {
     throw std::invalid_argument("MeasureVerdictValidity: horizon must be >= 1, got " + std::to_string(horizon));
   }
@@ -72,8 +73,14 @@ RegionValidity MeasureVerdictValidity(const FlightTrace& trace, int horizon, con
   const std::vector<FlightStep>& steps = trace.steps;
   for (std::size_t k = 0; k < steps.size(); ++k) {
     const FlightStep& step = steps[k];
-    if (IsCountedSafeVerdict(step, steps.back())) {
-      const std::optional<DisturbanceBox> box = BoxUsedByVerdict(step, scenario.worst_case_envelope);
+    const bool opens = selection == WindowSelection::kSafeVerdicts
+                           ? IsCountedSafeVerdict(step, steps.back())
+                           : step.seq < steps.back().seq && step.bounds && step.bounds->kind == loop::BoundsKind::kLearned;
+    if (opens) {
+      const std::optional<DisturbanceBox> box =
+          selection == WindowSelection::kSafeVerdicts
+              ? BoxUsedByVerdict(step, scenario.worst_case_envelope)
+              : std::optional<DisturbanceBox>(DisturbanceBox{step.bounds->lower, step.bounds->upper});
       const bool usable = box && box->lower.allFinite() && box->upper.allFinite() &&
                           (box->lower.array() <= box->upper.array()).all();
       if (usable) {

@@ -42,7 +42,16 @@ std::optional<DisturbanceBox> BoxUsedByVerdict(const FlightStep& step, const sim
 bool NearGroundBetween(const FlightStep& step, const FlightStep& next, double rest_z_m);
 inline constexpr double kGroundMarginM = 0.01;
 
-/// Verdict validity of one flight. The verdicts counted are those the safe ratio counts (a command that
+/// Which steps open a window.
+enum class WindowSelection {
+  /// The safe verdicts (verdict validity, DESIGN §3).
+  kSafeVerdicts,
+  /// Every step whose bounds sample is LEARNED, with that box, whatever the verdict: the windows the DLU's
+  /// CALIBRATED bound rule scores (the validity a safe verdict would have had on each learned box).
+  kLearnedBoxes,
+};
+
+/// Verdict validity of one flight (selection kSafeVerdicts; with kLearnedBoxes the same over every LEARNED box). The verdicts counted are those the safe ratio counts (a command that
 /// answered a proposal, followed by a later state) and were safe. Each opens a window with the box it used
 /// (BoxUsedByVerdict); each step's w_k closes the windows that have seen N values
 /// (learning::WindowValidityTracker). A step without w_k (its successor state missing or non-finite) or with
@@ -50,6 +59,7 @@ inline constexpr double kGroundMarginM = 0.01;
 /// flight's end are undecidable; a verdict whose box is unknown is undecidable at once.
 /// @param horizon N of the shield (scenario.shield.horizon_steps).
 /// @throws std::invalid_argument if horizon < 1.
-RegionValidity MeasureVerdictValidity(const FlightTrace& trace, int horizon, const config::Scenario& scenario);
+RegionValidity MeasureVerdictValidity(const FlightTrace& trace, int horizon, const config::Scenario& scenario,
+                                      WindowSelection selection = WindowSelection::kSafeVerdicts);
 
 }  // namespace skyshield::metrics

@@ -121,6 +121,10 @@ void WriteModeTable(std::ostream& html, const nlohmann::json& summary, const std
   row("verdict validity: safe verdicts whose next N measured w_k all lay in their box, whole flight", validity("whole_flight"));
   row("verdict validity, open space", validity("open_space"));
   row("verdict validity, narrow part", validity("narrow_part"));
+  row("validity of every learned box (the calibrated rule's target), whole flight", [](const std::string&, const nlohmann::json& m) {
+    const nlohmann::json& v = m.at("learned_box_validity").at("whole_flight");
+    return FormatPercent(v.at("validity")) + " of " + std::to_string(v.at("valid").get<long long>() + v.at("invalid").get<long long>());
+  });
   row("safe verdicts undecidable (window not fully observed)", [](const std::string&, const nlohmann::json& m) {
     return std::to_string(m.at("verdict_validity_detail").at("whole_flight").at("undecidable").get<long long>());
   });

@@ -90,6 +90,7 @@ nlohmann::json ModeSummaryToJson(const metrics::ModeSummary& s) {
           {"worst_case_coverage", CoverageToJson(s.worst_case_coverage)},
           {"verdict_validity", NumberOrNull(s.validity.whole_flight.Validity())},
           {"verdict_validity_detail", RegionValidityToJson(s.validity)},
+          {"learned_box_validity", RegionValidityToJson(s.learned_box_validity)},
           {"tracking_error_m", NumberOrNull(s.tracking_error_m)},
           {"min_clearance_m", NumberOrNull(s.min_clearance_m)},
           {"verify_time_us_p50", s.verify_time_us_p50},

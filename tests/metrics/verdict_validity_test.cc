@@ -79,13 +79,19 @@ TEST_F(VerdictValidityTest, ABoxWhoseEdgeIsExactlyTheDisturbanceHolds) {
   EXPECT_EQ(MeasureVerdictValidity(trace, N_, scenario_).whole_flight.invalid, 10);
 }
 
-TEST_F(VerdictValidityTest, UnsafeVerdictsOpenNoWindow) {
+TEST_F(VerdictValidityTest, UnsafeVerdictsOpenNoWindowButEveryLearnedBoxDoesWithTheOtherSelection) {
   SyntheticFlightSpec spec = OneMissAtStep19();
   spec.safe = [](int k) { return k < 10; };
-  const RegionValidity v = MeasureVerdictValidity(Trace(MakeSyntheticFlight(spec, scenario_)), N_, scenario_);
+  const FlightTrace trace = Trace(MakeSyntheticFlight(spec, scenario_));
+  const RegionValidity v = MeasureVerdictValidity(trace, N_, scenario_);
   EXPECT_EQ(v.whole_flight.verdicts, 10);
   EXPECT_EQ(v.whole_flight.valid, 10);
   EXPECT_DOUBLE_EQ(v.whole_flight.Validity(), 1.0);
+  // Every step's bounds are LEARNED: the same windows as all-safe verdicts.
+  const RegionValidity boxes = MeasureVerdictValidity(trace, N_, scenario_, WindowSelection::kLearnedBoxes);
+  EXPECT_EQ(boxes.whole_flight.valid, 10);
+  EXPECT_EQ(boxes.whole_flight.invalid, 10);
+  EXPECT_EQ(boxes.whole_flight.undecidable_end, 9);
 }
 
 TEST_F(VerdictValidityTest, ALostStateMakesTheWindowsAcrossItUndecidable) {

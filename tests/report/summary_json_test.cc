@@ -94,6 +94,8 @@ TEST(SummaryJsonTest, ModeSummaryHasEveryKeyOfSummaryJson) {
           {"implied_per_value_miss_rate", 1.0 - std::pow(0.75, 1.0 / 60.0)}}},
         {"open_space", empty_validity},
         {"narrow_part", empty_validity}}},
+      {"learned_box_validity",
+       {{"whole_flight", empty_validity}, {"open_space", empty_validity}, {"narrow_part", empty_validity}}},
       {"tracking_error_m", none},
       {"min_clearance_m", 0.125},
       {"verify_time_us_p50", 10.0},
