@@ -10,10 +10,12 @@
 
 namespace skyshield::metrics {
 
-ModeSummary SummarizeMode(config::ShieldMode mode, const std::vector<const FlightAnalysis*>& flights, const XyRegion& region) {
+ModeSummary SummarizeMode(config::ShieldMode mode, const std::vector<const FlightAnalysis*>& flights, const XyRegion& region,
+                          learning::BoundRule bound_rule) {
   if (flights.empty()) throw std::invalid_argument(std::string("SummarizeMode: no flights for mode '") + config::ShieldModeName(mode) + "'");
   ModeSummary s;
   s.mode = mode;
+  if (mode == config::ShieldMode::kLearned) s.bound_rule = bound_rule;
   s.min_clearance_m = std::numeric_limits<double>::infinity();
   std::vector<double> verify, latency;
   int64_t safe = 0;
@@ -39,6 +41,8 @@ ModeSummary SummarizeMode(config::ShieldMode mode, const std::vector<const Fligh
     s.learned_coverage.Merge(f->learned_coverage);
     s.worst_case_coverage.Merge(f->worst_case_coverage);
     s.estimate.Merge(f->estimate);
+    s.validity.Merge(f->validity);
+    s.learned_box_validity.Merge(f->learned_box_validity);
     if (f->metrics.tracked_steps > 0) {
       tracking += f->metrics.tracking_error_m;
       ++tracking_flights;

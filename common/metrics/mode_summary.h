@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "config/scenario.h"
@@ -9,7 +10,7 @@
 #include "metrics/safe_ratio_grid.h"
 
 // The experiment's measures of one shield mode (paper §VI, DESIGN §7): its flights' verdicts in one grid (the
-// paper's canyon safe ratio), coverage, training, tracking and timings. report/summary_json.h writes it into
+// paper's canyon safe ratio), coverage, verdict validity, training, tracking and timings. report/summary_json.h writes it into
 // summary.json; `skyshield experiment` prints from it.
 
 namespace skyshield::metrics {
@@ -18,6 +19,9 @@ namespace skyshield::metrics {
 /// one 2 cm grid, the mean over its non-empty cells in the evaluation region of safe / all.
 struct ModeSummary {
   config::ShieldMode mode = config::ShieldMode::kLearned;
+  /// The learned mode's bound rule (the scenario's dlu.bound_rule); empty for the restrictive mode, whose bounds
+  /// are always the worst-case envelope.
+  std::optional<learning::BoundRule> bound_rule;
   std::vector<uint64_t> seeds;
   int flights = 0;
   int completed = 0;
@@ -32,6 +36,9 @@ struct ModeSummary {
   learning::CoverageCounts learned_coverage;
   learning::CoverageCounts worst_case_coverage;
   EstimateAccuracy estimate;           ///< the state estimate against the truth, all flights
+  /// Verdict validity of all flights' safe verdicts, per region (verdict_validity.h).
+  RegionValidity validity;
+  RegionValidity learned_box_validity;  ///< every LEARNED box's window, whatever the verdict
   double tracking_error_m = 0.0;       ///< mean of the RMS tracking errors of the flights that tracked any step; NaN if none
   double min_clearance_m = 0.0;        ///< smallest of the flights with truth; NaN if none had truth
   double verify_time_us_p50 = 0.0, verify_time_us_p99 = 0.0;    ///< over all commands of the mode
@@ -39,7 +46,9 @@ struct ModeSummary {
 };
 
 /// @param region the evaluation region (EvaluationRegionOf).
+/// @param bound_rule the DLU's bound rule; recorded for the learned mode only.
 /// @throws std::invalid_argument if `flights` is empty or the flights are not all of `mode`.
-ModeSummary SummarizeMode(config::ShieldMode mode, const std::vector<const FlightAnalysis*>& flights, const XyRegion& region);
+ModeSummary SummarizeMode(config::ShieldMode mode, const std::vector<const FlightAnalysis*>& flights, const XyRegion& region,
+                          learning::BoundRule bound_rule = learning::BoundRule::kPaperK3);
 
 }  // namespace skyshield::metrics

@@ -19,6 +19,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 metrics::ModeSummary AModeSummary() {
   metrics::ModeSummary s;
   s.mode = config::ShieldMode::kLearned;
+  s.bound_rule = learning::BoundRule::kPaperK3;
   s.seeds = {1, 2};
   s.flights = 2;
   s.completed = 1;
@@ -31,6 +32,13 @@ metrics::ModeSummary AModeSummary() {
   s.coverage.steps = 4;
   s.coverage.inside_all = 2;
   for (int i = 0; i < learning::kStateSize; ++i) s.coverage.inside[i] = 4;
+  s.validity.whole_flight.verdicts = 5;
+  s.validity.whole_flight.valid = 3;
+  s.validity.whole_flight.invalid = 1;
+  s.validity.whole_flight.undecidable_end = 1;
+  s.validity.whole_flight.missed[4] = 1;
+  s.validity.whole_flight.values_checked = 4 * 60;
+  s.validity.whole_flight.values_outside = 2;
   s.tracking_error_m = kNaN;  // no flight tracked a step
   s.min_clearance_m = 0.125;
   s.verify_time_us_p50 = 10.0;
@@ -44,7 +52,19 @@ TEST(SummaryJsonTest, ModeSummaryHasEveryKeyOfSummaryJson) {
   const nlohmann::json none = nullptr;
   const nlohmann::json empty_coverage = {
       {"steps", 0}, {"all_components", none}, {"per_component", {none, none, none, none, none, none}}};
+  const nlohmann::json empty_validity = {
+      {"validity", none},
+      {"safe_verdicts", 0},
+      {"valid", 0},
+      {"invalid", 0},
+      {"undecidable", 0},
+      {"undecidable_share", none},
+      {"undecidable_reasons", {{"end_of_flight", 0}, {"missing_state", 0}, {"ground_contact", 0}, {"unknown_box", 0}}},
+      {"missed_per_component", {none, none, none, none, none, none}},
+      {"per_value_miss_rate", none},
+      {"implied_per_value_miss_rate", none}};
   const nlohmann::json expected = {
+      {"bound_rule", "PAPER_K3"},
       {"canyon_safe_ratio", 0.25},
       {"canyon", {{"mean_cell_safe_ratio", 0.25}, {"nonempty_cells", 4}, {"verdicts", 40}, {"safe_verdicts", 10}}},
       {"flights", 2},
@@ -66,6 +86,23 @@ TEST(SummaryJsonTest, ModeSummaryHasEveryKeyOfSummaryJson) {
         {"position_error_rms_m", {none, none, none}},
         {"position_error_max_m", none},
         {"outside_footprint_margin_share", none}}},
+      {"verdict_validity", 0.75},
+      {"verdict_validity_detail",
+       {{"whole_flight",
+         {{"validity", 0.75},
+          {"safe_verdicts", 5},
+          {"valid", 3},
+          {"invalid", 1},
+          {"undecidable", 1},
+          {"undecidable_share", 0.2},
+          {"undecidable_reasons", {{"end_of_flight", 1}, {"missing_state", 0}, {"ground_contact", 0}, {"unknown_box", 0}}},
+          {"missed_per_component", {0.0, 0.0, 0.0, 0.0, 0.25, 0.0}},
+          {"per_value_miss_rate", 2.0 / 240.0},
+          {"implied_per_value_miss_rate", 1.0 - std::pow(0.75, 1.0 / 60.0)}}},
+        {"open_space", empty_validity},
+        {"narrow_part", empty_validity}}},
+      {"learned_box_validity",
+       {{"whole_flight", empty_validity}, {"open_space", empty_validity}, {"narrow_part", empty_validity}}},
       {"tracking_error_m", none},
       {"min_clearance_m", 0.125},
       {"verify_time_us_p50", 10.0},

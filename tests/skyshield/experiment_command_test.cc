@@ -73,6 +73,12 @@ TEST_F(ExperimentCommandTest, ShortExperimentWritesACompleteRunAndTheSameSeedGiv
   }
   // Restrictive: the worst-case bounds; every proposal it replaces is a training step skipped.
   EXPECT_EQ(summary_a["modes"]["restrictive"]["coverage"].get<double>(), 1.0);
+  // The learned mode has safe verdicts whose windows closed inside the flight: its validity is a share.
+  const nlohmann::json& learned_validity = summary_a["modes"]["learned"]["verdict_validity_detail"]["whole_flight"];
+  EXPECT_GT(learned_validity["valid"].get<long long>() + learned_validity["invalid"].get<long long>(), 0);
+  ASSERT_TRUE(summary_a["modes"]["learned"]["verdict_validity"].is_number());
+  EXPECT_GE(summary_a["modes"]["learned"]["verdict_validity"].get<double>(), 0.0);
+  EXPECT_LE(summary_a["modes"]["learned"]["verdict_validity"].get<double>(), 1.0);
   EXPECT_GE(summary_a["modes"]["learned"]["training_steps"].get<int>(), summary_a["modes"]["restrictive"]["training_steps"].get<int>());
 
   // Lockstep: the same seeds fly the same flights, so every measure but the machine's timing agrees.
@@ -92,6 +98,31 @@ TEST_F(ExperimentCommandTest, ShortExperimentWritesACompleteRunAndTheSameSeedGiv
   fs::remove(fs::path(a) / "index.html");
   ASSERT_EQ(RunSkyshield("report " + a, a + ".report.log"), 0) << Slurp(a + ".report.log");
   EXPECT_EQ(testing::CheckRunDirectory(a), summary_a);
+}
+
+TEST_F(ExperimentCommandTest, AScenarioCopyWithTheCalibratedBoundRuleFliesEndToEnd) {
+  // The small canyon with bound_rule CALIBRATED, the learned mode only: the predictor flies the rule the
+  // scenario names, and the report says which rule it was.
+  std::string text = Slurp(kSmallCanyon);
+  const std::string paper = "bound_rule: PAPER_K3";
+  ASSERT_NE(text.find(paper), std::string::npos);
+  text.replace(text.find(paper), paper.size(), "bound_rule: CALIBRATED");
+  const std::string both = "modes: [SHIELD_MODE_RESTRICTIVE, SHIELD_MODE_LEARNED]";
+  ASSERT_NE(text.find(both), std::string::npos);
+  text.replace(text.find(both), both.size(), "modes: [SHIELD_MODE_LEARNED]");
+  const std::string scenario = (root_ / "calibrated.textproto").string();
+  std::ofstream(scenario) << text;
+  const std::string out = (root_ / "calibrated").string();
+  const int code = RunSkyshield("experiment --scenario " + scenario + " --flights 1 --seed 3 --no-progress --domain " +
+                                    std::to_string(lease_.id()) + " --out " + out,
+                                out + ".log");
+  ASSERT_EQ(code, 0) << Slurp(out + ".log");
+  const nlohmann::json summary = testing::CheckRunDirectory(out);
+  ASSERT_TRUE(summary["modes"].contains("learned"));
+  EXPECT_FALSE(summary["modes"].contains("restrictive"));
+  EXPECT_EQ(summary["modes"]["learned"]["bound_rule"], "CALIBRATED");
+  EXPECT_NE(Slurp(out + ".log").find("learned (CALIBRATED)"), std::string::npos) << Slurp(out + ".log");
+  EXPECT_NE(Slurp(out + "/logs/learned-1/disturbance_predictor.log").find("bound rule CALIBRATED"), std::string::npos);
 }
 
 TEST_F(ExperimentCommandTest, ADomainWhereAnotherStackFliesIsRefused) {
