@@ -90,6 +90,13 @@ ReachabilityShield::ReachabilityShield(Eigen::MatrixXd A_d, Eigen::MatrixXd B_d,
     }
     if (model.positions.size() > 1) positions_separable_ = false;
     model.recoverable_sets.emplace(model.A, model.B, model.U, params_.horizon_steps);
+    if (params_.recovery_sets == RecoverySets::kFeedback) {
+      if (n_b > 3) {
+        throw std::invalid_argument("ReachabilityShield: feedback recovery sets need blocks of at most 3 states, got a block of " +
+                                    std::to_string(n_b) + " (use open-loop recovery sets for this model)");
+      }
+      model.feedback_sets.emplace(model.A, model.B, model.U, params_.horizon_steps);
+    }
     scratch_.push_back(AllocateScratch(model, params_.horizon_steps));
     block_models_.push_back(std::move(model));
   }
@@ -131,6 +138,11 @@ ReachabilityShield::BlockScratch ReachabilityShield::AllocateScratch(const Block
     omega.shrunk_radius.resize(n_b);
     omega.shrunk_center.resize(n_b);
     omega.generators.resize(n_b, n_b + model.recoverable_sets->num_input_generators(static_cast<int>(j)));
+  }
+  if (model.feedback_sets) {
+    s.feedback = model.feedback_sets->AllocateShapes();
+    s.feedback_translation.assign(N + 1, Eigen::VectorXd::Zero(n_b));
+    s.shifted_center.resize(n_b);
   }
   return s;
 }
@@ -229,6 +241,16 @@ void ReachabilityShield::BuildRecoverableSets(size_t b) const {
   }
 }
 
+void ReachabilityShield::BuildFeedbackSets(size_t b) const {
+  const BlockModel& model = block_models_[b];
+  BlockScratch& s = scratch_[b];
+  // The shapes depend on the half-widths of T and W only (rebuilt when they change); P_j = S_j + t_j.
+  model.feedback_sets->BuildShapes(s.T_radius, s.W_radius, s.feedback);
+  for (int j = 0; j <= params_.horizon_steps; ++j) {
+    model.feedback_sets->Translation(j, s.T_center, s.W_center, s.feedback_translation[static_cast<size_t>(j)]);
+  }
+}
+
 ReachabilityShield::PositionSet ReachabilityShield::PositionSetAt(int k) const {
   const auto ks = static_cast<size_t>(k);
   const Eigen::Vector3d& footprint = params_.footprint_half_extents_m;
@@ -302,15 +324,48 @@ bool ReachabilityShield::ContainedInOmega(int k, int j) const {
   return true;
 }
 
+bool ReachabilityShield::ContainedInFeedbackSet(int k, int j) const {
+  const auto ks = static_cast<size_t>(k);
+  const auto js = static_cast<size_t>(j);
+  // Necessary: P_j exists and its bounding box holds Z_k's interval hull, in every block.
+  for (const BlockScratch& s : scratch_) {
+    if (s.feedback.num_rows[js] == 0) return false;
+    const Eigen::VectorXd& t = s.feedback_translation[js];
+    if (!((s.Z_hull_lower.array() >= s.feedback.lower[js].array() + t.array()).all() &&
+          (s.Z_hull_upper.array() <= s.feedback.upper[js].array() + t.array()).all())) {
+      return false;
+    }
+  }
+  // Exact: Z ⊆ {x : n_iᵀx ≤ h_i} iff n_iᵀc + Σ_g |n_iᵀg| ≤ h_i, here with c − t_j against the shape S_j.
+  for (BlockScratch& s : scratch_) {
+    const Eigen::MatrixXd& G = s.Z_generators[ks];
+    s.shifted_center = s.Z_center[ks] - s.feedback_translation[js];
+    const Eigen::MatrixXd& normals = s.feedback.normals[js];
+    const Eigen::VectorXd& offsets = s.feedback.offsets[js];
+    const Eigen::Index n_b = G.rows();
+    for (int i = 0; i < s.feedback.num_rows[js]; ++i) {
+      double support = 0.0;
+      for (Eigen::Index d = 0; d < n_b; ++d) support += normals(i, d) * s.shifted_center(d);
+      for (Eigen::Index g = 0; g < G.cols(); ++g) {
+        double dot = 0.0;
+        for (Eigen::Index d = 0; d < n_b; ++d) dot += normals(i, d) * G(d, g);
+        support += std::abs(dot);
+      }
+      if (!(support <= offsets(i))) return false;
+    }
+  }
+  return true;
+}
+
 bool ReachabilityShield::RecoverableAt(int k, int* last_j) const {
   const auto ks = static_cast<size_t>(k);
   for (BlockScratch& s : scratch_) {
     IntervalHullInto(s.Z_center[ks], s.Z_generators[ks], s.hull_radius, s.Z_hull_lower, s.Z_hull_upper);
   }
   // Recovery horizons of consecutive Z_k tend to be close: try the last one first.
-  if (ContainedInOmega(k, *last_j)) return true;
+  if (ContainedInRecoverySet(k, *last_j)) return true;
   for (int j = 0; j <= params_.horizon_steps; ++j) {
-    if (j != *last_j && ContainedInOmega(k, j)) {
+    if (j != *last_j && ContainedInRecoverySet(k, j)) {
       *last_j = j;
       return true;
     }
@@ -324,10 +379,14 @@ SafetyVerdict ReachabilityShield::EvaluateUnchecked(const Eigen::Ref<const Eigen
   if (std::optional<SafetyVerdict> rejected = RejectInvalidInput(x, delta_u, W)) return std::move(*rejected);
   const int N = params_.horizon_steps;
 
-  // Per block: Z_0..Z_N with the action held, and Ω_0..Ω_N of T(x) (DESIGN §3).
+  // Per block: Z_0..Z_N with the action held, and Ω_0..Ω_N (or P_0..P_N) of T(x) (DESIGN §3).
   for (size_t b = 0; b < block_models_.size(); ++b) {
     PropagateForwardSets(b, x, delta_u, W);
-    BuildRecoverableSets(b);
+    if (params_.recovery_sets == RecoverySets::kFeedback) {
+      BuildFeedbackSets(b);
+    } else {
+      BuildRecoverableSets(b);
+    }
   }
 
   int last_j = 0;
@@ -353,7 +412,9 @@ SafetyVerdict ReachabilityShield::EvaluateUnchecked(const Eigen::Ref<const Eigen
     if (!RecoverableAt(k, &last_j)) {
       return SafetyVerdict::Unsafe(SafetyReason::kNotRecoverable,
                                    "reachable set at step " + std::to_string(k) +
-                                       " is contained in no recoverability set Omega_j, j <= " + std::to_string(N),
+                                       " is contained in no recoverability set " +
+                                       (params_.recovery_sets == RecoverySets::kFeedback ? "P_j" : "Omega_j") +
+                                       ", j <= " + std::to_string(N),
                                    k);
     }
   }

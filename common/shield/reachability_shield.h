@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include "shield/block_structure.h"
+#include "shield/feedback_recoverable_sets.h"
 #include "shield/reachable_sets.h"
 #include "shield/safety_function.h"
 #include "shield/shield_params.h"
@@ -18,8 +19,16 @@ namespace skyshield::shield {
 ///   (a) Z_k ⊕ footprint is disjoint from every obstacle, and
 ///   (b) for k ≥ 1, Z_k ⊆ Ω_j for some j ∈ {0 … N},
 /// where Z_k are the forward reachable sets with the action held (ForwardReachableSetsHeldInput, paper eq. 12)
-/// and Ω_j the inner recoverability sets of the target box T(x) centred at x (InnerRecoverableSets).
-/// (b) is a sufficient version of the paper's R_f^u(x, N) ⊆ R_b(x, N): one j must serve all of Z_k.
+/// and Ω_j the recoverability sets of the target box T(x) centred at x, chosen by ShieldParams::recovery_sets:
+/// the open-loop sets (InnerRecoverableSets) or the paper's exact feedback sets P_j (eqs. 2, 11;
+/// FeedbackRecoverableSetBuilder). (b) is a sufficient version of the paper's R_f^u(x, N) ⊆ R_b(x, N): one j
+/// must serve all of Z_k.
+///
+/// Blocks and the one j. With box T, W, U and decoupled blocks, Pre of a product is the product of the blocks'
+/// Pre, so the full system's set of index j is the product of the blocks' sets of the same j; condition (b) asks
+/// for one j with Z_k's projection inside the block's set of index j in every block, i.e. Z_k ⊆ Ω_j (or P_j) of
+/// the full system. Different j in different blocks would not be a proof: each block would reach its factor of
+/// T at a different time, and nothing keeps a block inside its factor afterwards (T is not invariant).
 ///
 /// Exactness: the model is split into decoupled blocks (DecoupledStateBlocks); every set is then a product
 /// over blocks, so Z_k ⊆ Ω_j iff it holds in each block, decided exactly for blocks of dimension ≤ 3 and by
@@ -32,14 +41,16 @@ class ReachabilityShield final : public SafetyFunction {
   /// @param B_d     n×m discrete input matrix.
   /// @param params  horizon, target half-widths, U, footprint, obstacles.
   /// @throws std::invalid_argument if the model is not square/compatible, non-finite or A_d is singular, or
-  ///         params are invalid (ShieldParams::Validate).
+  ///         params are invalid (ShieldParams::Validate), or recovery_sets is kFeedback and a block has more
+  ///         than 3 states (the exact sets are built up to 3-D; use kOpenLoop there).
   ReachabilityShield(Eigen::MatrixXd A_d, Eigen::MatrixXd B_d, ShieldParams params);
 
   /// φ(x, δu) for the per-step disturbance box W. Never throws: an exception or a non-finite intermediate
   /// value gives an unsafe verdict with reason kInternalError (fail closed).
   ///
   /// Allocation-free after the first call for the drone-like case (blocks of dimension ≤ 2, every position
-  /// coordinate in its own block) when the pattern of zero-width intervals of W and T ⊖ D_k repeats: the sets
+  /// coordinate in its own block) when the pattern of zero-width intervals of W and T ⊖ D_k repeats (open-loop)
+  /// or always (feedback, 2-D blocks; their shapes are rebuilt only when W's half-widths change): the sets
   /// live in scratch space owned by the object. Only an unsafe verdict's `detail` string is allocated. Not safe
   /// to call concurrently on one object (the scratch space is shared); use one shield per thread.
   SafetyVerdict Evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Ref<const Eigen::VectorXd>& delta_u,
@@ -58,6 +69,7 @@ class ReachabilityShield final : public SafetyFunction {
     zonotope::Box U{Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(1)};  ///< U restricted to the block's inputs (a dummy 1-D box if none).
     std::vector<std::pair<int, int>> positions; ///< (position axis 0..2, local index in the block).
     std::optional<InnerRecoverableSetBuilder> recoverable_sets;  ///< Ω_k of this block, precomputed part.
+    std::optional<FeedbackRecoverableSetBuilder> feedback_sets;  ///< P_j of this block (kFeedback only).
   };
 
   /// One block's sets for the decision under way, sized at construction and overwritten by every call.
@@ -75,6 +87,9 @@ class ReachabilityShield final : public SafetyFunction {
     std::vector<char> Omega_nonempty;             ///< Ω_j exists (T ⊖ D_j non-empty), j = 0 … N.
     std::vector<InnerRecoverableSetBuilder::SetStorage> Omega;
     std::vector<Eigen::VectorXd> Omega_hull_lower, Omega_hull_upper;
+    FeedbackRecoverableSetBuilder::Shapes feedback;  ///< shapes S_j of P_j (kFeedback).
+    std::vector<Eigen::VectorXd> feedback_translation;  ///< t_j, P_j = S_j + t_j.
+    Eigen::VectorXd shifted_center;               ///< c(Z_k) − t_j (scratch).
   };
 
   /// The position projection of Z_k grown by the footprint: a box when the position coordinates are
@@ -95,6 +110,8 @@ class ReachabilityShield final : public SafetyFunction {
                             const Eigen::Ref<const Eigen::VectorXd>& delta_u, const zonotope::Box& W) const;
   /// Ω_0 … Ω_N of T(x) per block (InnerRecoverableSetBuilder) and their interval hulls, into scratch_[b].
   void BuildRecoverableSets(size_t b) const;
+  /// P_0 … P_N of T(x) per block (FeedbackRecoverableSetBuilder): shapes and translations, into scratch_[b].
+  void BuildFeedbackSets(size_t b) const;
   /// The position set of step k (needs PropagateForwardSets for every block).
   PositionSet PositionSetAt(int k) const;
   /// Index of the first obstacle the position set touches, or std::nullopt (DESIGN §3, condition (a)).
@@ -103,6 +120,11 @@ class ReachabilityShield final : public SafetyFunction {
   bool RecoverableAt(int k, int* last_j) const;
   /// Z_k ⊆ Ω_j in every block: interval hulls first (cheap, necessary), then the exact block test.
   bool ContainedInOmega(int k, int j) const;
+  /// Z_k ⊆ P_j in every block: bounding boxes first (cheap, necessary), then the exact facet test.
+  bool ContainedInFeedbackSet(int k, int j) const;
+  bool ContainedInRecoverySet(int k, int j) const {
+    return params_.recovery_sets == RecoverySets::kFeedback ? ContainedInFeedbackSet(k, j) : ContainedInOmega(k, j);
+  }
 
   SafetyVerdict EvaluateUnchecked(const Eigen::Ref<const Eigen::VectorXd>& x,
                                   const Eigen::Ref<const Eigen::VectorXd>& delta_u, const zonotope::Box& W) const;

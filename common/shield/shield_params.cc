@@ -6,6 +6,10 @@
 
 namespace skyshield::shield {
 
+const char* RecoverySetsName(RecoverySets recovery) {
+  return recovery == RecoverySets::kFeedback ? "feedback" : "open_loop";
+}
+
 void ShieldParams::Validate(int state_dim, int input_dim) const {
   if (horizon_steps < 1 || horizon_steps > 200) {
     throw std::invalid_argument("ShieldParams: horizon_steps must be in [1, 200], got " + std::to_string(horizon_steps));
@@ -29,6 +33,10 @@ void ShieldParams::Validate(int state_dim, int input_dim) const {
   }
   if (!footprint_half_extents_m.allFinite() || (footprint_half_extents_m.array() < 0.0).any()) {
     throw std::invalid_argument("ShieldParams: footprint_half_extents_m must be finite and non-negative");
+  }
+  if (recovery_sets != RecoverySets::kOpenLoop && recovery_sets != RecoverySets::kFeedback) {
+    throw std::invalid_argument("ShieldParams: recovery_sets must be kOpenLoop or kFeedback, got " +
+                                std::to_string(static_cast<int>(recovery_sets)));
   }
 }
 

@@ -9,6 +9,19 @@
 
 namespace skyshield::shield {
 
+/// Which recoverability sets condition (b) of the shield uses (DESIGN §3).
+enum class RecoverySets {
+  /// Ω_j = A_d^{−j}[(T ⊖ D_j) ⊕ (−E_j)]: the input sequence fixed in advance (InnerRecoverableSets). Sound,
+  /// more conservative; any block dimension.
+  kOpenLoop,
+  /// P_j, the paper's backward reachable set with an input chosen at every step (paper eqs. 2, 11;
+  /// FeedbackRecoverableSetBuilder). Exact; blocks of dimension ≤ 3 only.
+  kFeedback,
+};
+
+/// "open_loop" or "feedback".
+const char* RecoverySetsName(RecoverySets recovery);
+
 /// Parameters of the reachability shield (paper §IV-D, DESIGN §3). All sets are in the coordinates of the
 /// discrete linear model x_{t+1} = A_d x_t + B_d δu_t + w_t: state x = [p; v] ∈ R⁶, deviation input
 /// δu = u − u_hover ∈ R³.
@@ -26,11 +39,14 @@ struct ShieldParams {
   Eigen::Vector3d footprint_half_extents_m = Eigen::Vector3d(0.05, 0.05, 0.03);
   /// The unsafe regions Obs of paper eq. (14).
   std::vector<zonotope::ConvexPrism> obstacles;
+  /// The recoverability sets of condition (b); open-loop until the experiment decides (README "The shield").
+  RecoverySets recovery_sets = RecoverySets::kOpenLoop;
 
   /// Checks sizes and ranges against a model with `state_dim` states and `input_dim` inputs.
   /// @throws std::invalid_argument horizon_steps not in [1, 200]; target_half_widths of the wrong size,
   ///         negative or non-finite; deviation_input_box of the wrong dimension; position_indices not three
-  ///         distinct indices in range; footprint non-finite or negative.
+  ///         distinct indices in range; footprint non-finite or negative; recovery_sets not one of the
+  ///         enumerators.
   void Validate(int state_dim, int input_dim) const;
 };
 
