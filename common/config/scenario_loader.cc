@@ -194,6 +194,18 @@ void ReadShield(const proto::Shield& s, shield::ShieldParams* out) {
     out->target_half_widths = FiniteVector(s.target_half_widths(), 6, p);
     for (int i = 0; i < 6; ++i) NonNegative(out->target_half_widths(i), IndexPath(p, i));
   }
+  switch (s.recovery()) {
+    case proto::RECOVERY_SETS_UNSPECIFIED:
+    case proto::RECOVERY_SETS_OPEN_LOOP:
+      out->recovery_sets = shield::RecoverySets::kOpenLoop;
+      break;
+    case proto::RECOVERY_SETS_FEEDBACK:
+      out->recovery_sets = shield::RecoverySets::kFeedback;
+      break;
+    default:
+      throw InputError(JoinPath(path, "recovery"), "unknown recovery sets " + std::to_string(s.recovery()) +
+                                                       ": RECOVERY_SETS_OPEN_LOOP or RECOVERY_SETS_FEEDBACK");
+  }
 }
 
 // Strict convexity of a polygon given in either orientation (as zonotope::ConvexPrism demands),

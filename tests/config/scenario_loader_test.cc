@@ -126,9 +126,19 @@ TEST(ScenarioLoaderTest, AbsentFieldsTakeTheLibraryDefaults) {
   EXPECT_EQ(s.flight_plan.landing_altitude_m, 0.03);  // the rest height: floor + footprint z
   EXPECT_EQ(s.envelope_provenance.margin, 1.25);
   EXPECT_EQ(s.seeds.simulation, 1u);
+  EXPECT_EQ(s.shield.recovery_sets, shield::RecoverySets::kOpenLoop);
   EXPECT_EQ(
       ParseScenario(Edit("SHIELD_MODE_LEARNED", "SHIELD_MODE_RESTRICTIVE"), "m").dlu.restrictive,
       true);
+}
+
+TEST(ScenarioLoaderTest, RecoverySetsAreParsedAndUnknownOnesRefused) {
+  EXPECT_EQ(ParseScenario(With("shield { recovery: RECOVERY_SETS_FEEDBACK }"), "f").shield.recovery_sets,
+            shield::RecoverySets::kFeedback);
+  EXPECT_EQ(ParseScenario(With("shield { recovery: RECOVERY_SETS_OPEN_LOOP }"), "o").shield.recovery_sets,
+            shield::RecoverySets::kOpenLoop);
+  ExpectFieldError(With("shield { recovery: 7 }"), "shield.recovery", "unknown recovery sets 7");
+  ExpectSyntaxError(With("shield { recovery: FEEDBACK }"), 15, "FEEDBACK");
 }
 
 TEST(ScenarioLoaderTest, FileThatCannotBeReadNamesThePath) {
