@@ -90,6 +90,25 @@ TEST(ReachabilityShieldAllocations, OtherDisturbanceBoxesOfTheSameShapeAllocateN
   }
 }
 
+// The feedback recoverability sets (2-D blocks, sorted polygons): nothing after the first call, also when W's
+// half-widths change and the shapes are rebuilt.
+TEST(ReachabilityShieldAllocations, FeedbackRecoverySetsAllocateNothingAfterTheFirst) {
+  const auto model = DroneModel();
+  ShieldParams params = CanyonLikeParams();
+  params.recovery_sets = RecoverySets::kFeedback;
+  const ReachabilityShield shield(model.A_d, model.B_d, params);
+  SafetyVerdict verdict;
+  AllocationsOf(shield, State(1.2, 0.0), Eigen::Vector3d::Zero(), SymmetricW(0.0005, 0.005), &verdict);
+  ASSERT_TRUE(verdict.safe) << verdict.detail;
+  for (const double vel : {0.005, 0.001, 0.02, 0.03}) {
+    for (const double y : {1.2, 0.5, 0.0}) {
+      EXPECT_EQ(AllocationsOf(shield, State(y, 0.05), Eigen::Vector3d::Zero(), SymmetricW(0.0003, vel), &verdict), 0)
+          << "vel = " << vel << ", y = " << y;
+      EXPECT_TRUE(verdict.safe) << verdict.detail;
+    }
+  }
+}
+
 // An unsafe verdict allocates its reason text and nothing else.
 TEST(ReachabilityShieldAllocations, UnsafeDecisionAllocatesOnlyItsReasonText) {
   const auto model = DroneModel();

@@ -38,27 +38,16 @@ Eigen::VectorXd Hovering(double x, double y, double z) {
 // Reference φ without block splitting: full 6-D sets and the zonotope library's containment and disjointness.
 bool ReferenceSafe(const dynamics::DiscreteLinearModel& model, const ShieldParams& params, const Eigen::VectorXd& x,
                    const Eigen::VectorXd& du, const Box& W) {
-  if (!params.deviation_input_box.Contains(du)) return false;
   const int N = params.horizon_steps;
-  const auto Z = ForwardReachableSetsHeldInput(model.A_d, model.B_d, x, du, W, N);
   const Box T(x - params.target_half_widths, x + params.target_half_widths);
   const auto Omega = InnerRecoverableSets(model.A_d, model.B_d, T, params.deviation_input_box, W, N);
-  const zonotope::Zonotope footprint = zonotope::Zonotope::FromBox(Box(-params.footprint_half_extents_m, params.footprint_half_extents_m));
-  for (int k = 0; k <= N; ++k) {
-    const auto& Zk = Z[static_cast<size_t>(k)];
-    const zonotope::Zonotope position = Zk.Project(params.position_indices).MinkowskiSum(footprint);
-    for (const auto& obstacle : params.obstacles) {
-      if (!zonotope::AreDisjoint(position, obstacle).disjoint) return false;
-    }
-    if (k == 0) continue;
-    bool recoverable = false;
-    for (int j = 0; j <= N && !recoverable; ++j) {
+  return testing::ReferenceSafeWith(model, params, x, du, W, [&](int, const zonotope::Zonotope& Zk) {
+    for (int j = 0; j <= N; ++j) {
       const auto& omega = Omega[static_cast<size_t>(j)];
-      recoverable = omega && zonotope::IsSubset(Zk, *omega).contained;
+      if (omega && zonotope::IsSubset(Zk, *omega).contained) return true;
     }
-    if (!recoverable) return false;
-  }
-  return true;
+    return false;
+  });
 }
 
 TEST(ReachabilityShield, DroneDecomposesIntoThreeAxes) {

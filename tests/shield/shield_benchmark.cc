@@ -2,6 +2,7 @@
 //   build/tests/shield/shield_benchmark
 #include <benchmark/benchmark.h>
 
+#include "shield/feedback_recoverable_sets.h"
 #include "shield/reachability_shield.h"
 #include "shield/reachable_sets.h"
 #include "shield_test_support.h"
@@ -25,6 +26,13 @@ ShieldParams CanyonLikeParams() {
   ShieldParams params = DroneShieldParams();
   params.obstacles.push_back(zonotope::ConvexPrism({{-1.0, 1.0}, {-0.3, 1.0}, {-0.15, 1.7}, {-1.0, 1.7}}, 0.0, 2.0));
   params.obstacles.push_back(zonotope::ConvexPrism({{0.3, 1.0}, {1.0, 1.0}, {1.0, 1.7}, {0.15, 1.7}}, 0.0, 2.0));
+  return params;
+}
+
+// The canyon walls with the feedback recoverability sets P_j (ShieldParams::recovery_sets).
+ShieldParams FeedbackCanyonLikeParams() {
+  ShieldParams params = CanyonLikeParams();
+  params.recovery_sets = RecoverySets::kFeedback;
   return params;
 }
 
@@ -62,27 +70,57 @@ void BM_Containment6DBlocksAuto(benchmark::State& state) {
 BENCHMARK(BM_Containment6DBlocksAuto);
 
 // The whole decision φ(x, u) at N = 10 with two canyon walls: a safe hover (the full check runs), and an
-// unsafe full tilt (early exit).
-void BM_ShieldDecisionSafe(benchmark::State& state) {
+// unsafe full tilt (early exit), with either recoverability construction. `alternate_W` alternates two W boxes,
+// so that every call of the feedback shield rebuilds its shapes (the learned mode, where the DLU's box changes
+// every step); with a fixed W they are built once and only translated.
+void BM_ShieldDecisionSafe(benchmark::State& state, const ShieldParams& params, bool alternate_W) {
   const auto model = DroneModel();
-  const ReachabilityShield shield(model.A_d, model.B_d, CanyonLikeParams());
-  const Box W = SymmetricW(0.0005, 0.005);
+  const ReachabilityShield shield(model.A_d, model.B_d, params);
+  const Box W[2] = {SymmetricW(0.0005, 0.005), SymmetricW(0.0005, alternate_W ? 0.0051 : 0.005)};
   const Eigen::VectorXd x = State(1.2, 0.0);
-  if (!shield.Evaluate(x, Eigen::Vector3d::Zero(), W).safe) state.SkipWithError("expected a safe case");
-  for (auto _ : state) benchmark::DoNotOptimize(shield.Evaluate(x, Eigen::Vector3d::Zero(), W));
+  if (!shield.Evaluate(x, Eigen::Vector3d::Zero(), W[1]).safe) state.SkipWithError("expected a safe case");
+  int i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(shield.Evaluate(x, Eigen::Vector3d::Zero(), W[i ^= 1]));
 }
-BENCHMARK(BM_ShieldDecisionSafe);
+BENCHMARK_CAPTURE(BM_ShieldDecisionSafe, OpenLoop, CanyonLikeParams(), false);
+BENCHMARK_CAPTURE(BM_ShieldDecisionSafe, Feedback, FeedbackCanyonLikeParams(), false);
+BENCHMARK_CAPTURE(BM_ShieldDecisionSafe, OpenLoopWChanges, CanyonLikeParams(), true);
+BENCHMARK_CAPTURE(BM_ShieldDecisionSafe, FeedbackWChanges, FeedbackCanyonLikeParams(), true);
 
-void BM_ShieldDecisionUnsafe(benchmark::State& state) {
+// P_0..P_10 of one 3-D block [p, v, θ] with a first-order attitude lag (facet clipping, DESIGN §3's 9-D model).
+void BM_FeedbackSets3DLagAxis(benchmark::State& state) {
+  constexpr double dt = 0.02, g = 9.81, tau = 0.1;
+  Eigen::Matrix3d A = Eigen::Matrix3d::Identity();
+  A(0, 1) = dt;
+  A(1, 2) = g * dt;
+  A(2, 2) = 1.0 - dt / tau;
+  const Eigen::Vector3d B(0.0, 0.0, dt / tau);
+  const Box U(Eigen::VectorXd::Constant(1, -0.35), Eigen::VectorXd::Constant(1, 0.35));
+  const FeedbackRecoverableSetBuilder builder(A, B, U, 10);
+  auto shapes = builder.AllocateShapes();
+  const Eigen::Vector3d T_radius(0.075, 0.1, 0.05);
+  Eigen::Vector3d W_radius(0.0005, 0.005, 0.002);
+  int rows = 0;
+  for (auto _ : state) {
+    W_radius(1) = W_radius(1) == 0.005 ? 0.0051 : 0.005;  // force a rebuild
+    builder.BuildShapes(T_radius, W_radius, shapes);
+    rows = shapes.num_rows.back();
+  }
+  state.counters["rows_P10"] = rows;
+}
+BENCHMARK(BM_FeedbackSets3DLagAxis)->Unit(benchmark::kMillisecond);
+
+void BM_ShieldDecisionUnsafe(benchmark::State& state, const ShieldParams& params) {
   const auto model = DroneModel();
-  const ReachabilityShield shield(model.A_d, model.B_d, CanyonLikeParams());
+  const ReachabilityShield shield(model.A_d, model.B_d, params);
   const Box W = SymmetricW(0.0005, 0.005);
   const Eigen::VectorXd x = State(1.2, 0.0);
   const Eigen::Vector3d tilt(0.0, 0.0, 0.3);
   if (shield.Evaluate(x, tilt, W).safe) state.SkipWithError("expected an unsafe case");
   for (auto _ : state) benchmark::DoNotOptimize(shield.Evaluate(x, tilt, W));
 }
-BENCHMARK(BM_ShieldDecisionUnsafe);
+BENCHMARK_CAPTURE(BM_ShieldDecisionUnsafe, OpenLoop, CanyonLikeParams());
+BENCHMARK_CAPTURE(BM_ShieldDecisionUnsafe, Feedback, FeedbackCanyonLikeParams());
 
 // The general path: the drone model with weak cross-axis coupling (one 6-D block), decided with the
 // Sadraddini–Tedrake LP.

@@ -6,8 +6,11 @@
 
 #include "dynamics/linear_model.h"
 #include "dynamics/quadrotor_params.h"
+#include "shield/reachable_sets.h"
 #include "shield/shield_params.h"
 #include "zonotope/box.h"
+#include "zonotope/disjointness.h"
+#include "zonotope/zonotope.h"
 
 namespace skyshield::shield::testing {
 
@@ -42,6 +45,28 @@ inline Eigen::VectorXd VertexOf(const zonotope::Box& box, std::mt19937& rng) {
   Eigen::VectorXd out(box.dimension());
   for (int i = 0; i < box.dimension(); ++i) out(i) = std::bernoulli_distribution(0.5)(rng) ? box.upper()(i) : box.lower()(i);
   return out;
+}
+
+/// Reference φ (paper eq. 14) from the public pieces, without the shield's blocks or scratch space: the full
+/// Z_k (ForwardReachableSetsHeldInput), condition (a) with the zonotope library's exact disjointness and
+/// condition (b) as `recoverable(k, Z_k)` for k ≥ 1.
+template <class Recoverable>
+bool ReferenceSafeWith(const dynamics::DiscreteLinearModel& model, const ShieldParams& params, const Eigen::VectorXd& x,
+                       const Eigen::VectorXd& du, const zonotope::Box& W, Recoverable recoverable) {
+  if (!params.deviation_input_box.Contains(du)) return false;
+  const int N = params.horizon_steps;
+  const auto Z = ForwardReachableSetsHeldInput(model.A_d, model.B_d, x, du, W, N);
+  const zonotope::Zonotope footprint =
+      zonotope::Zonotope::FromBox(zonotope::Box(-params.footprint_half_extents_m, params.footprint_half_extents_m));
+  for (int k = 0; k <= N; ++k) {
+    const zonotope::Zonotope& Zk = Z[static_cast<size_t>(k)];
+    const zonotope::Zonotope position = Zk.Project(params.position_indices).MinkowskiSum(footprint);
+    for (const auto& obstacle : params.obstacles) {
+      if (!zonotope::AreDisjoint(position, obstacle).disjoint) return false;
+    }
+    if (k > 0 && !recoverable(k, Zk)) return false;
+  }
+  return true;
 }
 
 }  // namespace skyshield::shield::testing
