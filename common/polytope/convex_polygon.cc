@@ -25,6 +25,7 @@ ConvexPolygon::ConvexPolygon(int capacity, double length_tol) : length_tol_(leng
   normals_.resize(2, capacity);
   vertices_.resize(2, capacity);
   scratch_normals_.resize(2, capacity);
+  scratch_vertices_.resize(2, capacity);
   offsets_.resize(capacity);
   scratch_offsets_.resize(capacity);
 }
@@ -48,8 +49,8 @@ bool ConvexPolygon::SetBox(const Eigen::Vector2d& c, const Eigen::Vector2d& r) {
 Eigen::Vector2d ConvexPolygon::Intersect(int a, int b) const {
   // [n_a; n_b] v = [h_a; h_b] by Cramer's rule.
   const Eigen::Vector2d na = normals_.col(a), nb = normals_.col(b);
-  const double det = Cross(na, nb);
-  return Eigen::Vector2d(offsets_(a) * nb.y() - offsets_(b) * na.y(), na.x() * offsets_(b) - nb.x() * offsets_(a)) / det;
+  const double inv_det = 1.0 / Cross(na, nb);
+  return inv_det * Eigen::Vector2d(offsets_(a) * nb.y() - offsets_(b) * na.y(), na.x() * offsets_(b) - nb.x() * offsets_(a));
 }
 
 void ConvexPolygon::RemoveEdge(int i) {
@@ -61,6 +62,8 @@ void ConvexPolygon::RemoveEdge(int i) {
 }
 
 bool ConvexPolygon::Prune() {
+  // Usually no edge vanishes: then the vertices already form the polygon.
+  if (VerticesWellFormed()) return true;
   int i = 0;
   while (size_ >= 3 && i < size_) {
     const int a = (i + size_ - 1) % size_;
@@ -84,29 +87,34 @@ bool ConvexPolygon::Prune() {
   return ComputeVerticesAndCheck();
 }
 
-bool ConvexPolygon::ComputeVerticesAndCheck() {
+bool ConvexPolygon::VerticesWellFormed() {
+  vertices_valid_ = false;
+  if (size_ < 3) return false;
   for (int i = 0; i < size_; ++i) {
-    const int next = (i + 1) % size_;
-    if (!(Cross(normals_.col(i), normals_.col(next)) > kParallel)) {  // a gap of π or more, or parallel edges
-      Clear();
-      return false;
-    }
+    const int next = i + 1 == size_ ? 0 : i + 1;
+    if (!(Cross(normals_.col(i), normals_.col(next)) > kParallel)) return false;  // a gap of π or more, or parallel
     vertices_.col(i) = Intersect(i, next);
   }
   for (int i = 0; i < size_; ++i) {
-    const int prev = (i + size_ - 1) % size_;
+    const int prev = i == 0 ? size_ - 1 : i - 1;
     const Eigen::Vector2d direction(-normals_(1, i), normals_(0, i));  // along edge i, counter-clockwise
     const double length = direction.dot(vertices_.col(i) - vertices_.col(prev));
-    if (!(length >= -length_tol_)) {
-      Clear();
-      return false;
-    }
+    if (!(length >= -length_tol_)) return false;
   }
-  if (!vertices_.leftCols(size_).allFinite()) {
-    Clear();
-    return false;
-  }
+  if (!vertices_.leftCols(size_).allFinite()) return false;
+  vertices_valid_ = true;
   return true;
+}
+
+bool ConvexPolygon::ComputeVerticesAndCheck() {
+  if (VerticesWellFormed()) return true;
+  Clear();
+  return false;
+}
+
+bool ConvexPolygon::ComputeVertices() {
+  if (empty()) return false;
+  return vertices_valid_ || ComputeVerticesAndCheck();
 }
 
 bool ConvexPolygon::ErodeByBox(const Eigen::Vector2d& c, const Eigen::Vector2d& r) {
@@ -123,25 +131,31 @@ bool ConvexPolygon::ErodeByBox(const Eigen::Vector2d& c, const Eigen::Vector2d& 
 }
 
 bool ConvexPolygon::AddSymmetricSegment(const Eigen::Vector2d& a) {
-  if (empty()) return false;
+  if (empty() || !ComputeVertices()) return false;
   if (!a.allFinite()) {
     Clear();
     return false;
   }
   int out = 0;
   const int cap = capacity();
+  bool vertices_exact = true;
+  auto sign = [](double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); };
   for (int i = 0; i < size_; ++i) {
-    const int next = (i + 1) % size_;
+    const int next = i + 1 == size_ ? 0 : i + 1;
     const Eigen::Vector2d n = normals_.col(i), n_next = normals_.col(next);
+    const Eigen::Vector2d v = vertices_.col(i);
     const double s = n.dot(a), s_next = n_next.dot(a);
     if (out >= cap) {
       Clear();
       return false;
     }
+    // Edge i moves by h_S(n_i) = |n_iᵀa|; the vertex v_i moves to v_i + sign(n_iᵀa) a (on the moved edge i).
     scratch_normals_.col(out) = n;
-    scratch_offsets_(out++) = offsets_(i) + std::abs(s);  // h_i + h_S(n_i)
+    scratch_offsets_(out) = offsets_(i) + std::abs(s);
+    scratch_vertices_.col(out++) = v + (s != 0.0 ? sign(s) : sign(s_next)) * a;
     if (s * s_next < 0.0) {
-      // The silhouette vertex v_i: the new edge's normal lies in its normal cone and is ⊥ a.
+      // The silhouette vertex v_i: the new edge's normal lies in its normal cone and is ⊥ a; it runs from
+      // v_i + sign(s_i) a to v_i + sign(s_{i+1}) a.
       Eigen::Vector2d m = std::abs(s_next) * n + std::abs(s) * n_next;
       m.normalize();
       if (Cross(n, m) > kParallel && Cross(m, n_next) > kParallel) {
@@ -150,20 +164,25 @@ bool ConvexPolygon::AddSymmetricSegment(const Eigen::Vector2d& a) {
           return false;
         }
         scratch_normals_.col(out) = m;
-        scratch_offsets_(out++) = m.dot(vertices_.col(i)) + std::abs(m.dot(a));  // h_P(m) + h_S(m)
+        scratch_offsets_(out) = m.dot(v) + std::abs(m.dot(a));  // h_P(m) + h_S(m)
+        scratch_vertices_.col(out++) = v + sign(s_next) * a;
+      } else {
+        vertices_exact = false;  // no edge inserted: recompute the vertices when asked
       }
     }
   }
   normals_.leftCols(out) = scratch_normals_.leftCols(out);
   offsets_.head(out) = scratch_offsets_.head(out);
+  vertices_.leftCols(out) = scratch_vertices_.leftCols(out);
   size_ = out;
-  return ComputeVerticesAndCheck();
+  vertices_valid_ = vertices_exact;
+  return true;
 }
 
 void ConvexPolygon::Translate(const Eigen::Vector2d& t) {
   for (int i = 0; i < size_; ++i) {
     offsets_(i) += normals_.col(i).dot(t);
-    vertices_.col(i) += t;
+    if (vertices_valid_) vertices_.col(i) += t;
   }
 }
 
@@ -183,14 +202,25 @@ bool ConvexPolygon::PreimageUnderLinearMap(const Eigen::Matrix2d& A) {
     normals_.col(i) = m / len;
     offsets_(i) /= len;
   }
-  if (A.determinant() < 0.0) {
-    // A reflection reverses the angular order.
+  const double det = A.determinant();
+  if (vertices_valid_) {
+    // The vertices of {x : A x ∈ P} are A⁻¹ v_i.
+    Eigen::Matrix2d A_inv;
+    A_inv << A(1, 1), -A(0, 1), -A(1, 0), A(0, 0);
+    A_inv /= det;
+    for (int i = 0; i < size_; ++i) vertices_.col(i) = A_inv * vertices_.col(i);
+    vertices_valid_ = vertices_.leftCols(size_).allFinite();
+  }
+  if (det < 0.0) {
+    // A reflection reverses the angular order; the vertex between new edges k, k+1 is the old one between
+    // edges F−2−k and F−1−k.
     for (int i = 0, j = size_ - 1; i < j; ++i, --j) {
       normals_.col(i).swap(normals_.col(j));
       std::swap(offsets_(i), offsets_(j));
     }
+    for (int i = 0, j = size_ - 2; i < j; ++i, --j) vertices_.col(i).swap(vertices_.col(j));
   }
-  return ComputeVerticesAndCheck();
+  return true;
 }
 
 HPolytope ConvexPolygon::ToHPolytope() const {

@@ -45,16 +45,22 @@ class ConvexPolygon {
   /// P + t.
   void Translate(const Eigen::Vector2d& t);
 
-  /// {x : A x ∈ P} = {x : n_iᵀA x ≤ h_i}. @return false (polygon emptied) if A is singular or ill-conditioned
-  /// (a mapped normal shorter than 1e-12) or the result is not a well-formed polygon.
+  /// {x : A x ∈ P} = {x : n_iᵀA x ≤ h_i}. @return false (polygon emptied) if A is not finite or singular or
+  /// ill-conditioned (a mapped normal shorter than 1e-12).
   bool PreimageUnderLinearMap(const Eigen::Matrix2d& A);
+
+  /// Computes the vertices if an operation left them stale (the sum with a segment carries them over exactly,
+  /// v_i ± a, and the preimage maps them, A⁻¹v_i; only a skipped near-parallel edge makes them stale) and checks
+  /// the polygon then.
+  /// @return false (polygon emptied) if it is empty or not well-formed.
+  bool ComputeVertices();
 
   bool empty() const { return size_ == 0; }
   int num_edges() const { return size_; }
   int capacity() const { return static_cast<int>(offsets_.size()); }
   Eigen::Vector2d normal(int i) const { return normals_.col(i); }
   double offset(int i) const { return offsets_(i); }
-  /// The vertex between edge i and edge i+1 (mod F).
+  /// The vertex between edge i and edge i+1 (mod F); valid after SetBox, ErodeByBox and ComputeVertices.
   Eigen::Vector2d vertex(int i) const { return vertices_.col(i); }
 
   /// The rows as an HPolytope (allocates). @throws std::invalid_argument if the polygon is empty.
@@ -65,12 +71,19 @@ class ConvexPolygon {
   void RemoveEdge(int i);
   /// Removes implied edges, then computes the vertices and checks the polygon; empties it when ill-formed.
   bool Prune();
+  /// Computes the vertices and checks every consecutive gap in (0, π) and every edge length ≥ −length_tol.
+  bool VerticesWellFormed();
+  /// VerticesWellFormed, emptying the polygon when it fails.
   bool ComputeVerticesAndCheck();
-  void Clear() { size_ = 0; }
+  void Clear() {
+    size_ = 0;
+    vertices_valid_ = false;
+  }
 
-  Eigen::Matrix2Xd normals_, vertices_, scratch_normals_;
+  Eigen::Matrix2Xd normals_, vertices_, scratch_normals_, scratch_vertices_;
   Eigen::VectorXd offsets_, scratch_offsets_;
   int size_ = 0;
+  bool vertices_valid_ = false;
   double length_tol_;
 };
 

@@ -126,12 +126,17 @@ void FeedbackRecoverableSetBuilder::BuildWithPolygon(const Eigen::VectorXd& T_ra
   const Eigen::Vector2d margin = kRoundingMargin * r_T;
   const Eigen::Matrix2d A = A_;
   const Eigen::Vector2d shift = input_shift_;
-  auto store = [&](int j) {
+  // P_j is stored with the rounding margin taken off its offsets (h_i − |n_i|ᵀδ: the erosion by the box ±δ,
+  // exact for any H-representation), and the next step starts from it by eroding with W₀ ⊕ [−δ, δ] at once,
+  // since (P ⊖ δ) ⊖ W₀ = P ⊖ (W₀ ⊕ δ). The bounding box from the vertices before the margin is a superset of
+  // the stored set's, which is all the cheap necessary test needs.
+  auto store = [&](int j, const Eigen::Vector2d& shrink) {
     const auto js = static_cast<size_t>(j);
     const int F = P.num_edges();
     for (int i = 0; i < F; ++i) {
-      out.normals[js].row(i) = P.normal(i).transpose();
-      out.offsets[js](i) = P.offset(i);
+      const Eigen::Vector2d n = P.normal(i);
+      out.normals[js].row(i) = n.transpose();
+      out.offsets[js](i) = P.offset(i) - n.cwiseAbs().dot(shrink);
     }
     out.lower[js] = P.vertex(0);
     out.upper[js] = P.vertex(0);
@@ -150,17 +155,16 @@ void FeedbackRecoverableSetBuilder::BuildWithPolygon(const Eigen::VectorXd& T_ra
     out.num_rows[0] = 4;
     return;
   }
-  store(0);
+  store(0, zero);  // P_0 = T exactly
   for (int j = 1; j <= horizon_steps_; ++j) {
-    // P_j = A⁻¹((P_{j−1} ⊖ W₀) ⊕ (−B U)), then the rounding margin.
-    if (!P.ErodeByBox(zero, r_W)) return;
+    // P_j = A⁻¹((P_{j−1} ⊖ W₀) ⊕ (−B U)), P_{j−1} with its margin.
+    if (!P.ErodeByBox(zero, j == 1 ? r_W : Eigen::Vector2d(r_W + margin))) return;
     for (const Eigen::VectorXd& a : segments_) {
       if (!P.AddSymmetricSegment(Eigen::Vector2d(a))) return;
     }
     P.Translate(shift);
-    if (!P.PreimageUnderLinearMap(A)) return;
-    if (!P.ErodeByBox(zero, margin)) return;
-    store(j);
+    if (!P.PreimageUnderLinearMap(A) || !P.ComputeVertices()) return;
+    store(j, margin);
   }
 }
 

@@ -41,6 +41,7 @@ TEST(ConvexPolygon, ErosionToEmptyAndTranslate) {
   EXPECT_TRUE(P.empty());
   EXPECT_FALSE(P.AddSymmetricSegment(Eigen::Vector2d::Ones()));
   EXPECT_FALSE(P.PreimageUnderLinearMap(Eigen::Matrix2d::Identity()));
+  EXPECT_FALSE(P.ComputeVertices());
 }
 
 TEST(ConvexPolygon, ReflectionKeepsCounterClockwiseOrder) {
@@ -49,6 +50,7 @@ TEST(ConvexPolygon, ReflectionKeepsCounterClockwiseOrder) {
   Eigen::Matrix2d flip;
   flip << -1.0, 0.0, 0.0, 1.0;
   ASSERT_TRUE(P.PreimageUnderLinearMap(flip));
+  ASSERT_TRUE(P.ComputeVertices());  // the preimage leaves them stale
   EXPECT_NEAR(SupportOf(P, Eigen::Vector2d(-1.0, 0.0)), 2.0, 1e-15);
   EXPECT_NEAR(SupportOf(P, Eigen::Vector2d(1.0, 0.0)), 0.0, 1e-15);
   EXPECT_FALSE(P.PreimageUnderLinearMap(Eigen::Matrix2d::Zero()));
@@ -81,6 +83,7 @@ TEST(ConvexPolygon, AgreesWithFacetClipping) {
       A(1, 0) = 0.1 * normal(rng);
       if (unit(rng) < 0.2) A.row(0) *= -1.0;
       ASSERT_TRUE(fast.PreimageUnderLinearMap(A));
+      ASSERT_TRUE(fast.ComputeVertices());
       ref = PreimageUnderLinearMap(ref, A);
       ve = EnumerateVertices(ref, 1e-12);
       ASSERT_FALSE(ve.empty);
