@@ -39,7 +39,8 @@ struct ShieldParams {
   Eigen::Vector3d footprint_half_extents_m = Eigen::Vector3d(0.05, 0.05, 0.03);
   /// The unsafe regions Obs of paper eq. (14).
   std::vector<zonotope::ConvexPrism> obstacles;
-  /// The recoverability sets of condition (b); open-loop until the experiment decides (README "The shield").
+  /// The recoverability sets of condition (b); open-loop by default (README "With the feedback recoverability
+  /// sets": on the canyon the feedback sets gain little and cost a rebuild whenever W changes).
   RecoverySets recovery_sets = RecoverySets::kOpenLoop;
 
   /// Checks sizes and ranges against a model with `state_dim` states and `input_dim` inputs.
