@@ -197,6 +197,18 @@ void ReadShield(const proto::Shield& s, shield::ShieldParams* out) {
   if (s.has_estimate_error_sigmas()) {
     out->estimate_error_sigmas = InClosed(s.estimate_error_sigmas(), 0.0, 100.0, JoinPath(path, "estimate_error_sigmas"));
   }
+  switch (s.recovery()) {
+    case proto::RECOVERY_SETS_UNSPECIFIED:
+    case proto::RECOVERY_SETS_OPEN_LOOP:
+      out->recovery_sets = shield::RecoverySets::kOpenLoop;
+      break;
+    case proto::RECOVERY_SETS_FEEDBACK:
+      out->recovery_sets = shield::RecoverySets::kFeedback;
+      break;
+    default:
+      throw InputError(JoinPath(path, "recovery"), "unknown recovery sets " + std::to_string(s.recovery()) +
+                                                       ": RECOVERY_SETS_OPEN_LOOP or RECOVERY_SETS_FEEDBACK");
+  }
 }
 
 // Strict convexity of a polygon given in either orientation (as zonotope::ConvexPrism demands),

@@ -7,6 +7,10 @@
 
 namespace skyshield::shield {
 
+const char* RecoverySetsName(RecoverySets recovery) {
+  return recovery == RecoverySets::kFeedback ? "feedback" : "open_loop";
+}
+
 void ShieldParams::Validate(int state_dim, int input_dim) const {
   if (horizon_steps < 1 || horizon_steps > 200) {
     throw std::invalid_argument("ShieldParams: horizon_steps must be in [1, 200], got " + std::to_string(horizon_steps));
@@ -34,6 +38,10 @@ void ShieldParams::Validate(int state_dim, int input_dim) const {
   if (!std::isfinite(estimate_error_sigmas) || estimate_error_sigmas < 0.0) {
     throw std::invalid_argument("ShieldParams: estimate_error_sigmas must be finite and >= 0, got " +
                                 std::to_string(estimate_error_sigmas));
+  }
+  if (recovery_sets != RecoverySets::kOpenLoop && recovery_sets != RecoverySets::kFeedback) {
+    throw std::invalid_argument("ShieldParams: recovery_sets must be kOpenLoop or kFeedback, got " +
+                                std::to_string(static_cast<int>(recovery_sets)));
   }
 }
 
