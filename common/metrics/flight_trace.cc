@@ -30,6 +30,7 @@ FlightTrace BuildFlightTrace(const std::vector<loop::TimedSample>& samples, cons
       FlightStep& step = step_at(s->seq);
       step.sim_time_s = s->sim_time_s;
       step.x = s->x;
+      step.position_std_m = s->position_std_m;
       step.applied_source = s->applied_source;
       applied_into[s->seq] = s->applied;
     } else if (const auto* c = std::get_if<loop::CommandSample>(&timed.sample)) {

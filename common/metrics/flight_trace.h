@@ -22,6 +22,7 @@ struct FlightStep {
   uint64_t seq = 0;
   double sim_time_s = 0.0;
   dynamics::State x = dynamics::State::Zero();  ///< the measured state (what the shield saw)
+  Eigen::Vector3d position_std_m = Eigen::Vector3d::Zero();  ///< σ̂ of the position estimate (state)
   loop::CommandSource applied_source = loop::CommandSource::kNone;  ///< who produced the input of k−1 → k
 
   std::optional<loop::CommandSample> command;    ///< the verifier's answer for k

@@ -20,3 +20,10 @@ skyshield_add_test(dlu_replay_test
   SOURCES dlu_replay_test.cc
   DEPS skyshield::report)
 target_include_directories(dlu_replay_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/learning)
+
+# Analysis tool (not a test): the canyon safe ratio against verdict validity for fixed boxes and for the DLU's
+# μ̂ ± kσ̂ at several k, by re-deciding an experiment's recorded flights offline. Run
+#   build/tests/report/price_of_honesty RUN_DIR [mode]
+add_executable(price_of_honesty price_of_honesty_main.cc)
+target_link_libraries(price_of_honesty PRIVATE skyshield::report skyshield::recording_codec skyshield::metrics skyshield::shield
+                                               skyshield::config)
