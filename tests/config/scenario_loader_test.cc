@@ -141,6 +141,34 @@ TEST(ScenarioLoaderTest, RecoverySetsAreParsedAndUnknownOnesRefused) {
   ExpectSyntaxError(With("shield { recovery: FEEDBACK }"), 15, "FEEDBACK");
 }
 
+TEST(ScenarioLoaderTest, TheStateEstimatorFollowsTheSensorsAndTheFieldUnlessSet) {
+  const Scenario d = ParseScenario(With("simulation { mocap_noise_std_m: 0.0005 attitude_noise_std_rad: 0.002 }"), "d");
+  EXPECT_EQ(d.sim.estimator.kind, estimation::EstimatorKind::kKalman);
+  EXPECT_EQ(d.sim.estimator.position_noise_std_m, 0.0005);
+  EXPECT_EQ(d.sim.estimator.attitude_noise_std_rad, 0.002);
+  EXPECT_EQ(d.sim.estimator.attitude_time_constant_s, d.sim.drone.attitude_time_constant_s);
+  EXPECT_EQ(d.sim.estimator.air_correlation_time_s, d.sim.field.turbulence_correlation_time_s);
+  EXPECT_EQ(d.sim.estimator.white_accel_std_mps2, 0.1);
+  // The sample period is the motion capture's: 10 substeps at 50 Hz, a sample every 2.
+  EXPECT_NEAR(d.sim.estimator.sample_period_s, 0.004, 1e-15);
+  const Scenario a = ParseScenario(
+      With("state_estimator { kind: ALPHA_BETA attitude_time_constant_s: 0.08 air_accel_std_mps2 { x: 1 y: 2 z: 3 } }"), "a");
+  EXPECT_EQ(a.sim.estimator.kind, estimation::EstimatorKind::kAlphaBeta);
+  EXPECT_EQ(a.sim.estimator.white_accel_std_mps2, 0.3);  // the α-β tracker's own default
+  EXPECT_EQ(a.sim.estimator.attitude_time_constant_s, 0.08);
+  EXPECT_EQ(a.sim.estimator.air_accel_std_mps2, Eigen::Vector3d(1, 2, 3));
+  EXPECT_EQ(ParseScenario(With("shield { estimate_error_sigmas: 2.5 }"), "k").shield.estimate_error_sigmas, 2.5);
+  ExpectFieldError(With("state_estimator { kind: 9 }"), "state_estimator.kind", "unknown estimator kind 9");
+  ExpectFieldError(With("state_estimator { white_accel_std_mps2: 0 }"), "state_estimator.white_accel_std_mps2", "1e-06");
+  ExpectFieldError(With("state_estimator { air_correlation_time_s: -1 }"), "state_estimator.air_correlation_time_s", "[");
+  ExpectFieldError(With("state_estimator { air_accel_std_mps2 { x: 1 y: 0 z: 1 } }"),
+                   "state_estimator.air_accel_std_mps2.y", "> 0");
+  ExpectFieldError(With("simulation { attitude_noise_std_rad: -1 }"), "simulation.attitude_noise_std_rad", "[0, 0.1]");
+  ExpectFieldError(With("simulation { velocity_filter_accel_std_mps2: 0.3 }"),
+                   "simulation.velocity_filter_accel_std_mps2", "state_estimator.white_accel_std_mps2");
+  ExpectFieldError(With("shield { estimate_error_sigmas: -1 }"), "shield.estimate_error_sigmas", "[0, 100]");
+}
+
 TEST(ScenarioLoaderTest, FileThatCannotBeReadNamesThePath) {
   try {
     LoadScenarioFile(kScenarios + "does_not_exist.textproto");
