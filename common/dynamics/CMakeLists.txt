@@ -4,4 +4,5 @@ skyshield_add_library(dynamics
     quadrotor_params.cc
     nonlinear_model.cc
     linear_model.cc
+    attitude_lag_identification.cc
   DEPS Eigen3::Eigen skyshield::util)

@@ -4,4 +4,5 @@ skyshield_add_test(dynamics_test
     quadrotor_params_test.cc
     nonlinear_model_test.cc
     linear_model_test.cc
+    attitude_lag_identification_test.cc
   DEPS skyshield::dynamics)
