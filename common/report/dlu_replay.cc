@@ -1,11 +1,11 @@
 #include "report/dlu_replay.h"
 
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
 
 #include "learning/disturbance_learning_unit.h"
+#include "util/csv_text.h"
 
 namespace skyshield::report {
 
@@ -19,34 +19,13 @@ using learning::kStateNames;
 using learning::kStateSize;
 using learning::MakeHoverLinearModel;
 using learning::State;
+using util::ParseCsvNumber;
+using util::SplitCsvLine;
+using util::TrimBlanks;
 
 namespace {
 
 constexpr int kColumns = kStateSize + kInputSize;
-
-std::string Trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
-}
-
-std::vector<std::string> SplitCommas(const std::string& line) {
-  std::vector<std::string> fields;
-  std::string field;
-  std::istringstream is(line);
-  while (std::getline(is, field, ',')) fields.push_back(Trim(field));
-  if (!line.empty() && line.back() == ',') fields.emplace_back();
-  return fields;
-}
-
-bool ParseDouble(const std::string& s, double* v) {
-  if (s.empty()) return false;
-  errno = 0;
-  char* end = nullptr;
-  *v = std::strtod(s.c_str(), &end);
-  return end == s.c_str() + s.size() && errno != ERANGE;
-}
 
 // JSON helpers: every failure names the key.
 template <typename T>
@@ -132,11 +111,11 @@ DluRecording ParseDluCsv(std::istream& in) {
   bool first_content = true;
   while (std::getline(in, line)) {
     ++line_no;
-    const std::string trimmed = Trim(line);
+    const std::string trimmed = TrimBlanks(line);
     if (trimmed.empty() || trimmed[0] == '#') continue;
-    const std::vector<std::string> fields = SplitCommas(trimmed);
+    const std::vector<std::string> fields = SplitCsvLine(trimmed);
     double probe;
-    if (first_content && !fields.empty() && !ParseDouble(fields[0], &probe)) {
+    if (first_content && !fields.empty() && !ParseCsvNumber(fields[0], &probe)) {
       // A header: must be exactly the column names.
       first_content = false;
       if (static_cast<int>(fields.size()) != kColumns) {
@@ -159,7 +138,7 @@ DluRecording ParseDluCsv(std::istream& in) {
     }
     double v[kColumns];
     for (int c = 0; c < kColumns; ++c) {
-      if (!ParseDouble(fields[c], &v[c])) {
+      if (!ParseCsvNumber(fields[c], &v[c])) {
         throw CsvFormatError(line_no, c + 1, DluCsvColumns()[c],
                              "'" + fields[c] + "' is not a number");
       }

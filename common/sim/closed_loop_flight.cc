@@ -142,6 +142,8 @@ FlightSummary FlyClosedLoop(const FlightSetup& setup, std::uint64_t seed,
     record.measured = measurement.state;
     record.position_std_m = measurement.position_std_m;
     record.true_state = drone.truth().state;
+    record.measured_attitude_rad = measurement.attitude_rad;
+    record.true_attitude_rad = drone.truth().attitude_rad;
     record.plan = plan_step;
     record.command = controller(measurement, plan_step);
     if (!record.command.allFinite()) {

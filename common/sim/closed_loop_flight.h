@@ -54,6 +54,9 @@ struct FlightStepRecord {
   Eigen::Vector3d position_std_m = Eigen::Vector3d::Zero();
   /// x_t, the true state then.
   dynamics::State true_state = dynamics::State::Zero();
+  /// Roll and pitch at t: the estimate's (Measurement::attitude_rad) and the true ones, rad.
+  Eigen::Vector2d measured_attitude_rad = Eigen::Vector2d::Zero();
+  Eigen::Vector2d true_attitude_rad = Eigen::Vector2d::Zero();
   mission::PlanStep plan;
   /// The controller's command and the command after saturation (what the drone did).
   dynamics::Input command = dynamics::Input::Zero();

@@ -38,3 +38,10 @@ add_library(skyshield_experiment_dds STATIC experiment_command.cc report_command
 target_link_libraries(skyshield_experiment_dds PUBLIC skyshield_experiment skyshield::report skyshield::recording_codec
                                                       skyshield_tools_dds skyshield_cli CLI11::CLI11)
 target_link_libraries(skyshield PRIVATE skyshield_experiment_dds)
+
+# `skyshield identify`: the attitude lag's time constant (dynamics::IdentifyAttitudeLag) from a trace or a recording.
+add_library(skyshield_identify STATIC identify_command.cc)
+target_include_directories(skyshield_identify PUBLIC ${PROJECT_SOURCE_DIR}/services)
+target_link_libraries(skyshield_identify PUBLIC skyshield::dynamics skyshield::recording_codec skyshield::config
+                                                skyshield::util nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(skyshield PRIVATE skyshield_identify)

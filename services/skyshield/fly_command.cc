@@ -25,7 +25,8 @@ const char* const kFlyTraceHeader =
     "thrust_n,roll_rad,pitch_rad,dist_ax_mps2,dist_ay_mps2,dist_az_mps2,"
     "true_w_x,true_w_y,true_w_z,true_w_vx,true_w_vy,true_w_vz,"
     "meas_w_x,meas_w_y,meas_w_z,meas_w_vx,meas_w_vy,meas_w_vz,"
-    "wall_clearance_m,confinement,ground_contact";
+    "wall_clearance_m,confinement,ground_contact,"
+    "meas_roll_rad,meas_pitch_rad,true_roll_rad,true_pitch_rad";
 
 namespace {
 
@@ -128,8 +129,10 @@ void WriteTraceRow(std::ostream& out, const sim::FlightStepRecord& r) {
   put(r.disturbance_accel_mps2);
   put(r.true_w);
   put(r.measured_w);
-  out << ',' << r.wall_clearance_m << ',' << r.confinement << ',' << (r.ground_contact ? 1 : 0)
-      << '\n';
+  out << ',' << r.wall_clearance_m << ',' << r.confinement << ',' << (r.ground_contact ? 1 : 0);
+  put(r.measured_attitude_rad);
+  put(r.true_attitude_rad);
+  out << '\n';
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "exit_codes.h"
 #include "experiment_command.h"
 #include "fly_command.h"
+#include "identify_command.h"
 #include "record_command.h"
 #include "report_command.h"
 #include "replay_command.h"
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
   skyshield::cli::AddFlyCommand(app);
   skyshield::cli::AddExperimentCommand(app);
   skyshield::cli::AddReportCommand(app);
+  skyshield::cli::AddIdentifyCommand(app);
   // A first word that is no option and no command is named, with the commands there are (CLI11 alone would
   // only say that a command is required).
   if (argc > 1 && argv[1][0] != '-') {
