@@ -62,3 +62,9 @@ add_dependencies(experiment_integration_test drone_gateway safety_verifier polic
 
 skyshield_add_benchmark(skyshield_tools_benchmark SOURCES skyshield_tools_benchmark.cc DEPS skyshield_tools_dds safety_verifier_test_support)
 target_compile_definitions(skyshield_tools_benchmark PRIVATE SKYSHIELD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# `skyshield identify`: trace and state parsing, exit codes, and τ from a `skyshield fly --trace` of the small canyon.
+skyshield_add_test(identify_command_test
+  SOURCES identify_command_test.cc
+  DEPS skyshield_identify skyshield_fly)
+target_compile_definitions(identify_command_test PRIVATE SKYSHIELD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
