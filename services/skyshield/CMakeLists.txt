@@ -43,5 +43,5 @@ target_link_libraries(skyshield PRIVATE skyshield_experiment_dds)
 add_library(skyshield_identify STATIC identify_command.cc)
 target_include_directories(skyshield_identify PUBLIC ${PROJECT_SOURCE_DIR}/services)
 target_link_libraries(skyshield_identify PUBLIC skyshield::dynamics skyshield::recording_codec skyshield::config
-                                                skyshield::util nlohmann_json::nlohmann_json CLI11::CLI11)
+                                                skyshield::report skyshield::util nlohmann_json::nlohmann_json CLI11::CLI11)
 target_link_libraries(skyshield PRIVATE skyshield_identify)

@@ -11,6 +11,7 @@
 
 #include "config/scenario_loader.h"
 #include "exit_codes.h"
+#include "report/number_format.h"
 #include "fly_dds.h"
 #include "mode_option.h"
 #include "sim/closed_loop_flight.h"
@@ -29,11 +30,6 @@ const char* const kFlyTraceHeader =
     "meas_roll_rad,meas_pitch_rad,true_roll_rad,true_pitch_rad";
 
 namespace {
-
-// A finite number, or null (JSON has no infinity).
-nlohmann::json FiniteOrNull(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
-}
 
 template <typename Vector>
 nlohmann::json Array(const Vector& v) {
@@ -78,14 +74,14 @@ nlohmann::json SummaryJson(const config::Scenario& scenario, const FlyCommandOpt
   for (int i = 0; i < 3; ++i) {
     const double open = s.open_space.measured_w_velocity_rms(i);
     ratio.push_back(
-        FiniteOrNull(open > 0.0 ? s.narrow_part.measured_w_velocity_rms(i) / open : NAN));
+        report::NumberOrNull(open > 0.0 ? s.narrow_part.measured_w_velocity_rms(i) / open : NAN));
   }
   const sim::EnvelopeCheck& e = s.envelope_check;
   nlohmann::json per_dimension = nlohmann::json::array();
   nlohmann::json largest = nlohmann::json::array();
   for (int i = 0; i < 6; ++i) {
     per_dimension.push_back(e.OutsideFractionPerDimension()[i]);
-    largest.push_back(FiniteOrNull(e.largest_ratio()[i]));
+    largest.push_back(report::NumberOrNull(e.largest_ratio()[i]));
   }
   return {{"scenario", scenario.name},
           {"controller", options.controller},
@@ -96,7 +92,7 @@ nlohmann::json SummaryJson(const config::Scenario& scenario, const FlyCommandOpt
           {"collision_wall",
            s.collision_wall.empty() ? nlohmann::json() : nlohmann::json(s.collision_wall)},
           {"timed_out", s.timed_out},
-          {"min_clearance_m", FiniteOrNull(s.min_clearance_m)},
+          {"min_clearance_m", report::NumberOrNull(s.min_clearance_m)},
           {"duration_s", s.duration_s},
           {"steps", s.steps},
           {"plan_index", s.plan_index},

@@ -17,6 +17,7 @@
 #include "exit_codes.h"
 #include "recording/recording_format.h"
 #include "recording/recording_reader.h"
+#include "report/number_format.h"
 #include "util/csv_text.h"
 #include "util/input_error.h"
 
@@ -39,13 +40,11 @@ struct TraceRow {
   bool ground_contact = false;
 };
 
-nlohmann::json FiniteOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
 nlohmann::json FitJson(const dynamics::AttitudeLagFit& f) {
-  nlohmann::json j{{"tau_s", FiniteOrNull(f.tau_s)},
-                   {"tau_low_s", FiniteOrNull(f.tau_low_s)},
-                   {"tau_high_s", FiniteOrNull(f.tau_high_s)},
-                   {"tau_std_error_s", FiniteOrNull(f.tau_std_error_s)},
+  nlohmann::json j{{"tau_s", report::NumberOrNull(f.tau_s)},
+                   {"tau_low_s", report::NumberOrNull(f.tau_low_s)},
+                   {"tau_high_s", report::NumberOrNull(f.tau_high_s)},
+                   {"tau_std_error_s", report::NumberOrNull(f.tau_std_error_s)},
                    {"a", f.a},
                    {"a_std_error", f.a_std_error},
                    {"a_low", f.a_low},
