@@ -92,7 +92,7 @@ TEST(FlyCommandTest, WritesATraceWithOneRowPerStep) {
   EXPECT_EQ(line, kFlyTraceHeader);
   const auto columns = [](const std::string& s) { return std::count(s.begin(), s.end(), ',') + 1; };
   const long header_columns = columns(line);
-  EXPECT_EQ(header_columns, 43);
+  EXPECT_EQ(header_columns, 47);  // ... ground_contact, then meas_ and true_ roll and pitch
   long rows = 0;
   while (std::getline(trace, line)) {
     EXPECT_EQ(columns(line), header_columns) << line;
