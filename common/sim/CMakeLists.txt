@@ -8,4 +8,5 @@ skyshield_add_library(sim
     simulated_drone.cc
     disturbance_envelope.cc
     closed_loop_flight.cc
+    fixed_box_calibration.cc
   DEPS skyshield::estimation skyshield::mission skyshield::control skyshield::dynamics skyshield::zonotope Eigen3::Eigen)

@@ -7,6 +7,7 @@ skyshield_add_test(sim_test
     disturbance_field_test.cc
     simulated_drone_test.cc
     disturbance_envelope_test.cc
+    fixed_box_calibration_test.cc
     closed_loop_flight_test.cc
   DEPS skyshield::sim skyshield::config skyshield::dynamics)
 target_compile_definitions(sim_test PRIVATE SKYSHIELD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
