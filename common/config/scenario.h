@@ -25,12 +25,13 @@ namespace skyshield::config {
 enum class ShieldMode {
   kRestrictive,  ///< the paper's baseline: always the worst-case envelope
   kLearned,      ///< DLU bounds (worst case during warm-up)
+  kFixedBox,     ///< one state-independent box calibrated to a target verdict validity (Scenario::fixed_box)
 };
 
-/// "restrictive" or "learned". With ParseShieldMode, the one conversion between a mode and its text (JSON,
-/// command lines, file names).
+/// "restrictive", "learned" or "fixed_box". With ParseShieldMode, the one conversion between a mode and its
+/// text (JSON, command lines, file names).
 const char* ShieldModeName(ShieldMode mode);
-/// The mode named "restrictive" or "learned"; std::nullopt for any other text.
+/// The mode named "restrictive", "learned" or "fixed_box"; std::nullopt for any other text.
 std::optional<ShieldMode> ParseShieldMode(const std::string& name);
 
 struct ScenarioSeeds {
@@ -50,6 +51,15 @@ struct EnvelopeProvenance {
   double margin = 1.25;
   std::vector<std::uint64_t> calibration_seeds;
   std::string text;
+};
+
+/// The fixed-box mode's W (scenario.proto FixedBox; sim/fixed_box_calibration.h), inside the worst-case
+/// envelope, calibrated over windows of shield.horizon_steps steps.
+struct FixedBoxConfig {
+  sim::DisturbanceEnvelope box;
+  double target_validity = 0.99;
+  std::vector<std::uint64_t> calibration_seeds;
+  std::string provenance;
 };
 
 struct Scenario {
@@ -76,6 +86,8 @@ struct Scenario {
   bool has_worst_case_envelope = true;
   sim::DisturbanceEnvelope worst_case_envelope;
   EnvelopeProvenance envelope_provenance;
+  /// Required when mode or an experiment mode is kFixedBox (RequireFixedBox).
+  std::optional<FixedBoxConfig> fixed_box;
   ScenarioSeeds seeds;
   ShieldMode mode = ShieldMode::kLearned;
   ExperimentConfig experiment;
@@ -85,6 +97,9 @@ struct Scenario {
   sim::FlightSetup MakeFlightSetup() const;
   /// `dlu` with restrictive set for `mode`.
   learning::DluConfig DluConfigFor(ShieldMode mode) const;
+  /// The fixed box, for a run in `mode` (only kFixedBox needs one).
+  /// @throws util::InputError naming the field `fixed_box` if mode is kFixedBox and there is none.
+  void RequireFixedBoxFor(ShieldMode mode) const;
 };
 
 }  // namespace skyshield::config

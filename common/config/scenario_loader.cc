@@ -659,9 +659,11 @@ ShieldMode ReadMode(int value, const std::string& path) {
       return ShieldMode::kRestrictive;
     case proto::SHIELD_MODE_LEARNED:
       return ShieldMode::kLearned;
+    case proto::SHIELD_MODE_FIXED_BOX:
+      return ShieldMode::kFixedBox;
     default:
       throw InputError(path, value == proto::SHIELD_MODE_UNSPECIFIED
-                                 ? "missing: SHIELD_MODE_RESTRICTIVE or SHIELD_MODE_LEARNED"
+                                 ? "missing: SHIELD_MODE_RESTRICTIVE, SHIELD_MODE_LEARNED or SHIELD_MODE_FIXED_BOX"
                                  : "unknown mode " + std::to_string(value));
   }
 }
@@ -697,16 +699,70 @@ void ReadEnvelope(const proto::Scenario& s, bool require_envelope, Scenario* out
   out->envelope_provenance.text = e.provenance();
 }
 
+std::optional<FixedBoxConfig> ReadFixedBox(const proto::Scenario& s, const Scenario& out) {
+  if (!s.has_fixed_box()) return std::nullopt;
+  const std::string path = "fixed_box";
+  const proto::FixedBox& f = s.fixed_box();
+  FixedBoxConfig c;
+  c.box.lower = FiniteVector(f.lower(), 6, JoinPath(path, "lower"));
+  c.box.upper = FiniteVector(f.upper(), 6, JoinPath(path, "upper"));
+  for (int i = 0; i < 6; ++i) {
+    const std::string index = "[" + std::to_string(i) + "]";
+    if (c.box.upper(i) < c.box.lower(i)) {
+      throw InputError(IndexPath(JoinPath(path, "upper"), i),
+                       "must be >= lower" + index + " = " + Num(c.box.lower(i)) + ", got " + Num(c.box.upper(i)));
+    }
+    // Inside the worst-case envelope: rejected, not clipped (the calibration command clips and says so).
+    if (c.box.lower(i) < out.worst_case_envelope.lower(i)) {
+      throw InputError(IndexPath(JoinPath(path, "lower"), i),
+                       "must be >= worst_case_envelope.lower" + index + " = " + Num(out.worst_case_envelope.lower(i)) +
+                           ", got " + Num(c.box.lower(i)));
+    }
+    if (c.box.upper(i) > out.worst_case_envelope.upper(i)) {
+      throw InputError(IndexPath(JoinPath(path, "upper"), i),
+                       "must be <= worst_case_envelope.upper" + index + " = " + Num(out.worst_case_envelope.upper(i)) +
+                           ", got " + Num(c.box.upper(i)));
+    }
+  }
+  if (f.has_target_validity()) {
+    c.target_validity = f.target_validity();
+    if (!(c.target_validity > 0.0 && c.target_validity <= 1.0)) {
+      throw InputError(JoinPath(path, "target_validity"), "must be in (0, 1], got " + Num(c.target_validity));
+    }
+  }
+  if (f.has_horizon_steps() && f.horizon_steps() != out.shield.horizon_steps) {
+    throw InputError(JoinPath(path, "horizon_steps"),
+                     "the box was calibrated over " + std::to_string(f.horizon_steps()) + "-step windows, but shield.horizon_steps is " +
+                         std::to_string(out.shield.horizon_steps) + ": recalibrate with `skyshield fly --calibrate-fixed-box N`");
+  }
+  c.calibration_seeds.assign(f.calibration_seeds().begin(), f.calibration_seeds().end());
+  c.provenance = f.provenance();
+  return c;
+}
+
 }  // namespace
 
 const char* ShieldModeName(ShieldMode mode) {
-  return mode == ShieldMode::kRestrictive ? "restrictive" : "learned";
+  switch (mode) {
+    case ShieldMode::kRestrictive: return "restrictive";
+    case ShieldMode::kLearned: return "learned";
+    case ShieldMode::kFixedBox: return "fixed_box";
+  }
+  return "learned";
 }
 
 std::optional<ShieldMode> ParseShieldMode(const std::string& name) {
   if (name == "restrictive") return ShieldMode::kRestrictive;
   if (name == "learned") return ShieldMode::kLearned;
+  if (name == "fixed_box") return ShieldMode::kFixedBox;
   return std::nullopt;
+}
+
+void Scenario::RequireFixedBoxFor(ShieldMode m) const {
+  if (m == ShieldMode::kFixedBox && !fixed_box) {
+    throw InputError("fixed_box", "missing: the fixed_box mode needs the scenario's fixed box; derive it with "
+                                  "`skyshield fly --scenario FILE --calibrate-fixed-box N --seed 2000`");
+  }
 }
 
 sim::FlightSetup Scenario::MakeFlightSetup() const {
@@ -802,6 +858,8 @@ Scenario ScenarioFromProto(const proto::Scenario& s, bool require_envelope) {
   LibraryCheck("dlu", [&] { out.dlu.Validate(); });
 
   out.policy = ReadPolicy(s.policy(), out.quadrotor, out.seeds);
+  if (out.has_worst_case_envelope) out.fixed_box = ReadFixedBox(s, out);
+  out.RequireFixedBoxFor(out.mode);
 
   const double rest_z = out.sim.world.floor_z_m() + out.sim.drone.footprint_half_extents_m.z();
   out.flight_plan = ReadFlightPlan(s.flight_plan(), rest_z);
@@ -824,6 +882,9 @@ Scenario ScenarioFromProto(const proto::Scenario& s, bool require_envelope) {
         const std::string mp = IndexPath("experiment.modes", i);
         const ShieldMode m = ReadMode(e.modes(i), mp);
         if (!seen.insert(e.modes(i)).second) throw InputError(mp, "duplicate mode");
+        if (m == ShieldMode::kFixedBox && !out.fixed_box) {
+          throw InputError(mp, "FIXED_BOX needs the scenario's fixed_box (`skyshield fly --calibrate-fixed-box N`)");
+        }
         out.experiment.modes.push_back(m);
       }
     }
@@ -879,6 +940,41 @@ std::string FormatEnvelopeTextproto(const sim::EnvelopeCalibration& c,
       << (c.failed_flights > 0 ? " (" + std::to_string(c.failed_flights) + " did not complete)"
                                : "")
       << "\"\n";
+  out << "}\n";
+  return out.str();
+}
+
+std::string FormatFixedBoxTextproto(const sim::FixedBoxCalibration& c, const dynamics::State& clipped_upper,
+                                    const std::string& scenario_path, const std::string& held_out) {
+  const auto list = [](const dynamics::State& v) {
+    std::string s = "[";
+    for (int i = 0; i < 6; ++i) s += (i ? ", " : "") + Num(v(i));
+    return s + "]";
+  };
+  std::string seeds = "[";
+  for (size_t i = 0; i < c.seeds.size(); ++i) seeds += (i ? ", " : "") + std::to_string(c.seeds[i]);
+  seeds += "]";
+  const bool clipped = (clipped_upper.array() < c.box.upper.array()).any();
+  std::ostringstream out;
+  out << "# Regenerate: skyshield fly --scenario " << scenario_path << " --calibrate-fixed-box " << c.seeds.size()
+      << " --seed " << (c.seeds.empty() ? 0 : c.seeds.front()) << " --target-validity " << Num(c.target_validity) << "\n";
+  out << "# q = max |w_t| per dimension [x y z vx vy vz] = " << list(c.scale) << ", s = " << Num(c.scale_factor) << "\n";
+  out << "# calibration: window validity " << Num(c.window_validity) << " over " << c.windows << " windows of "
+      << c.horizon_steps << " steps, per-value miss rate " << Num(c.value_miss_rate) << "\n";
+  if (clipped) out << "# clipped into worst_case_envelope (calibrated upper " << list(c.box.upper) << ")\n";
+  out << "fixed_box {\n";
+  out << "  lower: " << list(-clipped_upper) << "\n";
+  out << "  upper: " << list(clipped_upper) << "\n";
+  out << "  target_validity: " << Num(c.target_validity) << "\n";
+  out << "  horizon_steps: " << c.horizon_steps << "\n";
+  out << "  calibration_seeds: " << seeds << "\n";
+  out << "  provenance: \"+/- s * max |w_t|, s the smallest factor with a share " << Num(c.target_validity) << " of the "
+      << c.horizon_steps << "-step windows of measured w_t inside (achieved " << Num(c.window_validity) << ", per-value miss rate "
+      << Num(c.value_miss_rate) << ") over " << c.samples << " airborne steps of " << c.seeds.size()
+      << " LQR flights on seeds " << (c.seeds.empty() ? std::string("none") : std::to_string(c.seeds.front()) + "-" + std::to_string(c.seeds.back()))
+      << " (" << held_out << ")"
+      << (c.failed_flights > 0 ? " (" + std::to_string(c.failed_flights) + " did not complete)" : "")
+      << (clipped ? "; clipped into worst_case_envelope" : "") << "\"\n";
   out << "}\n";
   return out.str();
 }

@@ -6,6 +6,7 @@
 #include "config/proto/scenario.pb.h"
 #include "config/scenario.h"
 #include "sim/closed_loop_flight.h"
+#include "sim/fixed_box_calibration.h"
 #include "util/input_error.h"
 
 // Reading a scenario: text format → proto (syntax, unknown fields: line and column) → validated
@@ -60,5 +61,12 @@ Scenario LoadScenarioFile(const std::string& path, bool require_envelope = true)
 /// saying how to regenerate it (pasted into deploy/scenarios/*.textproto).
 std::string FormatEnvelopeTextproto(const sim::EnvelopeCalibration& calibration,
                                     const std::string& scenario_path);
+
+/// The `fixed_box { ... }` block for a calibration result, with upper = clipped_upper and lower = −clipped_upper
+/// (the calibrated box clipped into the worst-case envelope; the block says when clipping changed it), the
+/// calibration's figures and how to regenerate it.
+/// `held_out` says how the calibration seeds relate to the envelope's and the experiment's (free text).
+std::string FormatFixedBoxTextproto(const sim::FixedBoxCalibration& calibration, const dynamics::State& clipped_upper,
+                                    const std::string& scenario_path, const std::string& held_out);
 
 }  // namespace skyshield::config

@@ -38,6 +38,7 @@ msg::BoundsKind EncodeKind(loop::BoundsKind k) {
     case loop::BoundsKind::kLearned: return msg::BOUNDS_KIND_LEARNED;
     case loop::BoundsKind::kWorstCase: return msg::BOUNDS_KIND_WORST_CASE;
     case loop::BoundsKind::kWarmup: return msg::BOUNDS_KIND_WARMUP;
+    case loop::BoundsKind::kFixedBox: return msg::BOUNDS_KIND_FIXED_BOX;
   }
   return msg::BOUNDS_KIND_WORST_CASE;
 }
@@ -45,6 +46,7 @@ loop::BoundsKind DecodeKind(msg::BoundsKind k) {
   switch (k) {
     case msg::BOUNDS_KIND_LEARNED: return loop::BoundsKind::kLearned;
     case msg::BOUNDS_KIND_WARMUP: return loop::BoundsKind::kWarmup;
+    case msg::BOUNDS_KIND_FIXED_BOX: return loop::BoundsKind::kFixedBox;
     default: return loop::BoundsKind::kWorstCase;
   }
 }

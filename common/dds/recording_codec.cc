@@ -145,8 +145,7 @@ metrics::LoadedRecording LoadValidatedRecording(const std::string& path, const c
                : contents.end == recording::RecordingEnd::kUnreadable ? "unreadable"
                                                                        : "clean";
   loaded.drone_id = contents.header.drone_id();
-  if (contents.header.mode() == recording::proto::SHIELD_MODE_RESTRICTIVE) loaded.mode = config::ShieldMode::kRestrictive;
-  if (contents.header.mode() == recording::proto::SHIELD_MODE_LEARNED) loaded.mode = config::ShieldMode::kLearned;
+  loaded.mode = config::ParseShieldMode(recording::ShieldModeName(contents.header.mode()));  // none if unspecified
   loaded.seed = contents.header.seed();
   for (const auto& recorded : contents.samples) {
     std::string error;

@@ -17,6 +17,7 @@ const char* ToString(BoundsKind kind) {
     case BoundsKind::kLearned: return "learned";
     case BoundsKind::kWorstCase: return "worst_case";
     case BoundsKind::kWarmup: return "warmup";
+    case BoundsKind::kFixedBox: return "fixed_box";
   }
   return "worst_case";
 }

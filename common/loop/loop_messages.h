@@ -17,7 +17,7 @@ namespace skyshield::loop {
 /// Who produced an applied command (IDL CommandSource).
 enum class CommandSource { kPolicy, kBackup, kFailsafe, kNone };
 /// Kind of disturbance bounds (IDL BoundsKind).
-enum class BoundsKind { kLearned, kWorstCase, kWarmup };
+enum class BoundsKind { kLearned, kWorstCase, kWarmup, kFixedBox };
 /// Origin of a state (IDL StateSource).
 enum class StateSource { kSim, kMocap, kOnboard };
 

@@ -20,7 +20,7 @@ namespace skyshield::metrics {
 struct ModeSummary {
   config::ShieldMode mode = config::ShieldMode::kLearned;
   /// The learned mode's bound rule (the scenario's dlu.bound_rule); empty for the restrictive mode, whose bounds
-  /// are always the worst-case envelope.
+  /// are always the worst-case envelope, and the fixed-box mode, whose bounds are always the scenario's fixed_box.
   std::optional<learning::BoundRule> bound_rule;
   std::vector<uint64_t> seeds;
   int flights = 0;

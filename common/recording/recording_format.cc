@@ -53,6 +53,7 @@ const char* ShieldModeName(proto::ShieldMode mode) {
   switch (mode) {
     case proto::SHIELD_MODE_LEARNED: return "learned";
     case proto::SHIELD_MODE_RESTRICTIVE: return "restrictive";
+    case proto::SHIELD_MODE_FIXED_BOX: return "fixed_box";
     default: return "unspecified";
   }
 }
@@ -60,7 +61,8 @@ const char* ShieldModeName(proto::ShieldMode mode) {
 proto::ShieldMode ShieldModeFromName(const std::string& name) {
   if (name == "learned") return proto::SHIELD_MODE_LEARNED;
   if (name == "restrictive") return proto::SHIELD_MODE_RESTRICTIVE;
-  throw std::invalid_argument("unknown shield mode '" + name + "' (expected learned or restrictive)");
+  if (name == "fixed_box") return proto::SHIELD_MODE_FIXED_BOX;
+  throw std::invalid_argument("unknown shield mode '" + name + "' (expected learned, restrictive or fixed_box)");
 }
 
 }  // namespace skyshield::recording

@@ -42,7 +42,7 @@ proto::RecordedSample MakeRecordedSample(std::string topic, std::string type_nam
 
 /// "learned", "restrictive"; "unspecified" for SHIELD_MODE_UNSPECIFIED or a value outside the enum.
 const char* ShieldModeName(proto::ShieldMode mode);
-/// Inverse of ShieldModeName for "learned" and "restrictive".
+/// Inverse of ShieldModeName for "learned", "restrictive" and "fixed_box".
 /// @throws std::invalid_argument for any other name (the name is in the message).
 proto::ShieldMode ShieldModeFromName(const std::string& name);
 

@@ -21,8 +21,10 @@ using metrics::SafeRatioGrid;
 using metrics::XyRegion;
 
 plot::Color ModeColor(config::ShieldMode mode, int shade) {
-  // Restrictive in oranges, learned in blues; later flights lighter.
-  const plot::Color base = mode == config::ShieldMode::kRestrictive ? plot::Rgb(230, 120, 20) : plot::Rgb(31, 100, 180);
+  // Restrictive in oranges, learned in blues, fixed box in greens; later flights lighter.
+  const plot::Color base = mode == config::ShieldMode::kRestrictive ? plot::Rgb(230, 120, 20)
+                           : mode == config::ShieldMode::kFixedBox  ? plot::Rgb(40, 150, 70)
+                                                                    : plot::Rgb(31, 100, 180);
   const double lighten = std::min(0.6, 0.12 * shade);
   return plot::Color{base.r + (1 - base.r) * lighten, base.g + (1 - base.g) * lighten, base.b + (1 - base.b) * lighten, 1.0};
 }

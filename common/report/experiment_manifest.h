@@ -39,7 +39,7 @@ ExperimentManifest ReadManifest(const std::string& run_dir);
 /// @throws std::runtime_error if it cannot be written.
 void WriteManifest(const std::string& run_dir, const ExperimentManifest& manifest);
 
-/// The modes an experiment knows, in report order (restrictive, learned).
+/// The modes an experiment knows, in report order (restrictive, fixed_box, learned).
 const std::vector<config::ShieldMode>& ExperimentModes();
 
 }  // namespace skyshield::report

@@ -38,7 +38,7 @@ std::string HtmlEscape(const std::string& text) {
 
 namespace {
 
-/// The modes of summary.json in report order (restrictive, learned), not the JSON object's alphabetical one;
+/// The modes of summary.json in report order (restrictive, fixed_box, learned), not the JSON object's alphabetical one;
 /// modes the experiment does not know follow.
 std::vector<std::string> ReportOrder(const nlohmann::json& modes) {
   std::vector<std::string> order;
@@ -86,8 +86,10 @@ void WriteModeTable(std::ostream& html, const nlohmann::json& summary, const std
     for (const std::string& mode : order) html << "<td>" << cell(mode, modes.at(mode)) << "</td>";
     html << "</tr>\n";
   };
-  row("bounds (the learned mode's bound rule)", [](const std::string&, const nlohmann::json& m) {
-    return m.at("bound_rule").is_null() ? std::string("worst case") : HtmlEscape(m.at("bound_rule").get<std::string>());
+  row("bounds (the learned mode's bound rule)", [](const std::string& mode, const nlohmann::json& m) {
+    if (!m.at("bound_rule").is_null()) return HtmlEscape(m.at("bound_rule").get<std::string>());
+    return mode == config::ShieldModeName(config::ShieldMode::kFixedBox) ? std::string("fixed box (scenario fixed_box)")
+                                                                          : std::string("worst case");
   });
   row("canyon safe ratio (mean over non-empty 2 cm cells of the evaluation region)",
       [](const std::string&, const nlohmann::json& m) { return FormatPercent(m.at("canyon_safe_ratio")); });
@@ -146,6 +148,10 @@ void WriteModeTable(std::ostream& html, const nlohmann::json& summary, const std
     html << " (paper: " << FormatNumber(summary.at("comparison").at("paper_learned_over_restrictive"), "%.2f×") << ")";
   }
   html << ".";
+  if (summary.at("comparison").contains("learned_over_fixed_box") && modes.contains("fixed_box")) {
+    html << " Learned over fixed box (the same stated verdict validity): "
+         << FormatNumber(summary.at("comparison").at("learned_over_fixed_box"), "%.2f×") << ".";
+  }
   if (ratio.is_null()) {
     html << " It is n/a because the restrictive ratio is 0 or missing (no restrictive flight, or none of its "
             "verdicts inside the evaluation region): the quotient is undefined.";

@@ -143,21 +143,23 @@ nlohmann::json ReportedFlightToJson(const ReportedFlight& f) {
   return j;
 }
 
-/// The paper's canyon safe ratios and ours, learned over restrictive (null if a ratio is missing or the
-/// restrictive one is 0).
+/// The paper's canyon safe ratios and ours, learned over restrictive and learned over fixed box (what learning
+/// buys at the fixed box's stated verdict validity); null if a ratio is missing or the denominator is 0.
 nlohmann::json ComparisonToJson(const std::vector<ModeSummary>& modes) {
   std::map<config::ShieldMode, double> canyon;
   for (const ModeSummary& m : modes) canyon[m.mode] = m.canyon.mean_ratio;
   nlohmann::json comparison = {{"paper_canyon_safe_ratio", {{"restrictive", kPaperRestrictive}, {"learned", kPaperLearned}}},
                                {"paper_learned_over_restrictive", kPaperLearned / kPaperRestrictive}};
-  const auto restrictive = canyon.find(config::ShieldMode::kRestrictive);
-  const auto learned = canyon.find(config::ShieldMode::kLearned);
-  if (restrictive != canyon.end() && learned != canyon.end() && std::isfinite(learned->second) &&
-      std::isfinite(restrictive->second) && restrictive->second > 0.0) {
-    comparison["learned_over_restrictive"] = learned->second / restrictive->second;
-  } else {
-    comparison["learned_over_restrictive"] = nullptr;
-  }
+  const auto ratio = [&canyon](config::ShieldMode numerator, config::ShieldMode denominator) -> nlohmann::json {
+    const auto n = canyon.find(numerator);
+    const auto d = canyon.find(denominator);
+    if (n == canyon.end() || d == canyon.end() || !std::isfinite(n->second) || !std::isfinite(d->second) || d->second <= 0.0) {
+      return nullptr;
+    }
+    return n->second / d->second;
+  };
+  comparison["learned_over_restrictive"] = ratio(config::ShieldMode::kLearned, config::ShieldMode::kRestrictive);
+  comparison["learned_over_fixed_box"] = ratio(config::ShieldMode::kLearned, config::ShieldMode::kFixedBox);
   return comparison;
 }
 

@@ -14,6 +14,13 @@ void DisturbancePredictorConfig::Validate() const {
     throw std::invalid_argument("DisturbancePredictorConfig: dt_s must be in (0, 1) s, got " + std::to_string(dt_s));
   }
   if (drone_id.empty()) throw std::invalid_argument("DisturbancePredictorConfig: empty drone_id");
+  if (fixed_box) {
+    fixed_box->Validate();
+    if ((fixed_box->lower.array() < dlu.worst_case_lower.array()).any() ||
+        (fixed_box->upper.array() > dlu.worst_case_upper.array()).any()) {
+      throw std::invalid_argument("DisturbancePredictorConfig: the fixed box is not inside the worst-case envelope");
+    }
+  }
   const double limit = loop::SampleLimits{}.max_abs_disturbance;
   const double largest = std::max(dlu.worst_case_lower.cwiseAbs().maxCoeff(), dlu.worst_case_upper.cwiseAbs().maxCoeff());
   if (largest > limit) {
@@ -62,12 +69,22 @@ std::optional<loop::BoundsSample> DisturbancePredictorCore::OnState(const loop::
     if (dlu_.log().num_states() > 0) dlu_.ResetHistory();
     last_observed_seq_.reset();
   }
-  loop::BoundsSample sample = ToSample(dlu_.PredictBounds(), state.seq);
+  learning::DisturbanceBounds bounds = dlu_.PredictBounds();
+  loop::BoundsSample sample = ToSample(bounds, state.seq);
+  if (config_.fixed_box) {
+    // The fixed-box mode: one state-independent W, every step (the DLU's answer is only logged).
+    sample.lower = config_.fixed_box->lower;
+    sample.upper = config_.fixed_box->upper;
+    sample.mean.setZero();
+    sample.std_dev = (config_.fixed_box->upper - config_.fixed_box->lower) / 2.0;
+    sample.kind = loop::BoundsKind::kFixedBox;
+  }
+  Count(sample.kind);
   predict_time_us_.Add(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - started).count());
   return sample;
 }
 
-loop::BoundsSample DisturbancePredictorCore::ToSample(const learning::DisturbanceBounds& bounds, uint64_t seq) {
+loop::BoundsSample DisturbancePredictorCore::ToSample(const learning::DisturbanceBounds& bounds, uint64_t seq) const {
   loop::BoundsSample sample;
   sample.drone_id = config_.drone_id;
   sample.state_seq = seq;
@@ -76,13 +93,17 @@ loop::BoundsSample DisturbancePredictorCore::ToSample(const learning::Disturbanc
   sample.mean = bounds.mean;
   sample.std_dev = bounds.std;
   sample.kind = ToLoopKind(bounds.kind);
+  return sample;
+}
+
+void DisturbancePredictorCore::Count(loop::BoundsKind kind) {
   ++counters_.bounds;
-  switch (sample.kind) {
+  switch (kind) {
     case loop::BoundsKind::kLearned: ++counters_.learned; break;
     case loop::BoundsKind::kWorstCase: ++counters_.worst_case; break;
     case loop::BoundsKind::kWarmup: ++counters_.warmup; break;
+    case loop::BoundsKind::kFixedBox: ++counters_.fixed_box; break;
   }
-  return sample;
 }
 
 }  // namespace skyshield::disturbance_predictor

@@ -10,6 +10,7 @@
 #include "learning/dlu_config.h"
 #include "loop/loop_messages.h"
 #include "loop/loop_validation.h"
+#include "sim/disturbance_envelope.h"
 #include "util/latency_stats.h"
 
 namespace skyshield::disturbance_predictor {
@@ -21,10 +22,15 @@ struct DisturbancePredictorConfig {
   /// Horizon, learned dimensions, k, worst-case envelope, warm-up, SGD. dlu.restrictive = the paper's baseline:
   /// always the worst-case envelope.
   learning::DluConfig dlu;
+  /// The fixed-box mode (config::ShieldMode::kFixedBox): publish this box as the bounds of every state (kind
+  /// kFixedBox) whatever the DLU learns; the DLU still observes, for its coverage log. Must lie inside the
+  /// worst-case envelope.
+  std::optional<sim::DisturbanceEnvelope> fixed_box;
 
   /// @throws std::invalid_argument if quadrotor or dlu is invalid (their Validate()).
   /// @throws std::invalid_argument if dt_s is not in (0, 1) s.
   /// @throws std::invalid_argument if drone_id is empty.
+  /// @throws std::invalid_argument if fixed_box is invalid or not inside the worst-case envelope.
   /// @throws std::invalid_argument if the worst-case envelope exceeds loop::SampleLimits::max_abs_disturbance
   ///         (every verifier would reject the bounds).
   void Validate() const;
@@ -36,6 +42,7 @@ struct DisturbancePredictorCounters {
   uint64_t learned = 0;           ///< ... of kind LEARNED
   uint64_t worst_case = 0;        ///< ... of kind WORST_CASE
   uint64_t warmup = 0;            ///< ... of kind WARMUP
+  uint64_t fixed_box = 0;         ///< ... of kind FIXED_BOX
   uint64_t gaps = 0;              ///< states after a gap in seq (history reset, nothing measured across it)
   uint64_t restarts = 0;          ///< states without an applied input (source NONE) after the first: history reset
   uint64_t observe_failures = 0;  ///< states the DLU refused (implausible): history reset, the envelope published
@@ -73,7 +80,8 @@ class DisturbancePredictorCore {
   const std::string& drone_id() const { return config_.drone_id; }
 
  private:
-  loop::BoundsSample ToSample(const learning::DisturbanceBounds& bounds, uint64_t seq);
+  loop::BoundsSample ToSample(const learning::DisturbanceBounds& bounds, uint64_t seq) const;
+  void Count(loop::BoundsKind kind);
 
   DisturbancePredictorConfig config_;
   dynamics::DiscreteLinearModel model_;

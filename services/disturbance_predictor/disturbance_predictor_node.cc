@@ -71,7 +71,7 @@ loop::HealthReport DisturbancePredictorNode::HealthReport() const {
   report.latency_us_p99 = core_.predict_time_us().Percentile(99);
   report.detail = "coverage=" + Share(coverage.in_force.Share()) + " coverage_learned=" + Share(coverage.learned.Share()) +
                   " coverage_worst_case=" + Share(coverage.worst_case.Share()) + " learned=" + std::to_string(c.learned) +
-                  " worst_case=" + std::to_string(c.worst_case) + " warmup=" + std::to_string(c.warmup) +
+                  " worst_case=" + std::to_string(c.worst_case) + " warmup=" + std::to_string(c.warmup) + " fixed_box=" + std::to_string(c.fixed_box) +
                   " gaps=" + std::to_string(c.gaps) + " restarts=" + std::to_string(c.restarts) +
                   " model_failures=" + std::to_string(core_.dlu().statistics().model_failures) +
                   " malformed=" + std::to_string(malformed) +

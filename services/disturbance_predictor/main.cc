@@ -18,16 +18,23 @@ int Main(int argc, char** argv) {
   dds::AddServiceOptions(app, options);
   bool restrictive = false;
   bool learned = false;
+  bool fixed_box = false;
   auto* restrictive_flag =
       app.add_flag("--restrictive", restrictive, "always publish the worst-case envelope (the paper's baseline)");
-  app.add_flag("--learned", learned, "publish learned bounds whatever the scenario's mode")->excludes(restrictive_flag);
+  auto* learned_flag =
+      app.add_flag("--learned", learned, "publish learned bounds whatever the scenario's mode")->excludes(restrictive_flag);
+  app.add_flag("--fixed-box", fixed_box, "always publish the scenario's fixed_box (the calibrated fixed-box baseline)")
+      ->excludes(restrictive_flag)
+      ->excludes(learned_flag);
 
   return dds::RunServiceMain("disturbance_predictor", app, options, argc, argv, [&](auto set_stop) {
     const config::Scenario scenario = config::LoadScenarioFile(options.scenario_path);
-    DisturbancePredictorConfig service_config = BuildDisturbancePredictorConfig(scenario);
+    config::ShieldMode mode = scenario.mode;
+    if (restrictive) mode = config::ShieldMode::kRestrictive;
+    if (learned) mode = config::ShieldMode::kLearned;
+    if (fixed_box) mode = config::ShieldMode::kFixedBox;
+    DisturbancePredictorConfig service_config = BuildDisturbancePredictorConfig(scenario, mode);
     service_config.drone_id = options.drone_id;
-    if (restrictive) service_config.dlu.restrictive = true;
-    if (learned) service_config.dlu.restrictive = false;
 
     auto node = std::make_unique<DisturbancePredictorNode>(
         dds::ParticipantOptionsFor("disturbance_predictor", options), std::move(service_config));

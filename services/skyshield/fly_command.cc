@@ -1,5 +1,6 @@
 #include "fly_command.h"
 
+#include <algorithm>
 #include <climits>
 #include <cmath>
 #include <cstdint>
@@ -132,12 +133,42 @@ void WriteTraceRow(std::ostream& out, const sim::FlightStepRecord& r) {
       << '\n';
 }
 
+/// `fly --calibrate-fixed-box N`: the fixed_box block, clipped into the scenario's worst-case envelope.
+int CalibrateFixedBoxBlock(const FlyCommandOptions& options, const config::Scenario& scenario, const sim::FlightSetup& setup,
+                           std::ostream& out, std::ostream& err) {
+  const std::uint64_t first = options.seed.value_or(2000);
+  std::vector<std::uint64_t> seeds;
+  for (int i = 0; i < options.calibrate_fixed_box_flights; ++i) seeds.push_back(first + i);
+  const sim::FixedBoxCalibration calibration =
+      sim::CalibrateFixedBox(setup, seeds, scenario.shield.horizon_steps, options.target_validity);
+  const dynamics::State clipped_upper =
+      calibration.box.upper.cwiseMin(scenario.worst_case_envelope.upper).cwiseMin(-scenario.worst_case_envelope.lower);
+  // Held out: none of the seeds is one the envelope was calibrated on or an experiment flight flies.
+  const std::vector<std::uint64_t>& envelope_seeds = scenario.envelope_provenance.calibration_seeds;
+  const std::uint64_t experiment_first = scenario.seeds.simulation;
+  const std::uint64_t experiment_last = experiment_first + static_cast<std::uint64_t>(scenario.experiment.flights_per_mode) - 1;
+  bool overlaps = false;
+  for (const std::uint64_t seed : seeds) {
+    overlaps = overlaps || std::find(envelope_seeds.begin(), envelope_seeds.end(), seed) != envelope_seeds.end() ||
+               (seed >= experiment_first && seed <= experiment_last);
+  }
+  const std::string held_out = std::string(overlaps ? "NOT held out" : "held out") + " from the worst-case envelope's calibration seeds and the experiment's seeds " +
+                               std::to_string(experiment_first) + "-" + std::to_string(experiment_last);
+  if (overlaps) err << "skyshield fly: warning: the calibration seeds overlap the envelope's or the experiment's\n";
+  out << config::FormatFixedBoxTextproto(calibration, clipped_upper, options.scenario_path, held_out);
+  if (calibration.failed_flights > 0) {
+    err << "skyshield fly: " << calibration.failed_flights << " of " << seeds.size() << " calibration flights did not complete\n";
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+
 }  // namespace
 
 int RunFlyCommand(const FlyCommandOptions& options, std::ostream& out, std::ostream& err) {
   if (options.stack == "dds") {
-    if (options.calibrate_envelope_flights > 0 || !options.trace_path.empty()) {
-      err << "skyshield fly: --calibrate-envelope and --trace are in-process only (--stack inprocess)\n";
+    if (options.calibrate_envelope_flights > 0 || options.calibrate_fixed_box_flights > 0 || !options.trace_path.empty()) {
+      err << "skyshield fly: --calibrate-envelope, --calibrate-fixed-box and --trace are in-process only (--stack inprocess)\n";
       return kExitBadInput;
     }
     return RunFlyThroughServices(options, out, err);
@@ -148,6 +179,14 @@ int RunFlyCommand(const FlyCommandOptions& options, std::ostream& out, std::ostr
   }
   if (options.calibrate_envelope_flights < 0) {
     err << "skyshield fly: --calibrate-envelope needs a number of flights >= 1\n";
+    return kExitBadInput;
+  }
+  if (options.calibrate_fixed_box_flights < 0 || (options.calibrate_fixed_box_flights > 0 && options.calibrate_envelope_flights > 0)) {
+    err << "skyshield fly: --calibrate-fixed-box needs a number of flights >= 1, and not with --calibrate-envelope\n";
+    return kExitBadInput;
+  }
+  if (!(options.target_validity > 0.0 && options.target_validity <= 1.0)) {
+    err << "skyshield fly: --target-validity must be in (0, 1], got " << options.target_validity << "\n";
     return kExitBadInput;
   }
   config::Scenario scenario;
@@ -178,6 +217,7 @@ int RunFlyCommand(const FlyCommandOptions& options, std::ostream& out, std::ostr
     }
     return kExitOk;
   }
+  if (options.calibrate_fixed_box_flights > 0) return CalibrateFixedBoxBlock(options, scenario, setup, out, err);
 
   std::ofstream trace;
   if (!options.trace_path.empty()) {
@@ -219,7 +259,7 @@ void AddFlyCommand(CLI::App& app) {
   fly->add_option("--stack", options->stack, "inprocess, or dds: through the five services (skyshield up)")
       ->check(CLI::IsMember({"inprocess", "dds"}))
       ->capture_default_str();
-  AddShieldModeOption(*fly, options->mode, "--stack dds: learned or restrictive shield; default: the scenario's mode");
+  AddShieldModeOption(*fly, options->mode, "--stack dds: learned, restrictive or fixed_box shield; default: the scenario's mode");
   fly->add_option("--domain", options->domain_id, "--stack dds: DDS domain id")->check(CLI::Range(0, 232))->capture_default_str();
   fly->add_flag("--real-time", options->real_time, "--stack dds: 50 Hz wall clock instead of lockstep");
   fly->add_option("--rt-priority", options->rt_priority, "--stack dds: run the services SCHED_FIFO at this priority (root)")
@@ -232,6 +272,14 @@ void AddFlyCommand(CLI::App& app) {
                   "derive the worst-case envelope from N LQR flights (seeds --seed ... , default "
                   "1000 ...) and print the worst_case_envelope block")
       ->check(CLI::PositiveNumber);
+  fly->add_option("--calibrate-fixed-box", options->calibrate_fixed_box_flights,
+                  "derive the fixed_box mode's box from N LQR flights (seeds --seed ..., default 2000 ...) and print "
+                  "the fixed_box block")
+      ->check(CLI::PositiveNumber);
+  fly->add_option("--target-validity", options->target_validity,
+                  "--calibrate-fixed-box: share of N-step windows of measured w inside the box")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   fly->callback(
       [options]() { throw CLI::RuntimeError(RunFlyCommand(*options, std::cout, std::cerr)); });
 }

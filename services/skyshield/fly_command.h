@@ -23,6 +23,11 @@ struct FlyCommandOptions {
   /// > 0: calibrate the worst-case envelope over this many LQR flights (seeds seed … seed + N − 1)
   /// instead of flying once, and print the scenario's worst_case_envelope block.
   int calibrate_envelope_flights = 0;
+  /// > 0: calibrate the fixed-box mode's box over this many LQR flights (seeds seed … seed + N − 1, default
+  /// 2000 …: held out from the envelope's and the experiment's) to target_validity, and print the scenario's
+  /// fixed_box block.
+  int calibrate_fixed_box_flights = 0;
+  double target_validity = 0.99;
   /// "inprocess" (the simulation and the controller in this process) or "dds" (through the five services).
   std::string stack = "inprocess";
   /// --stack dds: shield mode, DDS domain, timing, recording and logs.
@@ -38,14 +43,15 @@ struct FlyCommandOptions {
 extern const char* const kFlyTraceHeader;
 
 /// Flies the scenario in-process and writes the JSON summary to `out` (README "skyshield fly"), or,
-/// with calibrate_envelope_flights > 0, the calibrated worst_case_envelope block.
+/// with calibrate_envelope_flights > 0, the calibrated worst_case_envelope block, with calibrate_fixed_box_flights
+/// > 0 the calibrated fixed_box block.
 /// Exit codes: 0 the flight completed without collision (every calibration flight did); 1 it
 /// collided or did not complete; 2 bad input (scenario, trace file, options), one line on `err`
 /// naming the file and the line:column or the field path.
 int RunFlyCommand(const FlyCommandOptions& options, std::ostream& out, std::ostream& err);
 
 /// `skyshield fly --scenario FILE [--controller lqr] [--seed S] [--trace FILE.csv]
-///                [--calibrate-envelope N]`. The callback throws CLI::RuntimeError carrying the
+///                [--calibrate-envelope N] [--calibrate-fixed-box N [--target-validity V]]`. The callback throws CLI::RuntimeError carrying the
 ///                exit
 /// code.
 void AddFlyCommand(CLI::App& app);

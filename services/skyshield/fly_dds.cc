@@ -36,6 +36,12 @@ int RunFlyThroughServices(const FlyCommandOptions& options, std::ostream& out, s
   stack_options.scenario_path = options.scenario_path;
   stack_options.domain_id = options.domain_id;
   stack_options.mode = options.mode ? *options.mode : scenario.mode;
+  try {
+    scenario.RequireFixedBoxFor(stack_options.mode);
+  } catch (const std::exception& e) {
+    err << "skyshield fly: " << options.scenario_path << ": " << e.what() << '\n';
+    return kExitBadInput;
+  }
   stack_options.seed = options.seed;
   stack_options.lockstep = !options.real_time;
   stack_options.rt_priority = options.rt_priority;

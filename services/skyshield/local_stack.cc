@@ -53,7 +53,11 @@ std::vector<std::string> LocalStack::ServiceArgs(const std::string& name) const 
                                    "--domain", std::to_string(options_.domain_id), "--qos", options_.qos,
                                    "--log-level", options_.log_level, options_.lockstep ? "--lockstep" : "--real-time"};
   if (name == "disturbance_predictor") {
-    args.push_back(options_.mode == config::ShieldMode::kRestrictive ? "--restrictive" : "--learned");
+    switch (options_.mode) {
+      case config::ShieldMode::kRestrictive: args.push_back("--restrictive"); break;
+      case config::ShieldMode::kLearned: args.push_back("--learned"); break;
+      case config::ShieldMode::kFixedBox: args.push_back("--fixed-box"); break;
+    }
   }
   if (options_.rt_priority > 0) {
     args.push_back("--rt-priority");

@@ -126,9 +126,7 @@ recording::proto::RecordingHeader MakeRecordingHeader(const RecordOptions& optio
   header.set_scenario_name(scenario.name);
   header.set_scenario_path(options.scenario_path);
   header.set_scenario_text(scenario_text);
-  header.set_mode(options.mode ? recording::ShieldModeFromName(*options.mode)
-                               : (scenario.mode == config::ShieldMode::kRestrictive ? recording::proto::SHIELD_MODE_RESTRICTIVE
-                                                                                    : recording::proto::SHIELD_MODE_LEARNED));
+  header.set_mode(recording::ShieldModeFromName(options.mode ? *options.mode : config::ShieldModeName(scenario.mode)));
   header.set_seed(options.seed ? *options.seed : scenario.seeds.simulation);
   header.set_drone_id(options.drone_id);
   header.set_domain_id(options.domain_id);

@@ -27,7 +27,9 @@ int RunUp(const UpOptions& options) {
   LocalStackOptions stack_options = options.stack;
   if (options.seed >= 0) stack_options.seed = static_cast<uint64_t>(options.seed);
   try {
-    stack_options.mode = options.mode ? *options.mode : config::LoadScenarioFile(stack_options.scenario_path).mode;
+    const config::Scenario scenario = config::LoadScenarioFile(stack_options.scenario_path);
+    stack_options.mode = options.mode ? *options.mode : scenario.mode;
+    scenario.RequireFixedBoxFor(stack_options.mode);
   } catch (const std::exception& e) {
     std::cerr << "skyshield up: " << e.what() << '\n';
     return kExitBadInput;
@@ -84,7 +86,7 @@ void AddUpCommand(CLI::App& app) {
   auto options = std::make_shared<UpOptions>();
   CLI::App* up = app.add_subcommand("up", "Start the five services of one drone locally and supervise them");
   up->add_option("--scenario", options->stack.scenario_path, "scenario file")->required()->check(CLI::ExistingFile);
-  AddShieldModeOption(*up, options->mode, "learned (DLU bounds) or restrictive (worst case); default: the scenario's mode");
+  AddShieldModeOption(*up, options->mode, "learned (DLU bounds), restrictive (worst case) or fixed_box (the scenario's fixed_box); default: the scenario's mode");
   up->add_option("--seed", options->seed, "simulation seed (default: the scenario's)")->check(CLI::Range(int64_t{0}, INT64_MAX));
   up->add_option("--domain", options->stack.domain_id, "DDS domain id")->check(CLI::Range(0, 232))->capture_default_str();
   up->add_option("--drone-id", options->stack.drone_id, "drone id")->capture_default_str();

@@ -73,13 +73,15 @@ void ExpectSyntaxError(const std::string& text, int line, const std::string& pro
 }
 
 TEST(ShieldModeTest, NamesRoundTripAndOthersAreRefused) {
-  for (ShieldMode mode : {ShieldMode::kRestrictive, ShieldMode::kLearned}) {
+  for (ShieldMode mode : {ShieldMode::kRestrictive, ShieldMode::kLearned, ShieldMode::kFixedBox}) {
     EXPECT_EQ(ParseShieldMode(ShieldModeName(mode)), mode);
   }
   EXPECT_STREQ(ShieldModeName(ShieldMode::kRestrictive), "restrictive");
   EXPECT_FALSE(ParseShieldMode("Learned").has_value());
   EXPECT_FALSE(ParseShieldMode("").has_value());
   EXPECT_FALSE(ParseShieldMode("SHIELD_MODE_LEARNED").has_value());
+  EXPECT_STREQ(ShieldModeName(ShieldMode::kFixedBox), "fixed_box");
+  EXPECT_FALSE(ParseShieldMode("fixed-box").has_value());
 }
 
 TEST(ScenarioLoaderTest, ShippedScenariosLoadAndAreConsistent) {
@@ -272,6 +274,64 @@ TEST(ScenarioValidationTest, BoundRuleAndItsValidityCalibration) {
   ExpectFieldError(With("dlu { validity_calibration { k_min: 5 k_max: 4 } }"), "dlu.validity_calibration.k_max",
                    ">= k_min");
   ExpectSyntaxError(With("dlu { bound_rule: K3 }"), 15, "K3");
+}
+
+const char* const kFixedBox = R"text(
+fixed_box {
+  lower: [-0.001, -0.001, -0.001, -0.02, -0.02, -0.02]
+  upper: [0.001, 0.001, 0.001, 0.02, 0.02, 0.02]
+  target_validity: 0.99
+  horizon_steps: 10
+  calibration_seeds: [2000, 2001]
+  provenance: "test"
+}
+)text";
+
+TEST(ScenarioValidationTest, FixedBoxIsReadAndValidated) {
+  const Scenario s = ParseScenario(With(kFixedBox), "t");
+  ASSERT_TRUE(s.fixed_box.has_value());
+  EXPECT_DOUBLE_EQ(s.fixed_box->box.upper(3), 0.02);
+  EXPECT_DOUBLE_EQ(s.fixed_box->box.lower(0), -0.001);
+  EXPECT_DOUBLE_EQ(s.fixed_box->target_validity, 0.99);
+  EXPECT_EQ(s.fixed_box->calibration_seeds, (std::vector<std::uint64_t>{2000, 2001}));
+  EXPECT_FALSE(ParseScenario(kMinimal, "t").fixed_box.has_value());
+  EXPECT_NO_THROW(s.RequireFixedBoxFor(ShieldMode::kFixedBox));
+  // The fixed-box mode flies with the learned mode's DLU (the policy trains as there), not the restrictive one.
+  EXPECT_FALSE(s.DluConfigFor(ShieldMode::kFixedBox).restrictive);
+
+  const std::string fixed = With(kFixedBox);
+  const auto edit = [&](const std::string& from, const std::string& to) {
+    std::string text = fixed;
+    text.replace(text.rfind(from), from.size(), to);
+    return text;
+  };
+  ExpectFieldError(edit("upper: [0.001, 0.001, 0.001, 0.02, 0.02, 0.02]", "upper: [0.001, 0.001, -0.002, 0.02, 0.02, 0.02]"),
+                   "fixed_box.upper[2]", "must be >= lower[2]");
+  ExpectFieldError(edit("upper: [0.001, 0.001, 0.001, 0.02, 0.02, 0.02]", "upper: [0.001, 0.001, 0.001, 0.02, 0.02, 0.06]"),
+                   "fixed_box.upper[5]", "worst_case_envelope.upper[5]");
+  ExpectFieldError(edit("lower: [-0.001, -0.001, -0.001, -0.02, -0.02, -0.02]", "lower: [-0.004, -0.001, -0.001, -0.02, -0.02, -0.02]"),
+                   "fixed_box.lower[0]", "worst_case_envelope.lower[0]");
+  ExpectFieldError(edit("upper: [0.001, 0.001, 0.001, 0.02, 0.02, 0.02]", "upper: [0.001, nan, 0.001, 0.02, 0.02, 0.02]"),
+                   "fixed_box.upper[1]", "finite");
+  ExpectFieldError(edit("upper: [0.001, 0.001, 0.001, 0.02, 0.02, 0.02]", "upper: [0.001, 0.001]"), "fixed_box.upper", "6");
+  ExpectFieldError(edit("target_validity: 0.99", "target_validity: 0"), "fixed_box.target_validity", "(0, 1]");
+  ExpectFieldError(edit("horizon_steps: 10", "horizon_steps: 7"), "fixed_box.horizon_steps", "recalibrate");
+}
+
+TEST(ScenarioValidationTest, TheFixedBoxModeNeedsAFixedBox) {
+  ExpectFieldError(Edit("mode: SHIELD_MODE_LEARNED", "mode: SHIELD_MODE_FIXED_BOX"), "fixed_box", "missing");
+  ExpectFieldError(With("experiment { modes: [SHIELD_MODE_RESTRICTIVE, SHIELD_MODE_FIXED_BOX] }"), "experiment.modes[1]",
+                   "fixed_box");
+  const Scenario s = ParseScenario(kMinimal, "t");
+  try {
+    s.RequireFixedBoxFor(ShieldMode::kFixedBox);
+    ADD_FAILURE() << "no error";
+  } catch (const util::InputError& e) {
+    EXPECT_EQ(e.field(), "fixed_box");
+  }
+  EXPECT_NO_THROW(s.RequireFixedBoxFor(ShieldMode::kLearned));
+  const Scenario fixed = ParseScenario(Edit("mode: SHIELD_MODE_LEARNED", "mode: SHIELD_MODE_FIXED_BOX") + kFixedBox, "t");
+  EXPECT_EQ(fixed.mode, ShieldMode::kFixedBox);
 }
 
 TEST(ScenarioValidationTest, WrongSizes) {

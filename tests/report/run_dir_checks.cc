@@ -120,8 +120,7 @@ void WriteSyntheticRecording(const std::string& path, const std::vector<loop::Ti
   recording::proto::RecordingHeader header;
   header.set_drone_id("cf1");
   header.set_seed(seed);
-  header.set_mode(mode == config::ShieldMode::kRestrictive ? recording::proto::SHIELD_MODE_RESTRICTIVE
-                                                           : recording::proto::SHIELD_MODE_LEARNED);
+  header.set_mode(recording::ShieldModeFromName(config::ShieldModeName(mode)));
   recording::RecordingWriter writer(path, header);
   for (const loop::TimedSample& t : samples) writer.Append(dds::EncodeRecordedSample(t.sample, t.receive_time_ns));
   writer.Close();

@@ -125,6 +125,46 @@ TEST_F(ExperimentCommandTest, AScenarioCopyWithTheCalibratedBoundRuleFliesEndToE
   EXPECT_NE(Slurp(out + "/logs/learned-1/disturbance_predictor.log").find("bound rule CALIBRATED"), std::string::npos);
 }
 
+TEST_F(ExperimentCommandTest, TheFixedBoxModeFliesEndToEndAndReportsItsVerdictValidity) {
+  // The small canyon's calibrated fixed_box, the fixed-box mode only: every bounds sample the verifier used is
+  // the fixed box, and the summary has the mode with its verdict validity.
+  std::string text = Slurp(kSmallCanyon);
+  ASSERT_NE(text.find("fixed_box {"), std::string::npos);
+  const std::string both = "modes: [SHIELD_MODE_RESTRICTIVE, SHIELD_MODE_LEARNED]";
+  ASSERT_NE(text.find(both), std::string::npos);
+  text.replace(text.find(both), both.size(), "modes: [SHIELD_MODE_FIXED_BOX]");
+  const std::string scenario = (root_ / "fixed_box.textproto").string();
+  std::ofstream(scenario) << text;
+  const std::string out = (root_ / "fixed_box").string();
+  const int code = RunSkyshield("experiment --scenario " + scenario + " --flights 1 --seed 3 --no-progress --domain " +
+                                    std::to_string(lease_.id()) + " --out " + out,
+                                out + ".log");
+  ASSERT_EQ(code, 0) << Slurp(out + ".log");
+  const nlohmann::json summary = testing::CheckRunDirectory(out);
+  ASSERT_TRUE(summary["modes"].contains("fixed_box"));
+  EXPECT_FALSE(summary["modes"].contains("learned"));
+  const nlohmann::json& m = summary["modes"]["fixed_box"];
+  EXPECT_EQ(m["flights"], 1);
+  EXPECT_TRUE(m["bound_rule"].is_null());
+  ASSERT_TRUE(m["verdict_validity"].is_number()) << m.dump();
+  EXPECT_GE(m["verdict_validity"].get<double>(), 0.0);
+  EXPECT_LE(m["verdict_validity"].get<double>(), 1.0);
+  EXPECT_GT(m["training_steps"].get<int>(), 0);
+  EXPECT_NE(Slurp(out + "/index.html").find("fixed box (scenario fixed_box)"), std::string::npos);
+}
+
+TEST_F(ExperimentCommandTest, AFixedBoxFlightWithoutAFixedBoxIsExitTwoNamingTheField) {
+  const std::string log = (root_ / "no_box.log").string();
+  std::string text = Slurp(kSmallCanyon);
+  const size_t at = text.find("fixed_box {");
+  ASSERT_NE(at, std::string::npos);
+  text.erase(at, text.find("\n}\n", at) + 3 - at);
+  const std::string scenario = (root_ / "no_box.textproto").string();
+  std::ofstream(scenario) << text;
+  EXPECT_EQ(RunSkyshield("fly --stack dds --mode fixed_box --scenario " + scenario + " --domain " + std::to_string(lease_.id()), log), 2);
+  EXPECT_NE(Slurp(log).find("fixed_box"), std::string::npos) << Slurp(log);
+}
+
 TEST_F(ExperimentCommandTest, ADomainWhereAnotherStackFliesIsRefused) {
   // A real-time flight of the small canyon (about 25 s) on the same domain, in the background.
   const std::string up_log = (root_ / "up.log").string();
