@@ -2,7 +2,7 @@
 # (testable alone), the scenario mapping, the DDS node and the `disturbance_predictor` executable.
 add_library(disturbance_predictor_core STATIC disturbance_predictor_core.cc)
 target_include_directories(disturbance_predictor_core PUBLIC ${PROJECT_SOURCE_DIR}/services)
-target_link_libraries(disturbance_predictor_core PUBLIC skyshield::learning skyshield::dynamics skyshield::loop
+target_link_libraries(disturbance_predictor_core PUBLIC skyshield::learning skyshield::dynamics skyshield::loop skyshield::sim
                                                         skyshield::util)
 
 add_library(disturbance_predictor_config STATIC disturbance_predictor_config.cc)

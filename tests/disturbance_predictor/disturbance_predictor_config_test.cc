@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "util/input_error.h"
+
 #include "config/scenario_loader.h"
 
 namespace skyshield::disturbance_predictor {
@@ -46,6 +48,21 @@ TEST(BuildDisturbancePredictorConfig, ARestrictiveScenarioGivesARestrictiveDlu) 
   const config::Scenario scenario = config::ParseScenario(text, kCanyon);
   ASSERT_EQ(scenario.mode, config::ShieldMode::kRestrictive);
   EXPECT_TRUE(BuildDisturbancePredictorConfig(scenario).dlu.restrictive);
+}
+
+TEST(BuildDisturbancePredictorConfig, TheFixedBoxModePublishesTheScenariosBoxWithTheLearnedDlu) {
+  const config::Scenario scenario = config::LoadScenarioFile(kCanyon);
+  ASSERT_TRUE(scenario.fixed_box.has_value());
+  const DisturbancePredictorConfig c = BuildDisturbancePredictorConfig(scenario, config::ShieldMode::kFixedBox);
+  ASSERT_TRUE(c.fixed_box.has_value());
+  EXPECT_EQ(c.fixed_box->upper, scenario.fixed_box->box.upper);
+  EXPECT_FALSE(c.dlu.restrictive);
+  EXPECT_NO_THROW(DisturbancePredictorCore core(c));
+  EXPECT_FALSE(BuildDisturbancePredictorConfig(scenario, config::ShieldMode::kLearned).fixed_box.has_value());
+
+  config::Scenario without = scenario;
+  without.fixed_box.reset();
+  EXPECT_THROW(BuildDisturbancePredictorConfig(without, config::ShieldMode::kFixedBox), util::InputError);
 }
 
 }  // namespace

@@ -182,6 +182,33 @@ TEST(DisturbancePredictorCore, RestrictiveModeAlwaysPublishesTheWorstCase) {
   EXPECT_EQ(core.dlu().coverage().in_force.steps, 59);  // still measured, for the report
 }
 
+TEST(DisturbancePredictorCore, FixedBoxModePublishesTheFixedBoxEveryStepAndStillLearns) {
+  const Flight flight = MakeFlight(60);
+  DisturbancePredictorConfig config = Config();
+  sim::DisturbanceEnvelope box;
+  box.upper = 0.5 * config.dlu.worst_case_upper;
+  box.lower = 0.5 * config.dlu.worst_case_lower;
+  config.fixed_box = box;
+  DisturbancePredictorCore core(config);
+  for (size_t k = 0; k < flight.states.size(); ++k) {
+    loop::StateSample s = flight.states[k];
+    if (k == 30) s.applied_source = loop::CommandSource::kNone;  // a restart: the box is state-independent
+    const auto bounds = core.OnState(s);
+    ASSERT_TRUE(bounds.has_value());
+    EXPECT_EQ(bounds->kind, loop::BoundsKind::kFixedBox) << k;
+    EXPECT_EQ(bounds->lower, box.lower);
+    EXPECT_EQ(bounds->upper, box.upper);
+  }
+  EXPECT_EQ(core.counters().fixed_box, 60u);
+  EXPECT_EQ(core.counters().learned + core.counters().warmup + core.counters().worst_case, 0u);
+  EXPECT_GT(core.dlu().coverage().in_force.steps, 0);
+
+  config.fixed_box->upper(4) = 2.0 * config.dlu.worst_case_upper(4);  // outside the envelope
+  EXPECT_THROW(config.Validate(), std::invalid_argument);
+  config.fixed_box->upper(4) = config.fixed_box->lower(4) - 1e-3;  // lower > upper
+  EXPECT_THROW(config.Validate(), std::invalid_argument);
+}
+
 TEST(DisturbancePredictorCore, RejectsAndCountsBadStates) {
   const Flight flight = MakeFlight(10);
   DisturbancePredictorCore core(Config());
