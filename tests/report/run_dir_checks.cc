@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "dds/recording_codec.h"
+#include "recording/recording_format.h"
 #include "recording/recording_writer.h"
 #include "report/experiment_manifest.h"
 #include "synthetic_flight.h"
