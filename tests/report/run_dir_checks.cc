@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "dds/recording_codec.h"
+#include "recording/recording_format.h"
 #include "recording/recording_writer.h"
 #include "report/experiment_manifest.h"
 #include "synthetic_flight.h"
@@ -120,8 +121,7 @@ void WriteSyntheticRecording(const std::string& path, const std::vector<loop::Ti
   recording::proto::RecordingHeader header;
   header.set_drone_id("cf1");
   header.set_seed(seed);
-  header.set_mode(mode == config::ShieldMode::kRestrictive ? recording::proto::SHIELD_MODE_RESTRICTIVE
-                                                           : recording::proto::SHIELD_MODE_LEARNED);
+  header.set_mode(recording::ShieldModeFromName(config::ShieldModeName(mode)));
   recording::RecordingWriter writer(path, header);
   for (const loop::TimedSample& t : samples) writer.Append(dds::EncodeRecordedSample(t.sample, t.receive_time_ns));
   writer.Close();
