@@ -916,17 +916,28 @@ Scenario LoadScenarioFile(const std::string& path, bool require_envelope) {
   }
 }
 
+namespace {
+
+// "[a, b, …]" of a state (10 significant digits) and of seeds, as the calibration blocks store them.
+std::string TextprotoList(const dynamics::State& v) {
+  std::string s = "[";
+  for (int i = 0; i < 6; ++i) s += (i ? ", " : "") + Num(v(i));
+  return s + "]";
+}
+
+std::string SeedList(const std::vector<std::uint64_t>& seeds) {
+  std::string s = "[";
+  for (size_t i = 0; i < seeds.size(); ++i) s += (i ? ", " : "") + std::to_string(seeds[i]);
+  return s + "]";
+}
+
+}  // namespace
+
 std::string FormatEnvelopeTextproto(const sim::EnvelopeCalibration& c,
                                     const std::string& scenario_path) {
   std::ostringstream out;
-  const auto list = [](const dynamics::State& v) {
-    std::string s = "[";
-    for (int i = 0; i < 6; ++i) s += (i ? ", " : "") + Num(v(i));
-    return s + "]";
-  };
-  std::string seeds = "[";
-  for (size_t i = 0; i < c.seeds.size(); ++i) seeds += (i ? ", " : "") + std::to_string(c.seeds[i]);
-  seeds += "]";
+  const auto list = [](const dynamics::State& v) { return TextprotoList(v); };
+  const std::string seeds = SeedList(c.seeds);
   out << "# Regenerate: skyshield fly --scenario " << scenario_path << " --calibrate-envelope "
       << c.seeds.size() << " --seed " << (c.seeds.empty() ? 0 : c.seeds.front()) << "\n";
   out << "# max |w_t| per dimension [x y z vx vy vz] = " << list(c.largest_abs_w) << "\n";
@@ -946,14 +957,8 @@ std::string FormatEnvelopeTextproto(const sim::EnvelopeCalibration& c,
 
 std::string FormatFixedBoxTextproto(const sim::FixedBoxCalibration& c, const dynamics::State& clipped_upper,
                                     const std::string& scenario_path, const std::string& held_out) {
-  const auto list = [](const dynamics::State& v) {
-    std::string s = "[";
-    for (int i = 0; i < 6; ++i) s += (i ? ", " : "") + Num(v(i));
-    return s + "]";
-  };
-  std::string seeds = "[";
-  for (size_t i = 0; i < c.seeds.size(); ++i) seeds += (i ? ", " : "") + std::to_string(c.seeds[i]);
-  seeds += "]";
+  const auto list = [](const dynamics::State& v) { return TextprotoList(v); };
+  const std::string seeds = SeedList(c.seeds);
   const bool clipped = (clipped_upper.array() < c.box.upper.array()).any();
   std::ostringstream out;
   out << "# Regenerate: skyshield fly --scenario " << scenario_path << " --calibrate-fixed-box " << c.seeds.size()
