@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "control/lqr_backup_controller.h"
+#include "dynamics/prediction_model.h"
 #include "dynamics/quadrotor_params.h"
 #include "learning/dlu_config.h"
 #include "learning/learning_controller.h"
@@ -71,6 +72,8 @@ struct Scenario {
   control::LqrWeights lqr;
   /// Horizon, target set, U − u_hover, footprint and the world's walls as obstacles.
   shield::ShieldParams shield;
+  /// The model the shield, the DLU's w_t, the LQR backup and the gateway's fail-safe use.
+  dynamics::PredictionModelConfig prediction_model;
   /// Horizon = shield.horizon_steps, envelope = worst_case_envelope, restrictive = (mode ==
   /// kRestrictive).
   learning::DluConfig dlu;

@@ -209,6 +209,13 @@ void ReadShield(const proto::Shield& s, shield::ShieldParams* out) {
       throw InputError(JoinPath(path, "recovery"), "unknown recovery sets " + std::to_string(s.recovery()) +
                                                        ": RECOVERY_SETS_OPEN_LOOP or RECOVERY_SETS_FEEDBACK");
   }
+  if (s.has_feedback_max_block_states()) {
+    const int n = s.feedback_max_block_states();
+    if (n < 1 || n > 3) {
+      throw InputError(JoinPath(path, "feedback_max_block_states"), "must be 1, 2 or 3, got " + std::to_string(n));
+    }
+    out->feedback_max_block_states = n;
+  }
 }
 
 // Strict convexity of a polygon given in either orientation (as zonotope::ConvexPrism demands),
@@ -374,6 +381,33 @@ void ReadSimulation(const proto::Simulation& s, sim::SimConfig* c, double* max_d
         Positive(s.max_touchdown_speed_mps(), JoinPath(path, "max_touchdown_speed_mps"));
   if (s.has_max_duration_s())
     *max_duration_s = InClosed(s.max_duration_s(), 1e-3, 1e7, JoinPath(path, "max_duration_s"));
+}
+
+// The prediction model's τ defaults to the estimator's (both are what is assumed of the onboard attitude loop).
+dynamics::PredictionModelConfig ReadPredictionModel(const proto::PredictionModel& m,
+                                                    const estimation::StateEstimatorConfig& estimator) {
+  const std::string path = "prediction_model";
+  dynamics::PredictionModelConfig c;
+  switch (m.kind()) {
+    case proto::PLANT_MODEL_UNSPECIFIED:
+    case proto::PAPER_HOVER:
+      c.kind = dynamics::PlantModelKind::kPaperHover;
+      break;
+    case proto::ATTITUDE_LAG:
+      c.kind = dynamics::PlantModelKind::kAttitudeLag;
+      break;
+    default:
+      throw InputError(JoinPath(path, "kind"), "unknown model kind " + std::to_string(m.kind()));
+  }
+  c.attitude_time_constant_s =
+      m.has_attitude_time_constant_s()
+          ? InClosed(m.attitude_time_constant_s(), 1e-3, 1.0, JoinPath(path, "attitude_time_constant_s"))
+          : estimator.attitude_time_constant_s;
+  if (m.has_attitude_disturbance_rad())
+    c.attitude_disturbance_rad =
+        InClosed(m.attitude_disturbance_rad(), 0.0, 0.1, JoinPath(path, "attitude_disturbance_rad"));
+  LibraryCheck(path, [&] { c.Validate(); });
+  return c;
 }
 
 // The estimator's defaults follow what the scenario says of the sensors, the drone and the air.
@@ -770,6 +804,7 @@ sim::FlightSetup Scenario::MakeFlightSetup() const {
   setup.sim = sim;
   setup.plan = flight_plan;
   setup.lqr = lqr;
+  setup.prediction_model = prediction_model;
   setup.max_duration_s = max_duration_s;
   setup.estimate_error_sigmas = shield.estimate_error_sigmas;
   if (has_worst_case_envelope) setup.envelope = worst_case_envelope;
@@ -834,6 +869,7 @@ Scenario ScenarioFromProto(const proto::Scenario& s, bool require_envelope) {
   out.sim.field = ReadField(s.field());
   ReadSimulation(s.simulation(), &out.sim, &out.max_duration_s);
   out.sim.estimator = ReadStateEstimator(s.state_estimator(), out.sim);
+  out.prediction_model = ReadPredictionModel(s.prediction_model(), out.sim.estimator);
   LibraryCheck("simulation", [&] { out.sim.Validate(); });
 
   // The shield: its own section plus U, the footprint and the walls.
@@ -919,9 +955,9 @@ Scenario LoadScenarioFile(const std::string& path, bool require_envelope) {
 namespace {
 
 // "[a, b, …]" of a state (10 significant digits) and of seeds, as the calibration blocks store them.
-std::string TextprotoList(const dynamics::State& v) {
+std::string TextprotoList(const Eigen::Ref<const Eigen::VectorXd>& v) {
   std::string s = "[";
-  for (int i = 0; i < 6; ++i) s += (i ? ", " : "") + Num(v(i));
+  for (Eigen::Index i = 0; i < v.size(); ++i) s += (i ? ", " : "") + Num(v(i));
   return s + "]";
 }
 
@@ -952,6 +988,11 @@ std::string FormatEnvelopeTextproto(const sim::EnvelopeCalibration& c,
                                : "")
       << "\"\n";
   out << "}\n";
+  if (c.largest_abs_attitude_w.maxCoeff() > 0.0) {
+    out << "# max |w_t| of the attitude states [pitch roll] = " << TextprotoList(c.largest_abs_attitude_w)
+        << "; prediction_model.attitude_disturbance_rad = margin * max:\n";
+    out << "prediction_model { attitude_disturbance_rad: " << Num(c.attitude_disturbance_rad) << " }\n";
+  }
   return out.str();
 }
 

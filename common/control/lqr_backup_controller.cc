@@ -12,8 +12,13 @@
 namespace skyshield::control {
 namespace {
 
-void RequireFiniteStates(const dynamics::State& x, const dynamics::State& goal,
-                         const char* caller) {
+void RequireStates(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Ref<const Eigen::VectorXd>& goal,
+                   Eigen::Index n, const char* caller) {
+  if (x.size() != n || goal.size() != n) {
+    throw std::invalid_argument(std::string("LqrBackupController::") + caller + ": state and goal must have " +
+                                std::to_string(n) + " entries, got " + std::to_string(x.size()) + " and " +
+                                std::to_string(goal.size()));
+  }
   if (!x.allFinite()) {
     throw std::invalid_argument(std::string("LqrBackupController::") + caller +
                                 ": state x has a non-finite entry");
@@ -25,10 +30,12 @@ void RequireFiniteStates(const dynamics::State& x, const dynamics::State& goal,
 }
 
 // δu = −K (x − g); a finite but huge error could overflow (and 0 · ∞ = NaN), so reject it.
-Eigen::Vector3d RawDeviation(const Eigen::Matrix<double, 3, 6>& K, const dynamics::State& x,
-                             const dynamics::State& goal, const char* caller) {
-  RequireFiniteStates(x, goal, caller);
-  const Eigen::Vector3d delta_u = -K * (x - goal);
+// Written as a sum of columns so that no temporary is allocated for the dynamic-size product.
+Eigen::Vector3d RawDeviation(const Eigen::MatrixXd& K, const Eigen::Ref<const Eigen::VectorXd>& x,
+                             const Eigen::Ref<const Eigen::VectorXd>& goal, const char* caller) {
+  RequireStates(x, goal, K.cols(), caller);
+  Eigen::Vector3d delta_u = Eigen::Vector3d::Zero();
+  for (Eigen::Index j = 0; j < K.cols(); ++j) delta_u -= K.col(j) * (x(j) - goal(j));
   if (!delta_u.allFinite()) {
     throw std::invalid_argument(std::string("LqrBackupController::") + caller +
                                 ": -K (x - goal) overflowed");
@@ -92,21 +99,27 @@ LqrBackupController::LqrBackupController(const dynamics::DiscreteLinearModel& mo
                                          const dynamics::QuadrotorParams& params,
                                          const LqrWeights& weights)
     : params_(params) {
-  RequireShape(model.A_d, dynamics::kStateSize, dynamics::kStateSize,
-               "LqrBackupController: model.A_d");
-  RequireShape(model.B_d, dynamics::kStateSize, dynamics::kInputSize,
-               "LqrBackupController: model.B_d");
+  const Eigen::Index n = model.A_d.rows();
+  if (n != dynamics::kStateSize && n != 8) {
+    throw std::invalid_argument("LqrBackupController: model.A_d must be 6 x 6 (paper) or 8 x 8 (attitude lag), got " +
+                                std::to_string(model.A_d.rows()) + " x " + std::to_string(model.A_d.cols()));
+  }
+  RequireShape(model.A_d, n, n, "LqrBackupController: model.A_d");
+  RequireShape(model.B_d, n, dynamics::kInputSize, "LqrBackupController: model.B_d");
   RequireFinite(model.A_d, "LqrBackupController: model.A_d");
   RequireFinite(model.B_d, "LqrBackupController: model.B_d");
   params_.Validate();
   weights.Validate();
 
-  const Eigen::MatrixXd Q = weights.q_diag.asDiagonal();
+  // The paper state's weights; the attitude states of the lag model (DESIGN §3) by Bryson's rule with the whole
+  // tilt range as their largest deviation.
+  Eigen::VectorXd q = Eigen::VectorXd::Constant(n, 1.0 / (params_.max_tilt_rad * params_.max_tilt_rad));
+  q.head<6>() = weights.q_diag;
+  const Eigen::MatrixXd Q = q.asDiagonal();
   const Eigen::MatrixXd R = weights.r_diag.asDiagonal();
   LqrResult lqr = DiscreteTimeLinearQuadraticRegulator(model.A_d, model.B_d, Q, R);
   K_ = std::move(lqr.K);
   S_ = std::move(lqr.S);
-  K_fixed_ = K_;
   hover_ = params_.HoverInput();
   input_lower_ = params_.InputLower();
   input_upper_ = params_.InputUpper();
@@ -114,20 +127,20 @@ LqrBackupController::LqrBackupController(const dynamics::DiscreteLinearModel& mo
   delta_upper_ = params_.DeviationInputUpper();
 }
 
-Eigen::Vector3d LqrBackupController::UnclippedDeviationInput(const dynamics::State& x,
-                                                             const dynamics::State& goal) const {
-  return RawDeviation(K_fixed_, x, goal, "UnclippedDeviationInput");
+Eigen::Vector3d LqrBackupController::UnclippedDeviationInput(const Eigen::Ref<const Eigen::VectorXd>& x,
+                                                             const Eigen::Ref<const Eigen::VectorXd>& goal) const {
+  return RawDeviation(K_, x, goal, "UnclippedDeviationInput");
 }
 
-Eigen::Vector3d LqrBackupController::DeviationInput(const dynamics::State& x,
-                                                    const dynamics::State& goal) const {
-  const Eigen::Vector3d delta_u = RawDeviation(K_fixed_, x, goal, "DeviationInput");
+Eigen::Vector3d LqrBackupController::DeviationInput(const Eigen::Ref<const Eigen::VectorXd>& x,
+                                                    const Eigen::Ref<const Eigen::VectorXd>& goal) const {
+  const Eigen::Vector3d delta_u = RawDeviation(K_, x, goal, "DeviationInput");
   return delta_u.cwiseMax(delta_lower_).cwiseMin(delta_upper_);
 }
 
-dynamics::Input LqrBackupController::Command(const dynamics::State& x,
-                                             const dynamics::State& goal) const {
-  const Eigen::Vector3d delta_u = RawDeviation(K_fixed_, x, goal, "Command");
+dynamics::Input LqrBackupController::Command(const Eigen::Ref<const Eigen::VectorXd>& x,
+                                             const Eigen::Ref<const Eigen::VectorXd>& goal) const {
+  const Eigen::Vector3d delta_u = RawDeviation(K_, x, goal, "Command");
   // u_hover + clip(δu) could leave U by one rounding; clip the absolute input into U instead
   // (the same point up to that rounding).
   return (hover_ + delta_u).cwiseMax(input_lower_).cwiseMin(input_upper_);

@@ -54,10 +54,12 @@ struct LqrWeights {
 /// construction, so it may be shared between threads.
 class LqrBackupController {
  public:
-  /// @param model discrete drone model, A_d 6 × 6 and B_d 6 × 3 (dt_s is not used).
+  /// @param model discrete drone model, A_d 6 × 6 and B_d 6 × 3 (paper §IV-A), or 8 × 8 and 8 × 3 (the attitude-lag
+  ///        model, dynamics::PlantModelKind::kAttitudeLag; its two attitude states get Q_ii = 1/max_tilt², Bryson's
+  ///        rule with the whole tilt range); dt_s is not used.
   /// @param params the input box U and hover input.
   /// @param weights LQR weights.
-  /// @throws std::invalid_argument if model.A_d is not 6 × 6 or model.B_d is not 6 × 3.
+  /// @throws std::invalid_argument if model.A_d is not 6 × 6 or 8 × 8, or model.B_d is not n × 3.
   /// @throws std::invalid_argument if model has a non-finite entry.
   /// @throws std::invalid_argument if params is invalid (QuadrotorParams::Validate).
   /// @throws std::invalid_argument if weights is invalid (LqrWeights::Validate).
@@ -68,25 +70,26 @@ class LqrBackupController {
 
   /// −K (x − g), without clipping (the LQR action u^r of paper §III-A, the learner's target,
   /// before saturation).
-  /// @param x state, @param goal goal state g (m, m/s).
-  /// @throws std::invalid_argument if x or goal has a non-finite entry.
+  /// @param x state, @param goal goal state g (m, m/s; the model's n entries).
+  /// @throws std::invalid_argument if x or goal has a non-finite entry or not n entries.
   /// @throws std::invalid_argument if x − g is so large that −K (x − g) overflows.
-  Eigen::Vector3d UnclippedDeviationInput(const dynamics::State& x,
-                                          const dynamics::State& goal) const;
+  Eigen::Vector3d UnclippedDeviationInput(const Eigen::Ref<const Eigen::VectorXd>& x,
+                                          const Eigen::Ref<const Eigen::VectorXd>& goal) const;
 
   /// δu = −K (x − g) clipped componentwise into U − u_hover.
   /// @throws std::invalid_argument if x or goal has a non-finite entry.
   /// @throws std::invalid_argument if x − g is so large that −K (x − g) overflows.
-  Eigen::Vector3d DeviationInput(const dynamics::State& x, const dynamics::State& goal) const;
+  Eigen::Vector3d DeviationInput(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Ref<const Eigen::VectorXd>& goal) const;
 
   /// u = u_hover + DeviationInput(x, goal), always inside U.
   /// @throws std::invalid_argument if x or goal has a non-finite entry.
   /// @throws std::invalid_argument if x − g is so large that −K (x − g) overflows.
-  dynamics::Input Command(const dynamics::State& x, const dynamics::State& goal) const;
+  dynamics::Input Command(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Ref<const Eigen::VectorXd>& goal) const;
 
-  /// K, 3 × 6.
+  /// K, 3 × n.
+  int state_dim() const { return static_cast<int>(K_.cols()); }
   const Eigen::MatrixXd& gain() const { return K_; }
-  /// S, 6 × 6, the DARE solution.
+  /// S, n × n, the DARE solution.
   const Eigen::MatrixXd& cost_to_go() const { return S_; }
   const dynamics::QuadrotorParams& params() const { return params_; }
 
@@ -94,7 +97,6 @@ class LqrBackupController {
   dynamics::QuadrotorParams params_;
   Eigen::MatrixXd K_;
   Eigen::MatrixXd S_;
-  Eigen::Matrix<double, 3, 6> K_fixed_;
   dynamics::Input hover_;
   Eigen::Vector3d delta_lower_;
   Eigen::Vector3d delta_upper_;

@@ -5,4 +5,5 @@ skyshield_add_library(dynamics
     nonlinear_model.cc
     linear_model.cc
     attitude_lag_identification.cc
+    prediction_model.cc
   DEPS Eigen3::Eigen skyshield::util)

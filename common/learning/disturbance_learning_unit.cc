@@ -16,7 +16,7 @@ DisturbanceLearningUnit::DisturbanceLearningUnit(const DluConfig& config,
     : config_((config.Validate(), config)),
       log_(config.log_capacity, A_d, B_d, u_hover),
       box_windows_(config.horizon) {
-  const int n_features = DluFeatureCount(config_.horizon);
+  const int n_features = DluFeatureCount(config_.horizon, log_.state_dim());
   models_.reserve(config_.learned_dimensions.size());
   for (int dim : config_.learned_dimensions) {
     models_.push_back(DimensionModel{dim, OnlineStandardScaler(n_features),
@@ -65,7 +65,11 @@ DisturbanceBounds DisturbanceLearningUnit::WorstCaseBounds(BoundsKind kind) cons
   return b;
 }
 
-void DisturbanceLearningUnit::Observe(const State& x, const Input& u_applied) {
+void DisturbanceLearningUnit::Observe(const Eigen::Ref<const Eigen::VectorXd>& x, const Input& u_applied) {
+  if (x.size() != log_.state_dim()) {
+    throw std::invalid_argument("DisturbanceLearningUnit::Observe: the state must have " +
+                                std::to_string(log_.state_dim()) + " entries, got " + std::to_string(x.size()));
+  }
   if (!x.allFinite()) {
     throw std::invalid_argument("DisturbanceLearningUnit::Observe: non-finite state");
   }

@@ -68,9 +68,11 @@ struct DluStatistics {
 class DisturbanceLearningUnit {
  public:
   /// @param config validated here.
-  /// @param A_d 6×6, B_d 6×3: the discretized linear model (DESIGN §3); u_hover: its input offset.
+  /// @param A_d n×n, B_d n×3: the prediction model (dynamics::PredictionModel; n = 6, or 8 with the attitude
+  ///        lag, whose states then join the features of eq. (16)); u_hover: its input offset. The bounds are on
+  ///        the first 6 states [p; v] in either case.
   /// @throws std::invalid_argument if config.Validate() throws.
-  /// @throws std::invalid_argument if A_d is not 6×6, B_d is not 6×3, or any of A_d, B_d, u_hover
+  /// @throws std::invalid_argument if A_d is not 6×6 or 8×8, B_d is not n×3, or any of A_d, B_d, u_hover
   ///         has a non-finite entry.
   DisturbanceLearningUnit(const DluConfig& config, const Eigen::Ref<const Eigen::MatrixXd>& A_d,
                           const Eigen::Ref<const Eigen::MatrixXd>& B_d, const Input& u_hover);
@@ -78,11 +80,12 @@ class DisturbanceLearningUnit {
   /// Records the state x_t with the input u_{t−1} applied since the previous observation, trains,
   /// and updates the bounds in force (see the class comment). On the first observation (or the first
   /// after ResetHistory()) u_applied is not used, but must still be finite.
-  /// @throws std::invalid_argument if x or u_applied has a non-finite entry (nothing is recorded
-  ///         and the models are untouched).
+  /// @param x the state in the prediction model's coordinates (n entries).
+  /// @throws std::invalid_argument if x does not have n entries, or x or u_applied has a non-finite entry
+  ///         (nothing is recorded and the models are untouched).
   /// @throws std::invalid_argument if an entry of x or u_applied exceeds config.max_abs_value in
   ///         magnitude, or the measured disturbance would be non-finite (likewise).
-  void Observe(const State& x, const Input& u_applied);
+  void Observe(const Eigen::Ref<const Eigen::VectorXd>& x, const Input& u_applied);
 
   /// The bounds for the next step from the current history: for w_t … w_{t+N−1} after
   /// Observe(x_t, ·). Before any observation: the envelope with kind WARMUP (WORST_CASE if

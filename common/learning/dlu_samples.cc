@@ -16,12 +16,15 @@ void CheckDim(const char* what, int dim) {
 
 }  // namespace
 
-int DluFeatureCount(int horizon) {
+int DluFeatureCount(int horizon, int state_dim) {
   if (horizon < 1) {
     throw std::invalid_argument("DluFeatureCount: horizon must be >= 1, got " +
                                 std::to_string(horizon));
   }
-  return (kStateSize + kInputSize) * horizon + kStateSize + 2;
+  if (state_dim != kStateSize && state_dim != 8) {
+    throw std::invalid_argument("DluFeatureCount: state_dim must be 6 or 8, got " + std::to_string(state_dim));
+  }
+  return (state_dim + kInputSize) * horizon + state_dim + 2;
 }
 
 DisturbanceMoments ComputeDisturbanceMoments(const Eigen::Ref<const Eigen::RowVectorXd>& w) {
@@ -41,21 +44,22 @@ void BuildDluFeatures(const Eigen::Ref<const Eigen::MatrixXd>& states,
                       Eigen::VectorXd* features) {
   CheckDim("BuildDluFeatures", dim);
   const Eigen::Index N = inputs.cols();
-  if (N < 1 || states.rows() != kStateSize || states.cols() != N + 1 ||
+  const Eigen::Index n_x = states.rows();
+  if (N < 1 || (n_x != kStateSize && n_x != 8) || states.cols() != N + 1 ||
       inputs.rows() != kInputSize || disturbances.rows() != kStateSize ||
       disturbances.cols() != N) {
     throw std::invalid_argument(
-        "BuildDluFeatures: expected states 6x(N+1), inputs 3xN, disturbances 6xN with N >= 1, got "
+        "BuildDluFeatures: expected states 6x(N+1) or 8x(N+1), inputs 3xN, disturbances 6xN with N >= 1, got "
         "states " + std::to_string(states.rows()) + "x" + std::to_string(states.cols()) +
         ", inputs " + std::to_string(inputs.rows()) + "x" + std::to_string(inputs.cols()) +
         ", disturbances " + std::to_string(disturbances.rows()) + "x" +
         std::to_string(disturbances.cols()));
   }
-  features->resize(DluFeatureCount(static_cast<int>(N)));
-  // x_h = [x_{t−N}ᵀ … x_tᵀ]: column-major storage of the 6×(N+1) window is exactly that order.
-  const Eigen::Index nx = kStateSize * (N + 1);
+  features->resize(DluFeatureCount(static_cast<int>(N), static_cast<int>(n_x)));
+  // x_h = [x_{t−N}ᵀ … x_tᵀ]: column-major storage of the n_x×(N+1) window is exactly that order.
+  const Eigen::Index nx = n_x * (N + 1);
   const Eigen::Index nu = kInputSize * N;
-  for (Eigen::Index c = 0; c <= N; ++c) features->segment(kStateSize * c, kStateSize) = states.col(c);
+  for (Eigen::Index c = 0; c <= N; ++c) features->segment(n_x * c, n_x) = states.col(c);
   for (Eigen::Index c = 0; c < N; ++c) {
     features->segment(nx + kInputSize * c, kInputSize) = inputs.col(c);
   }

@@ -9,9 +9,10 @@
 
 namespace skyshield::learning {
 
-/// n_i = (n_x + n_u) N + n_x + 2 (paper §IV-C), the regressor's input size.
-/// @throws std::invalid_argument if horizon < 1.
-int DluFeatureCount(int horizon);
+/// n_i = (n_x + n_u) N + n_x + 2 (paper §IV-C), the regressor's input size, n_x the prediction model's state
+/// size (6, or 8 with the attitude lag: the features grow with the state, as eq. (16) says).
+/// @throws std::invalid_argument if horizon < 1 or state_dim is not 6 or 8.
+int DluFeatureCount(int horizon, int state_dim = kStateSize);
 
 /// Mean and population standard deviation of one disturbance component over N steps.
 struct DisturbanceMoments {
@@ -33,7 +34,7 @@ DisturbanceMoments ComputeDisturbanceMoments(const Eigen::Ref<const Eigen::RowVe
 /// only known once x_{t+1} is, and it belongs to the target of eq. (17), so the input uses the N
 /// disturbances before it.)
 ///
-/// @param states 6 × (N+1): x_{t−N} … x_t, oldest first.
+/// @param states n_x × (N+1): x_{t−N} … x_t, oldest first (n_x = 6 or 8).
 /// @param inputs 3 × N: u_{t−N} … u_{t−1}.
 /// @param disturbances 6 × N: w_{t−N} … w_{t−1}.
 /// @param dim disturbance component in [0, 6).

@@ -23,13 +23,14 @@ ExperienceLog::ExperienceLog(int capacity, const Eigen::Ref<const Eigen::MatrixX
     throw std::invalid_argument("ExperienceLog: capacity must be >= 2, got " +
                                 std::to_string(capacity));
   }
-  if (A_d.rows() != kStateSize || A_d.cols() != kStateSize) {
-    throw std::invalid_argument("ExperienceLog: A_d must be 6x6, got " + std::to_string(A_d.rows()) +
+  const Eigen::Index n = A_d.rows();
+  if ((n != kStateSize && n != 8) || A_d.cols() != n) {
+    throw std::invalid_argument("ExperienceLog: A_d must be 6x6 or 8x8, got " + std::to_string(A_d.rows()) +
                                 "x" + std::to_string(A_d.cols()));
   }
-  if (B_d.rows() != kStateSize || B_d.cols() != kInputSize) {
-    throw std::invalid_argument("ExperienceLog: B_d must be 6x3, got " + std::to_string(B_d.rows()) +
-                                "x" + std::to_string(B_d.cols()));
+  if (B_d.rows() != n || B_d.cols() != kInputSize) {
+    throw std::invalid_argument("ExperienceLog: B_d must be " + std::to_string(n) + "x3, got " +
+                                std::to_string(B_d.rows()) + "x" + std::to_string(B_d.cols()));
   }
   if (!A_d.allFinite() || !B_d.allFinite() || !u_hover.allFinite()) {
     throw std::invalid_argument("ExperienceLog: A_d, B_d and u_hover must be finite");
@@ -37,21 +38,30 @@ ExperienceLog::ExperienceLog(int capacity, const Eigen::Ref<const Eigen::MatrixX
   A_d_ = A_d;
   B_d_ = B_d;
   u_hover_ = u_hover;
-  states_.setZero(kStateSize, 2 * capacity);
+  states_.setZero(n, 2 * capacity);
   inputs_.setZero(kInputSize, 2 * capacity);
   disturbances_.setZero(kStateSize, 2 * capacity);
 }
 
-State ExperienceLog::DisturbanceFor(const State& x, const Input& u_applied) const {
+State ExperienceLog::DisturbanceFor(const Eigen::Ref<const Eigen::VectorXd>& x, const Input& u_applied) const {
   if (num_states_ == 0) {
     throw std::logic_error("ExperienceLog::DisturbanceFor: no previous state");
   }
-  const State x_prev = states_.col(state_head_);
-  // Paper §III-B: w_t = x_{t+1} − f(x_t, u_t, 0), f the discretized linear model in δu.
-  return x - (A_d_ * x_prev + B_d_ * (u_applied - u_hover_));
+  if (x.size() != states_.rows()) {
+    throw std::invalid_argument("ExperienceLog: the state must have " + std::to_string(states_.rows()) +
+                                " entries, got " + std::to_string(x.size()));
+  }
+  // Paper §III-B: w_t = x_{t+1} − f(x_t, u_t, 0), f the discretized linear model in δu; its [p; v] part.
+  const State predicted = A_d_.topRows<kStateSize>() * states_.col(state_head_) +
+                          B_d_.topRows<kStateSize>() * (u_applied - u_hover_);
+  return x.head<kStateSize>() - predicted;
 }
 
-bool ExperienceLog::Append(const State& x, const Input& u_applied) {
+bool ExperienceLog::Append(const Eigen::Ref<const Eigen::VectorXd>& x, const Input& u_applied) {
+  if (x.size() != states_.rows()) {
+    throw std::invalid_argument("ExperienceLog::Append: the state must have " + std::to_string(states_.rows()) +
+                                " entries, got " + std::to_string(x.size()));
+  }
   if (!x.allFinite()) {
     throw std::invalid_argument("ExperienceLog::Append: non-finite state");
   }
@@ -88,7 +98,7 @@ void ExperienceLog::Clear() {
 ExperienceLog::StateBlock ExperienceLog::States(int count, int skip) const {
   CheckWindow("States", count, skip, num_states_);
   const int end = state_head_ + capacity_ - skip;  // column of the newest state in the window
-  return StateBlock(states_, 0, end - count + 1, kStateSize, count);
+  return StateBlock(states_, 0, end - count + 1, states_.rows(), count);
 }
 
 ExperienceLog::InputBlock ExperienceLog::Inputs(int count, int skip) const {
@@ -103,7 +113,7 @@ ExperienceLog::StateBlock ExperienceLog::Disturbances(int count, int skip) const
   return StateBlock(disturbances_, 0, end - count + 1, kStateSize, count);
 }
 
-State ExperienceLog::NewestState() const {
+Eigen::VectorXd ExperienceLog::NewestState() const {
   if (num_states_ == 0) {
     throw std::out_of_range("ExperienceLog::NewestState: the log is empty");
   }

@@ -6,7 +6,7 @@
 
 namespace skyshield::metrics {
 
-FlightTrace BuildFlightTrace(const std::vector<loop::TimedSample>& samples, const dynamics::DiscreteLinearModel& model,
+FlightTrace BuildFlightTrace(const std::vector<loop::TimedSample>& samples, const dynamics::PredictionModel& model,
                              const dynamics::Input& u_hover) {
   FlightTrace trace;
   for (const loop::TimedSample& timed : samples) {
@@ -30,6 +30,7 @@ FlightTrace BuildFlightTrace(const std::vector<loop::TimedSample>& samples, cons
       FlightStep& step = step_at(s->seq);
       step.sim_time_s = s->sim_time_s;
       step.x = s->x;
+      step.attitude_rad = s->attitude_rad;
       step.position_std_m = s->position_std_m;
       step.applied_source = s->applied_source;
       applied_into[s->seq] = s->applied;
@@ -55,7 +56,10 @@ FlightTrace BuildFlightTrace(const std::vector<loop::TimedSample>& samples, cons
     if (next != steps.end()) {
       const Eigen::Vector3d delta_u = applied_into.at(seq + 1) - u_hover;
       try {
-        step.w = dynamics::DisturbanceFromTransition(model, step.x, delta_u, next->second.x);
+        const Eigen::VectorXd w = model.Disturbance(model.StateOf(step.x, step.attitude_rad), delta_u,
+                                                    model.StateOf(next->second.x, next->second.attitude_rad));
+        step.w = w.head<dynamics::kStateSize>();
+        if (w.size() > dynamics::kStateSize) step.attitude_w = w.tail<2>();
       } catch (const std::invalid_argument&) {
         // A non-finite state or input in the recording: no disturbance for this step.
       }

@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-#include "dynamics/linear_model.h"
+#include "dynamics/prediction_model.h"
 #include "loop/loop_messages.h"
 #include "loop/loop_sample.h"
 
@@ -22,6 +22,7 @@ struct FlightStep {
   uint64_t seq = 0;
   double sim_time_s = 0.0;
   dynamics::State x = dynamics::State::Zero();  ///< the measured state (what the shield saw)
+  Eigen::Vector3d attitude_rad = Eigen::Vector3d::Zero();  ///< the estimated attitude [roll, pitch, yaw] (state)
   Eigen::Vector3d position_std_m = Eigen::Vector3d::Zero();  ///< σ̂ of the position estimate (state)
   loop::CommandSource applied_source = loop::CommandSource::kNone;  ///< who produced the input of k−1 → k
 
@@ -30,9 +31,12 @@ struct FlightStep {
   std::optional<loop::ProposalSample> proposal;  ///< the policy's proposal for k
   std::optional<loop::TruthSample> truth;        ///< simulation only
   std::optional<loop::GoalSample> goal;          ///< the goal in force at k (newest goal with seq ≤ k)
-  /// Paper §III-B: w_k = x_{k+1} − (A_d x_k + B_d δu_k), δu_k the input the gateway applied from k to k+1
-  /// (carried by state k+1). Empty for the last step and when state k+1 is missing.
+  /// Paper §III-B: w_k = x_{k+1} − (A_d x_k + B_d δu_k) with the prediction model, δu_k the input the gateway
+  /// applied from k to k+1 (carried by state k+1); its [p; v] part. Empty for the last step and when state k+1 is
+  /// missing.
   std::optional<dynamics::State> w;
+  /// Its attitude part [pitch, roll] (attitude-lag model; zero with the paper's); set with w.
+  Eigen::Vector2d attitude_w = Eigen::Vector2d::Zero();
 };
 
 /// A flight as a step-indexed table, built from its samples (a recording or a live capture).
@@ -45,9 +49,9 @@ struct FlightTrace {
 /// Builds the table of one drone's flight.
 /// @param samples  the flight's samples in receive order (other drones' samples are ignored: the drone is the
 ///                 one of the first state sample).
-/// @param model    the discrete linear model the shield and the DLU use (dynamics::DiscretizeHoverModel).
+/// @param model    the prediction model the shield and the DLU use (the scenario's prediction_model).
 /// @param u_hover  hover input, δu = u − u_hover.
-FlightTrace BuildFlightTrace(const std::vector<loop::TimedSample>& samples, const dynamics::DiscreteLinearModel& model,
+FlightTrace BuildFlightTrace(const std::vector<loop::TimedSample>& samples, const dynamics::PredictionModel& model,
                              const dynamics::Input& u_hover);
 
 }  // namespace skyshield::metrics

@@ -8,7 +8,7 @@
 #include <utility>
 
 #include "config/scenario_loader.h"
-#include "dynamics/linear_model.h"
+#include "dynamics/prediction_model.h"
 #include "metrics/flight_trace.h"
 #include "report/experiment_figures.h"
 #include "report/experiment_manifest.h"
@@ -39,7 +39,7 @@ struct RunInputs {
   fs::path dir;
   ExperimentManifest manifest;
   config::Scenario scenario;
-  dynamics::DiscreteLinearModel model;
+  dynamics::PredictionModel model;
   dynamics::Input u_hover;
 };
 
@@ -194,7 +194,7 @@ ExperimentReport WriteExperimentReport(const std::string& run_dir, const Recordi
   const fs::path dir(run_dir);
   ExperimentManifest manifest = ReadManifest(run_dir);
   config::Scenario scenario = config::LoadScenarioFile((dir / manifest.scenario_file).string());
-  const dynamics::DiscreteLinearModel model = dynamics::DiscretizeHoverModel(scenario.quadrotor, scenario.control_period_s);
+  const dynamics::PredictionModel model(scenario.prediction_model, scenario.quadrotor, scenario.control_period_s);
   const dynamics::Input u_hover = scenario.quadrotor.HoverInput();
   const RunInputs in{dir, std::move(manifest), std::move(scenario), model, u_hover};
   fs::create_directories(dir / "figures");

@@ -11,7 +11,7 @@ ActionReplacement::ActionReplacement(const SafetyFunction& safety_function, cons
                                      const dynamics::QuadrotorParams& params)
     : safety_function_(safety_function), backup_(backup), hover_(params.HoverInput()) {}
 
-ShieldDecision ActionReplacement::Decide(const dynamics::State& x, const dynamics::State& goal,
+ShieldDecision ActionReplacement::Decide(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Ref<const Eigen::VectorXd>& goal,
                                          const dynamics::Input& proposed, const zonotope::Box& W) const noexcept {
   ShieldDecision decision;
   const Eigen::Vector3d delta_u = proposed - hover_;

@@ -31,11 +31,11 @@ class ActionReplacement {
 
   /// Never throws. A non-finite state or goal (no backup can be computed) yields the hover input with an
   /// invalid-input verdict and source kBackup; downstream fail-safes (the gateway) must treat it as such.
-  /// @param x         current state.
-  /// @param goal      goal state g.
+  /// @param x         current state in the model's coordinates (dynamics::PredictionModel::StateOf).
+  /// @param goal      goal state g, same coordinates (dynamics::PredictionModel::GoalOf).
   /// @param proposed  the policy's absolute input.
   /// @param W         per-step disturbance box.
-  ShieldDecision Decide(const dynamics::State& x, const dynamics::State& goal, const dynamics::Input& proposed,
+  ShieldDecision Decide(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Ref<const Eigen::VectorXd>& goal, const dynamics::Input& proposed,
                         const zonotope::Box& W) const noexcept;
 
  private:

@@ -92,11 +92,8 @@ ReachabilityShield::ReachabilityShield(Eigen::MatrixXd A_d, Eigen::MatrixXd B_d,
     }
     if (model.positions.size() > 1) positions_separable_ = false;
     model.recoverable_sets.emplace(model.A, model.B, model.U, params_.horizon_steps);
-    if (params_.recovery_sets == RecoverySets::kFeedback) {
-      if (n_b > 3) {
-        throw std::invalid_argument("ReachabilityShield: feedback recovery sets need blocks of at most 3 states, got a block of " +
-                                    std::to_string(n_b) + " (use open-loop recovery sets for this model)");
-      }
+    model.target_radius = params_.target_half_widths(block.states);
+    if (params_.recovery_sets == RecoverySets::kFeedback && n_b <= params_.feedback_max_block_states) {
       model.feedback_sets.emplace(model.A, model.B, model.U, params_.horizon_steps);
     }
     scratch_.push_back(AllocateScratch(model, params_.horizon_steps));
@@ -255,8 +252,10 @@ void ReachabilityShield::SetPositionUncertainty(const Eigen::Vector3d& position_
 void ReachabilityShield::BuildFeedbackSets(size_t b) const {
   const BlockModel& model = block_models_[b];
   BlockScratch& s = scratch_[b];
-  // The shapes depend on the half-widths of T and W only (rebuilt when they change); P_j = S_j + t_j.
-  model.feedback_sets->BuildShapes(s.T_radius, s.W_radius, s.feedback);
+  // The shapes depend on the half-widths of T and W only (rebuilt when they change); P_j = S_j + t_j. The target
+  // is the box of the fixed half-widths h around T's centre: the radius (upper − lower)/2 of [x − h, x + h] as
+  // computed differs from h in its last bits with x, which would rebuild the shapes at every state.
+  model.feedback_sets->BuildShapes(model.target_radius, s.W_radius, s.feedback);
   for (int j = 0; j <= params_.horizon_steps; ++j) {
     model.feedback_sets->Translation(j, s.T_center, s.W_center, s.feedback_translation[static_cast<size_t>(j)]);
   }
@@ -311,59 +310,63 @@ std::optional<int> ReachabilityShield::FirstObstacleTouched(const PositionSet& p
   return std::nullopt;
 }
 
-bool ReachabilityShield::ContainedInOmega(int k, int j) const {
+bool ReachabilityShield::OmegaHullHolds(const BlockScratch& s, int j) {
+  const auto js = static_cast<size_t>(j);
+  return s.Omega_nonempty[js] && (s.Z_hull_lower.array() >= s.Omega_hull_lower[js].array()).all() &&
+         (s.Z_hull_upper.array() <= s.Omega_hull_upper[js].array()).all();
+}
+
+bool ReachabilityShield::ContainedInOmega(const BlockScratch& s, int k, int j) {
+  const auto ks = static_cast<size_t>(k);
+  const InnerRecoverableSetBuilder::SetStorage& omega = s.Omega[static_cast<size_t>(j)];
+  const Eigen::VectorXd& c = s.Z_center[ks];
+  const Eigen::MatrixXd& G = s.Z_generators[ks];
+  // 2-D blocks take the allocation-free facet-normal test.
+  return c.size() == 2 ? zonotope::IsSubset2DContained(c, G, omega.center, omega.generators)
+                       : zonotope::IsSubset(Zonotope(c, G), Zonotope(omega.center, omega.generators)).contained;
+}
+
+bool ReachabilityShield::FeedbackBoxHolds(const BlockScratch& s, int j) {
+  const auto js = static_cast<size_t>(j);
+  if (s.feedback.num_rows[js] == 0) return false;
+  const Eigen::VectorXd& t = s.feedback_translation[js];
+  return (s.Z_hull_lower.array() >= s.feedback.lower[js].array() + t.array()).all() &&
+         (s.Z_hull_upper.array() <= s.feedback.upper[js].array() + t.array()).all();
+}
+
+bool ReachabilityShield::ContainedInFeedbackSet(BlockScratch& s, int k, int j) {
   const auto ks = static_cast<size_t>(k);
   const auto js = static_cast<size_t>(j);
-  // Necessary: Ω_j exists and its interval hull holds Z_k's (Box::ContainsBox), in every block.
-  for (const BlockScratch& s : scratch_) {
-    if (!s.Omega_nonempty[js]) return false;
-    if (!((s.Z_hull_lower.array() >= s.Omega_hull_lower[js].array()).all() &&
-          (s.Z_hull_upper.array() <= s.Omega_hull_upper[js].array()).all())) {
-      return false;
+  // Exact: Z ⊆ {x : n_iᵀx ≤ h_i} iff n_iᵀc + Σ_g |n_iᵀg| ≤ h_i, here with c − t_j against the shape S_j.
+  const Eigen::MatrixXd& G = s.Z_generators[ks];
+  s.shifted_center = s.Z_center[ks] - s.feedback_translation[js];
+  const Eigen::MatrixXd& normals = s.feedback.normals[js];
+  const Eigen::VectorXd& offsets = s.feedback.offsets[js];
+  const Eigen::Index n_b = G.rows();
+  for (int i = 0; i < s.feedback.num_rows[js]; ++i) {
+    double support = 0.0;
+    for (Eigen::Index d = 0; d < n_b; ++d) support += normals(i, d) * s.shifted_center(d);
+    for (Eigen::Index g = 0; g < G.cols(); ++g) {
+      double dot = 0.0;
+      for (Eigen::Index d = 0; d < n_b; ++d) dot += normals(i, d) * G(d, g);
+      support += std::abs(dot);
     }
-  }
-  // Exact, block by block; 2-D blocks take the allocation-free facet-normal test.
-  for (const BlockScratch& s : scratch_) {
-    const Eigen::VectorXd& c = s.Z_center[ks];
-    const Eigen::MatrixXd& G = s.Z_generators[ks];
-    const InnerRecoverableSetBuilder::SetStorage& omega = s.Omega[js];
-    const bool contained = c.size() == 2
-                               ? zonotope::IsSubset2DContained(c, G, omega.center, omega.generators)
-                               : zonotope::IsSubset(Zonotope(c, G), Zonotope(omega.center, omega.generators)).contained;
-    if (!contained) return false;
+    if (!(support <= offsets(i))) return false;
   }
   return true;
 }
 
-bool ReachabilityShield::ContainedInFeedbackSet(int k, int j) const {
-  const auto ks = static_cast<size_t>(k);
-  const auto js = static_cast<size_t>(j);
-  // Necessary: P_j exists and its bounding box holds Z_k's interval hull, in every block.
-  for (const BlockScratch& s : scratch_) {
-    if (s.feedback.num_rows[js] == 0) return false;
-    const Eigen::VectorXd& t = s.feedback_translation[js];
-    if (!((s.Z_hull_lower.array() >= s.feedback.lower[js].array() + t.array()).all() &&
-          (s.Z_hull_upper.array() <= s.feedback.upper[js].array() + t.array()).all())) {
-      return false;
-    }
+bool ReachabilityShield::ContainedInRecoverySet(int k, int j) const {
+  // Necessary first, in every block (cheap): the set of index j exists and its bounding box holds Z_k's
+  // interval hull. Then the exact test, block by block: P_j where the block has feedback sets, else Ω_j.
+  for (size_t b = 0; b < scratch_.size(); ++b) {
+    const bool holds = block_models_[b].feedback_sets ? FeedbackBoxHolds(scratch_[b], j) : OmegaHullHolds(scratch_[b], j);
+    if (!holds) return false;
   }
-  // Exact: Z ⊆ {x : n_iᵀx ≤ h_i} iff n_iᵀc + Σ_g |n_iᵀg| ≤ h_i, here with c − t_j against the shape S_j.
-  for (BlockScratch& s : scratch_) {
-    const Eigen::MatrixXd& G = s.Z_generators[ks];
-    s.shifted_center = s.Z_center[ks] - s.feedback_translation[js];
-    const Eigen::MatrixXd& normals = s.feedback.normals[js];
-    const Eigen::VectorXd& offsets = s.feedback.offsets[js];
-    const Eigen::Index n_b = G.rows();
-    for (int i = 0; i < s.feedback.num_rows[js]; ++i) {
-      double support = 0.0;
-      for (Eigen::Index d = 0; d < n_b; ++d) support += normals(i, d) * s.shifted_center(d);
-      for (Eigen::Index g = 0; g < G.cols(); ++g) {
-        double dot = 0.0;
-        for (Eigen::Index d = 0; d < n_b; ++d) dot += normals(i, d) * G(d, g);
-        support += std::abs(dot);
-      }
-      if (!(support <= offsets(i))) return false;
-    }
+  for (size_t b = 0; b < scratch_.size(); ++b) {
+    const bool contained = block_models_[b].feedback_sets ? ContainedInFeedbackSet(scratch_[b], k, j)
+                                                          : ContainedInOmega(scratch_[b], k, j);
+    if (!contained) return false;
   }
   return true;
 }
@@ -393,7 +396,7 @@ SafetyVerdict ReachabilityShield::EvaluateUnchecked(const Eigen::Ref<const Eigen
   // Per block: Z_0..Z_N with the action held, and Ω_0..Ω_N (or P_0..P_N) of T(x) (DESIGN §3).
   for (size_t b = 0; b < block_models_.size(); ++b) {
     PropagateForwardSets(b, x, delta_u, W);
-    if (params_.recovery_sets == RecoverySets::kFeedback) {
+    if (block_models_[b].feedback_sets) {
       BuildFeedbackSets(b);
     } else {
       BuildRecoverableSets(b);

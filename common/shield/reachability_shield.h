@@ -41,8 +41,8 @@ class ReachabilityShield final : public SafetyFunction {
   /// @param B_d     n×m discrete input matrix.
   /// @param params  horizon, target half-widths, U, footprint, obstacles.
   /// @throws std::invalid_argument if the model is not square/compatible, non-finite or A_d is singular, or
-  ///         params are invalid (ShieldParams::Validate), or recovery_sets is kFeedback and a block has more
-  ///         than 3 states (the exact sets are built up to 3-D; use kOpenLoop there).
+  ///         params are invalid (ShieldParams::Validate). With kFeedback, blocks of more than
+  ///         params.feedback_max_block_states states use the open-loop sets (ShieldParams).
   ReachabilityShield(Eigen::MatrixXd A_d, Eigen::MatrixXd B_d, ShieldParams params);
 
   /// φ(x, δu) for the per-step disturbance box W. Never throws: an exception or a non-finite intermediate
@@ -78,6 +78,7 @@ class ReachabilityShield final : public SafetyFunction {
     std::vector<std::pair<int, int>> positions; ///< (position axis 0..2, local index in the block).
     std::optional<InnerRecoverableSetBuilder> recoverable_sets;  ///< Ω_k of this block, precomputed part.
     std::optional<FeedbackRecoverableSetBuilder> feedback_sets;  ///< P_j of this block (kFeedback only).
+    Eigen::VectorXd target_radius;  ///< the target's half-widths h restricted to the block.
   };
 
   /// One block's sets for the decision under way, sized at construction and overwritten by every call.
@@ -126,13 +127,16 @@ class ReachabilityShield final : public SafetyFunction {
   std::optional<int> FirstObstacleTouched(const PositionSet& position) const;
   /// Condition (b): Z_k ⊆ Ω_j in every block for one j; tries *last_j first and stores the j that served.
   bool RecoverableAt(int k, int* last_j) const;
-  /// Z_k ⊆ Ω_j in every block: interval hulls first (cheap, necessary), then the exact block test.
-  bool ContainedInOmega(int k, int j) const;
-  /// Z_k ⊆ P_j in every block: bounding boxes first (cheap, necessary), then the exact facet test.
-  bool ContainedInFeedbackSet(int k, int j) const;
-  bool ContainedInRecoverySet(int k, int j) const {
-    return params_.recovery_sets == RecoverySets::kFeedback ? ContainedInFeedbackSet(k, j) : ContainedInOmega(k, j);
-  }
+  /// One block, the necessary tests: Ω_j exists and its interval hull holds Z_k's (whose hull is in the scratch).
+  static bool OmegaHullHolds(const BlockScratch& s, int j);
+  /// … P_j exists and its bounding box holds Z_k's interval hull.
+  static bool FeedbackBoxHolds(const BlockScratch& s, int j);
+  /// One block, exact: Z_k ⊆ Ω_j (zonotope containment).
+  static bool ContainedInOmega(const BlockScratch& s, int k, int j);
+  /// One block, exact: Z_k ⊆ P_j (the facet test).
+  static bool ContainedInFeedbackSet(BlockScratch& s, int k, int j);
+  /// Z_k ⊆ (P_j or Ω_j) in every block, the block's own kind: the necessary tests first, then the exact ones.
+  bool ContainedInRecoverySet(int k, int j) const;
 
   SafetyVerdict EvaluateUnchecked(const Eigen::Ref<const Eigen::VectorXd>& x,
                                   const Eigen::Ref<const Eigen::VectorXd>& delta_u, const zonotope::Box& W) const;

@@ -43,6 +43,10 @@ void ShieldParams::Validate(int state_dim, int input_dim) const {
     throw std::invalid_argument("ShieldParams: recovery_sets must be kOpenLoop or kFeedback, got " +
                                 std::to_string(static_cast<int>(recovery_sets)));
   }
+  if (feedback_max_block_states < 1 || feedback_max_block_states > 3) {
+    throw std::invalid_argument("ShieldParams: feedback_max_block_states must be in [1, 3], got " +
+                                std::to_string(feedback_max_block_states));
+  }
 }
 
 }  // namespace skyshield::shield

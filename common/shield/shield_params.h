@@ -47,12 +47,17 @@ struct ShieldParams {
   /// The recoverability sets of condition (b); open-loop by default (README "With the feedback recoverability
   /// sets": on the canyon the feedback sets gain little and cost a rebuild whenever W changes).
   RecoverySets recovery_sets = RecoverySets::kOpenLoop;
+  /// With kFeedback: blocks of more states than this use the open-loop sets Ω_j instead (1 … 3, default 3: every
+  /// block of the drone). Mixing is sound: both P_j and Ω_j are sets from which the block reaches its factor of T
+  /// in exactly j steps, so the product over blocks with one j is a recoverability set of the whole system. The
+  /// exact 3-D feedback sets are rebuilt whenever W changes, which is slow (README "The attitude-lag model").
+  int feedback_max_block_states = 3;
 
   /// Checks sizes and ranges against a model with `state_dim` states and `input_dim` inputs.
   /// @throws std::invalid_argument horizon_steps not in [1, 200]; target_half_widths of the wrong size,
   ///         negative or non-finite; deviation_input_box of the wrong dimension; position_indices not three
   ///         distinct indices in range; footprint non-finite or negative; estimate_error_sigmas non-finite or
-  ///         negative; recovery_sets not one of the enumerators.
+  ///         negative; recovery_sets not one of the enumerators; feedback_max_block_states not in [1, 3].
   void Validate(int state_dim, int input_dim) const;
 };
 

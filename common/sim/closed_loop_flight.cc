@@ -89,19 +89,19 @@ void FlightSetup::Validate() const {
   }
 }
 
-Controller MakeLqrController(const control::LqrBackupController& lqr) {
-  return [lqr](const Measurement& m, const mission::PlanStep& plan) {
-    return lqr.Command(m.state, plan.goal);
+Controller MakeLqrController(const control::LqrBackupController& lqr, const dynamics::PredictionModel& model) {
+  return [lqr, model](const Measurement& m, const mission::PlanStep& plan) {
+    return lqr.Command(model.StateOf(m.state, Eigen::Vector3d(m.attitude_rad(0), m.attitude_rad(1), 0.0)),
+                       model.GoalOf(plan.goal));
   };
 }
 
 FlightSummary FlyWithLqr(const FlightSetup& setup, std::uint64_t seed,
                          const std::function<void(const FlightStepRecord&)>& on_step) {
   setup.Validate();
-  const control::LqrBackupController lqr(
-      dynamics::DiscretizeHoverModel(setup.sim.quadrotor, setup.sim.control_period_s),
-      setup.sim.quadrotor, setup.lqr);
-  return FlyClosedLoop(setup, seed, MakeLqrController(lqr), on_step);
+  const dynamics::PredictionModel model(setup.prediction_model, setup.sim.quadrotor, setup.sim.control_period_s);
+  const control::LqrBackupController lqr(model.discrete(), setup.sim.quadrotor, setup.lqr);
+  return FlyClosedLoop(setup, seed, MakeLqrController(lqr, model), on_step);
 }
 
 FlightSummary FlyClosedLoop(const FlightSetup& setup, std::uint64_t seed,
@@ -115,6 +115,10 @@ FlightSummary FlyClosedLoop(const FlightSetup& setup, std::uint64_t seed,
   mission::FlightPlan plan(setup.plan);
   const CanyonRegions& regions = sc.world.regions();
   const dynamics::Input hover = sc.quadrotor.HoverInput();
+  const dynamics::PredictionModel model(setup.prediction_model, sc.quadrotor, sc.control_period_s);
+  const auto model_state = [&model](const Measurement& m) {
+    return model.StateOf(m.state, Eigen::Vector3d(m.attitude_rad(0), m.attitude_rad(1), 0.0));
+  };
 
   FlightSummary summary;
   summary.plan_length = plan.plan_length();
@@ -155,9 +159,16 @@ FlightSummary FlyClosedLoop(const FlightSetup& setup, std::uint64_t seed,
     const Truth& truth = drone.truth();
     record.applied = truth.applied_input;
     record.disturbance_accel_mps2 = truth.disturbance_accel_mps2;
-    record.true_w = truth.model_disturbance;
-    record.measured_w = dynamics::DisturbanceFromTransition(drone.linear_model(), measurement.state,
-                                                            record.applied - hover, next.state);
+    // On the true states, with the same model (the paper's: Truth::model_disturbance).
+    const auto true_model_state = [&model](const dynamics::State& x, const Eigen::Vector2d& attitude) {
+      return model.StateOf(x, Eigen::Vector3d(attitude(0), attitude(1), 0.0));
+    };
+    record.true_w = model.Disturbance(true_model_state(record.true_state, record.true_attitude_rad),
+                                      record.applied - hover, true_model_state(truth.state, truth.attitude_rad))
+                        .head<dynamics::kStateSize>();
+    const Eigen::VectorXd w = model.Disturbance(model_state(measurement), record.applied - hover, model_state(next));
+    record.measured_w = w.head<dynamics::kStateSize>();
+    if (w.size() > dynamics::kStateSize) record.measured_attitude_w = w.tail<2>();
     record.ground_contact = truth.ground_contact_in_step;
     record.wall_clearance_m = truth.wall_clearance_m;
     record.confinement = truth.confinement;
@@ -212,11 +223,14 @@ EnvelopeCalibration CalibrateEnvelope(const FlightSetup& setup,
   calibration_setup.envelope.reset();
   std::vector<dynamics::State> samples;
   EnvelopeCalibration result;
+  Eigen::Vector2d attitude_max = Eigen::Vector2d::Zero();
   result.margin = margin;
   result.seeds = seeds;
   for (std::uint64_t seed : seeds) {
     const FlightSummary s = FlyWithLqr(calibration_setup, seed, [&](const FlightStepRecord& r) {
-      if (!r.ground_contact) samples.push_back(r.measured_w);
+      if (r.ground_contact) return;
+      samples.push_back(r.measured_w);
+      attitude_max = attitude_max.cwiseMax(r.measured_attitude_w.cwiseAbs());
     });
     if (!s.completed) ++result.failed_flights;
   }
@@ -224,6 +238,8 @@ EnvelopeCalibration CalibrateEnvelope(const FlightSetup& setup,
   result.samples = static_cast<std::int64_t>(samples.size());
   result.envelope = EnvelopeFromSamples(samples, margin);
   result.largest_abs_w = result.envelope.upper / margin;
+  result.largest_abs_attitude_w = attitude_max;
+  result.attitude_disturbance_rad = margin * attitude_max.maxCoeff();
   return result;
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "control/lqr_backup_controller.h"
+#include "dynamics/prediction_model.h"
 #include "dynamics/quadrotor_params.h"
 #include "mission/flight_plan.h"
 #include "sim/disturbance_envelope.h"
@@ -23,6 +24,8 @@ struct FlightSetup {
   SimConfig sim;
   mission::FlightPlanConfig plan;
   control::LqrWeights lqr;
+  /// The model the LQR is designed on and w_t is measured against (the shield's; dynamics/prediction_model.h).
+  dynamics::PredictionModelConfig prediction_model;
   /// The flight stops, not completed, after this much simulated time, s (> 0).
   double max_duration_s = 900.0;
   /// When set, each measured w_t is checked against it (FlightSummary::envelope_check).
@@ -40,8 +43,9 @@ using Controller = std::function<dynamics::Input(const Measurement&, const missi
 
 /// The paper's replacement controller alone (§III-A: "a linear quadratic regulator designed
 /// according to the undisturbed version of the linearized dynamics") as a Controller: u =
-/// lqr.Command(x̂, g). The controller is copied into the closure.
-Controller MakeLqrController(const control::LqrBackupController& lqr);
+/// lqr.Command(x̂, g) in the prediction model's coordinates (x̂ with the estimated attitude, g level). Both are
+/// copied into the closure.
+Controller MakeLqrController(const control::LqrBackupController& lqr, const dynamics::PredictionModel& model);
 
 /// One control step, reported after it was applied.
 struct FlightStepRecord {
@@ -63,10 +67,13 @@ struct FlightStepRecord {
   dynamics::Input applied = dynamics::Input::Zero();
   /// Mean air acceleration over [t, t + dt) (Truth::disturbance_accel_mps2).
   Eigen::Vector3d disturbance_accel_mps2 = Eigen::Vector3d::Zero();
-  /// w_t on the true states (Truth::model_disturbance).
+  /// w_t on the true states with the prediction model, its [p; v] part (Truth::model_disturbance for the paper's).
   dynamics::State true_w = dynamics::State::Zero();
-  /// w_t = x̂_{t+1} − (A_d x̂_t + B_d δu_t) on the MEASURED states, what the shield and the DLU see.
+  /// w_t = x̂_{t+1} − (A_d x̂_t + B_d δu_t) on the MEASURED states with the prediction model (FlightSetup::
+  /// prediction_model), what the shield and the DLU see: its [p; v] part.
   dynamics::State measured_w = dynamics::State::Zero();
+  /// Its attitude part [pitch, roll] (the attitude-lag model; zero with the paper's).
+  Eigen::Vector2d measured_attitude_w = Eigen::Vector2d::Zero();
   /// The floor held the drone during the step (w_t is not a flight disturbance then).
   bool ground_contact = false;
   /// Wall clearance over the step, m.
@@ -138,7 +145,7 @@ FlightSummary FlyClosedLoop(const FlightSetup& setup, std::uint64_t seed,
                             const Controller& controller,
                             const std::function<void(const FlightStepRecord&)>& on_step = {});
 
-/// FlyClosedLoop with MakeLqrController on the hover model at the control period.
+/// FlyClosedLoop with MakeLqrController on the prediction model at the control period.
 FlightSummary FlyWithLqr(const FlightSetup& setup, std::uint64_t seed,
                          const std::function<void(const FlightStepRecord&)>& on_step = {});
 
@@ -147,6 +154,10 @@ struct EnvelopeCalibration {
   DisturbanceEnvelope envelope;
   /// max_t |w_t,i| over the calibration samples.
   dynamics::State largest_abs_w = dynamics::State::Zero();
+  /// max_t |w_t,i| of the attitude states [pitch, roll] (attitude-lag model; zero with the paper's), and the
+  /// half-width margin · max of the two: prediction_model.attitude_disturbance_rad.
+  Eigen::Vector2d largest_abs_attitude_w = Eigen::Vector2d::Zero();
+  double attitude_disturbance_rad = 0.0;
   double margin = 1.0;
   std::vector<std::uint64_t> seeds;
   /// Airborne steps used (ground-contact steps excluded).

@@ -11,6 +11,7 @@ DisturbancePredictorConfig BuildDisturbancePredictorConfig(const config::Scenari
   DisturbancePredictorConfig c;
   c.quadrotor = scenario.quadrotor;
   c.dt_s = scenario.control_period_s;
+  c.prediction_model = scenario.prediction_model;
   c.dlu = scenario.DluConfigFor(mode);
   if (mode == config::ShieldMode::kFixedBox) c.fixed_box = scenario.fixed_box->box;
   return c;

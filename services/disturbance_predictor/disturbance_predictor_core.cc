@@ -40,8 +40,8 @@ loop::BoundsKind ToLoopKind(learning::BoundsKind kind) {
 
 DisturbancePredictorCore::DisturbancePredictorCore(DisturbancePredictorConfig config)
     : config_((config.Validate(), std::move(config))),
-      model_(dynamics::DiscretizeHoverModel(config_.quadrotor, config_.dt_s)),
-      dlu_(config_.dlu, model_.A_d, model_.B_d, config_.quadrotor.HoverInput()) {}
+      prediction_(config_.prediction_model, config_.quadrotor, config_.dt_s),
+      dlu_(config_.dlu, prediction_.discrete().A_d, prediction_.discrete().B_d, config_.quadrotor.HoverInput()) {}
 
 std::optional<loop::BoundsSample> DisturbancePredictorCore::OnState(const loop::StateSample& state) {
   if (!loop::AcceptState(state, config_.drone_id, state_gate_, rejections_)) return std::nullopt;
@@ -60,7 +60,7 @@ std::optional<loop::BoundsSample> DisturbancePredictorCore::OnState(const loop::
   }
   try {
     // On the first state of a history the DLU does not use the input.
-    dlu_.Observe(state.x, state.applied);
+    dlu_.Observe(prediction_.StateOf(state.x, state.attitude_rad), state.applied);
     last_observed_seq_ = state.seq;
   } catch (const std::invalid_argument& e) {
     // Fail closed: forget the history (nothing is measured across this state); the DLU now gives the envelope.

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "dynamics/linear_model.h"
+#include "dynamics/prediction_model.h"
 #include "dynamics/quadrotor_params.h"
 #include "learning/disturbance_learning_unit.h"
 #include "learning/dlu_config.h"
@@ -19,6 +20,8 @@ struct DisturbancePredictorConfig {
   std::string drone_id = "cf1";
   dynamics::QuadrotorParams quadrotor;
   double dt_s = 0.02;
+  /// The model w_t is measured against (the verifier's): the DLU logs its states and learns from its features.
+  dynamics::PredictionModelConfig prediction_model;
   /// Horizon, learned dimensions, k, worst-case envelope, warm-up, SGD. dlu.restrictive = the paper's baseline:
   /// always the worst-case envelope.
   learning::DluConfig dlu;
@@ -84,7 +87,7 @@ class DisturbancePredictorCore {
   void Count(loop::BoundsKind kind);
 
   DisturbancePredictorConfig config_;
-  dynamics::DiscreteLinearModel model_;
+  dynamics::PredictionModel prediction_;
   learning::DisturbanceLearningUnit dlu_;
   loop::SequenceGate state_gate_;
   /// seq of the newest state in the DLU's history (none after a reset).

@@ -9,6 +9,7 @@ DroneGatewayConfig BuildDroneGatewayConfig(const config::Scenario& scenario) {
   c.quadrotor = scenario.quadrotor;
   c.dt_s = scenario.control_period_s;
   c.lqr = scenario.lqr;
+  c.prediction_model = scenario.prediction_model;
   c.max_steps = static_cast<uint64_t>(std::ceil(scenario.max_duration_s / scenario.control_period_s));
   return c;
 }

@@ -15,8 +15,8 @@ void DroneGatewayConfig::Validate() const {
 DroneGatewayCore::DroneGatewayCore(DroneGatewayConfig config, std::unique_ptr<DroneBackend> backend)
     : config_((config.Validate(), std::move(config))),
       backend_(std::move(backend)),
-      model_(dynamics::DiscretizeZeroOrderHold(dynamics::LinearizeAtHover(config_.quadrotor), config_.dt_s)),
-      failsafe_(model_, config_.quadrotor, config_.lqr) {
+      prediction_(config_.prediction_model, config_.quadrotor, config_.dt_s),
+      failsafe_(prediction_.discrete(), config_.quadrotor, config_.lqr) {
   if (!backend_) throw std::invalid_argument("DroneGatewayCore: null backend");
 }
 
@@ -116,7 +116,7 @@ void DroneGatewayCore::Advance(Clock::time_point now) {
       hold.tail<3>().setZero();
       hold_goal_ = hold;
     }
-    u = failsafe_.Command(now_state.x, *hold_goal_);
+    u = failsafe_.Command(prediction_.StateOf(now_state.x, now_state.attitude_rad), prediction_.GoalOf(*hold_goal_));
     last_source_ = loop::CommandSource::kFailsafe;
     ++counters_.failsafes;
     ++counters_.failsafe_no_command;

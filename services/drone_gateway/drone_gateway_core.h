@@ -8,6 +8,7 @@
 #include "control/lqr_backup_controller.h"
 #include "drone_backend.h"
 #include "dynamics/linear_model.h"
+#include "dynamics/prediction_model.h"
 #include "loop/loop_messages.h"
 #include "loop/loop_validation.h"
 #include "util/latency_stats.h"
@@ -24,6 +25,8 @@ struct DroneGatewayConfig {
   dynamics::QuadrotorParams quadrotor;
   double dt_s = 0.02;
   control::LqrWeights lqr = control::LqrWeights::Default(dynamics::QuadrotorParams{});
+  /// The model the fail-safe LQR is designed on (the verifier's, so that both hold the drone alike).
+  dynamics::PredictionModelConfig prediction_model;
   /// Lockstep: how long state(k) waits for command(k) before the fail-safe acts for step k.
   std::chrono::milliseconds lockstep_command_timeout{2000};
   /// Stop after this many steps (0: no limit).
@@ -96,7 +99,7 @@ class DroneGatewayCore {
 
   DroneGatewayConfig config_;
   std::unique_ptr<DroneBackend> backend_;
-  dynamics::DiscreteLinearModel model_;
+  dynamics::PredictionModel prediction_;
   control::LqrBackupController failsafe_;
 
   uint64_t step_ = 0;

@@ -7,6 +7,7 @@ PolicyConfig BuildPolicyConfig(const config::Scenario& scenario) {
   c.quadrotor = scenario.quadrotor;
   c.dt_s = scenario.control_period_s;
   c.lqr = scenario.lqr;
+  c.prediction_model = scenario.prediction_model;
   c.learner = scenario.policy;
   return c;
 }

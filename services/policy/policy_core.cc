@@ -47,8 +47,8 @@ void PolicyConfig::Validate() const {
 
 PolicyCore::PolicyCore(PolicyConfig config)
     : config_((config.Validate(), std::move(config))),
-      model_(dynamics::DiscretizeHoverModel(config_.quadrotor, config_.dt_s)),
-      teacher_(model_, config_.quadrotor, config_.lqr),
+      prediction_(config_.prediction_model, config_.quadrotor, config_.dt_s),
+      teacher_(prediction_.discrete(), config_.quadrotor, config_.lqr),
       learner_(config_.learner) {
   if (!config_.resume_path.empty()) learning::LoadPolicyCheckpoint(config_.resume_path, &learner_);
 }
@@ -122,7 +122,8 @@ loop::ProposalSample PolicyCore::Propose(const loop::StateSample& state) {
   sample.training_loss = std::isfinite(learner_.last_loss()) ? learner_.last_loss() : 0.0;
   ++counters_.proposals;
 
-  outstanding_[state.seq] = Outstanding{std::move(proposal), state.x, goal};
+  outstanding_[state.seq] =
+      Outstanding{std::move(proposal), prediction_.StateOf(state.x, state.attitude_rad), prediction_.GoalOf(goal)};
   while (outstanding_.size() > kKeepOutstanding) {
     outstanding_.erase(outstanding_.begin());
     ++counters_.unanswered_proposals;

@@ -8,6 +8,7 @@
 
 #include "control/lqr_backup_controller.h"
 #include "dynamics/linear_model.h"
+#include "dynamics/prediction_model.h"
 #include "dynamics/quadrotor_params.h"
 #include "learning/learning_controller.h"
 #include "loop/loop_messages.h"
@@ -26,6 +27,8 @@ struct PolicyConfig {
   double dt_s = 0.02;
   /// Weights of the LQR whose action u^r is the teacher (paper §IV-B); the verifier's backup uses the same.
   control::LqrWeights lqr = control::LqrWeights::Default(dynamics::QuadrotorParams{});
+  /// The model the teacher (the verifier's LQR backup, paper §IV-B) is designed on: the verifier's.
+  dynamics::PredictionModelConfig prediction_model;
   /// The Gaussian MLP, Adam and sampling seed. Its mean range action_center ± action_half_range must lie in U.
   learning::LearningControllerConfig learner;
   TimingMode mode = TimingMode::kLockstep;
@@ -112,8 +115,8 @@ class PolicyCore {
  private:
   struct Outstanding {
     learning::ActionProposal proposal;
-    dynamics::State x;
-    dynamics::State goal;
+    Eigen::VectorXd x;     ///< the state in the prediction model's coordinates
+    Eigen::VectorXd goal;  ///< the goal, same coordinates
   };
 
   bool GoalFinal(uint64_t seq) const;
@@ -121,7 +124,7 @@ class PolicyCore {
   loop::ProposalSample Propose(const loop::StateSample& state);
 
   PolicyConfig config_;
-  dynamics::DiscreteLinearModel model_;
+  dynamics::PredictionModel prediction_;
   control::LqrBackupController teacher_;
   learning::LearningController learner_;
 

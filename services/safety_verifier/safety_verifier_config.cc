@@ -9,6 +9,7 @@ SafetyVerifierConfig BuildSafetyVerifierConfig(const config::Scenario& scenario,
   config.drone_id = drone_id;
   config.quadrotor = scenario.quadrotor;
   config.dt_s = scenario.control_period_s;
+  config.prediction_model = scenario.prediction_model;
   config.shield = scenario.shield;
   config.lqr = scenario.lqr;
   config.worst_case = zonotope::Box(scenario.worst_case_envelope.lower, scenario.worst_case_envelope.upper);

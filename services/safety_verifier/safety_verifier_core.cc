@@ -21,12 +21,16 @@ void SafetyVerifierConfig::Validate() const {
   if (dead_after_missing_steps < 1) throw std::invalid_argument("SafetyVerifierConfig: dead_after_missing_steps must be >= 1");
   if (drone_id.empty()) throw std::invalid_argument("SafetyVerifierConfig: empty drone_id");
   shield.Validate(6, 3);
+  prediction_model.Validate();
 }
 
 SafetyVerifierCore::SafetyVerifierCore(SafetyVerifierConfig config)
     : config_((config.Validate(), std::move(config))),
-      model_(dynamics::DiscretizeZeroOrderHold(dynamics::LinearizeAtHover(config_.quadrotor), config_.dt_s)),
-      backup_(model_, config_.quadrotor, config_.lqr) {}
+      prediction_(config_.prediction_model, config_.quadrotor, config_.dt_s),
+      backup_(prediction_.discrete(), config_.quadrotor, config_.lqr) {
+  prediction_.ExtendDisturbanceBox(config_.worst_case.lower(), config_.worst_case.upper(), &W_lower_, &W_upper_);
+  W_ = zonotope::Box(W_lower_, W_upper_);
+}
 
 template <typename Sample>
 void SafetyVerifierCore::Keep(std::map<uint64_t, Sample>& by_seq, uint64_t seq, const Sample& sample) {
@@ -46,7 +50,9 @@ void SafetyVerifierCore::OnWorld(const loop::WorldSample& world) {
       params.obstacles.emplace_back(prism.polygon_xy, prism.z_min_m, prism.z_max_m);
     }
     params.footprint_half_extents_m = world.footprint_half_extents_m;
-    auto shield = std::make_unique<shield::ReachabilityShield>(model_.A_d, model_.B_d, std::move(params));
+    params.target_half_widths = prediction_.TargetHalfWidths(params.target_half_widths);
+    auto shield = std::make_unique<shield::ReachabilityShield>(prediction_.discrete().A_d, prediction_.discrete().B_d,
+                                                               std::move(params));
     replacement_ = std::make_unique<shield::ActionReplacement>(*shield, backup_, config_.quadrotor);
     shield_ = std::move(shield);
   } catch (const std::invalid_argument& e) {
@@ -133,7 +139,8 @@ loop::CommandSample SafetyVerifierCore::Decide(const loop::StateSample& state) {
   loop::CommandSample command;
   command.drone_id = config_.drone_id;
   command.state_seq = state.seq;
-  const dynamics::State goal = GoalInForce(state.seq, state.x);
+  prediction_.WriteStateOf(state.x, state.attitude_rad, &x_model_);
+  prediction_.WriteStateOf(GoalInForce(state.seq, state.x), Eigen::Vector3d::Zero(), &goal_model_);
   const DisturbanceChoice W_choice = SelectDisturbanceBox(state.seq);
   command.bounds_kind = W_choice.kind;
   const auto proposal_it = proposals_.find(state.seq);
@@ -141,7 +148,7 @@ loop::CommandSample SafetyVerifierCore::Decide(const loop::StateSample& state) {
   CountInputs(state.seq, W_choice, command.proposal_received);
 
   const auto started = Clock::now();
-  ChooseCommand(state, goal, command.proposal_received ? &proposal_it->second : nullptr, command);
+  ChooseCommand(state, command.proposal_received ? &proposal_it->second : nullptr, command);
   command.verify_time_us = std::chrono::duration<double, std::micro>(Clock::now() - started).count();
   CountCommand(command);
   // Inputs for steps up to k are no longer needed.
@@ -162,11 +169,13 @@ SafetyVerifierCore::DisturbanceChoice SafetyVerifierCore::SelectDisturbanceBox(u
   if (bounds_it != bounds_.begin()) {
     const loop::BoundsSample& b = std::prev(bounds_it)->second;
     if (b.state_seq + config_.bounds_staleness_steps >= seq) {
-      W_.Assign(b.lower, b.upper);
+      prediction_.ExtendDisturbanceBox(b.lower, b.upper, &W_lower_, &W_upper_);
+      W_.Assign(W_lower_, W_upper_);
       return DisturbanceChoice{b.kind, true};
     }
   }
-  W_.Assign(config_.worst_case.lower(), config_.worst_case.upper());
+  prediction_.ExtendDisturbanceBox(config_.worst_case.lower(), config_.worst_case.upper(), &W_lower_, &W_upper_);
+  W_.Assign(W_lower_, W_upper_);
   return DisturbanceChoice{loop::BoundsKind::kWorstCase, false};
 }
 
@@ -185,13 +194,13 @@ void SafetyVerifierCore::CountInputs(uint64_t seq, const DisturbanceChoice& W_ch
   }
 }
 
-void SafetyVerifierCore::ChooseCommand(const loop::StateSample& state, const dynamics::State& goal,
-                                       const loop::ProposalSample* proposal, loop::CommandSample& command) const {
+void SafetyVerifierCore::ChooseCommand(const loop::StateSample& state, const loop::ProposalSample* proposal,
+                                       loop::CommandSample& command) {
   // Without a world the obstacles are unknown, and without a proposal there is nothing to check: nothing can
   // be proven safe, the backup flies.
   const char* unverifiable = shield_ == nullptr ? "no_world" : proposal == nullptr ? "no_proposal" : nullptr;
   if (unverifiable != nullptr) {
-    command.u = backup_.Command(state.x, goal);
+    command.u = backup_.Command(x_model_, goal_model_);
     command.source = loop::CommandSource::kBackup;
     command.safe = false;
     command.reason = unverifiable;
@@ -199,7 +208,7 @@ void SafetyVerifierCore::ChooseCommand(const loop::StateSample& state, const dyn
   }
   // The walls are hit by the true position: grow the footprint by the estimate's error bound (DESIGN §3).
   shield_->SetPositionUncertainty(state.position_std_m);
-  const shield::ShieldDecision decision = replacement_->Decide(state.x, goal, proposal->u, W_);
+  const shield::ShieldDecision decision = replacement_->Decide(x_model_, goal_model_, proposal->u, W_);
   command.u = decision.command;
   command.source = decision.source == shield::CommandSource::kPolicy ? loop::CommandSource::kPolicy : loop::CommandSource::kBackup;
   command.safe = decision.verdict.safe;

@@ -9,6 +9,7 @@
 
 #include "control/lqr_backup_controller.h"
 #include "dynamics/linear_model.h"
+#include "dynamics/prediction_model.h"
 #include "dynamics/quadrotor_params.h"
 #include "loop/loop_messages.h"
 #include "loop/loop_validation.h"
@@ -28,10 +29,14 @@ struct SafetyVerifierConfig {
   std::string drone_id = "cf1";
   dynamics::QuadrotorParams quadrotor;
   double dt_s = 0.02;
-  /// Horizon, target, U, footprint; obstacles are replaced by those of the `world` topic.
+  /// The model the shield predicts with and the backup is designed on (paper's 6-D or with the attitude lag).
+  dynamics::PredictionModelConfig prediction_model;
+  /// Horizon, target (6 half-widths on [p; v]; the attitude states of the lag model get PredictionModel::
+  /// TargetHalfWidths), U, footprint; obstacles are replaced by those of the `world` topic.
   shield::ShieldParams shield;
   control::LqrWeights lqr = control::LqrWeights::Default(dynamics::QuadrotorParams{});
-  /// The a-priori worst-case per-step W, used whenever the predictor's bounds are missing or stale.
+  /// The a-priori worst-case per-step W on [p; v] (6-D), used whenever the predictor's bounds are missing or stale.
+  /// The attitude states of the lag model always get ±prediction_model.attitude_disturbance_rad.
   zonotope::Box worst_case{Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6)};
   TimingMode mode = TimingMode::kLockstep;
   /// Lockstep: how long to wait for proposal(k) and bounds(k) before deciding without them.
@@ -103,8 +108,8 @@ class SafetyVerifierCore {
   void CountInputs(uint64_t seq, const DisturbanceChoice& W_choice, bool proposal_received);
   /// The command: the proposal if the shield proves it safe, else the backup; the backup also when no world
   /// or no proposal is there to check (reason "no_world", "no_proposal").
-  void ChooseCommand(const loop::StateSample& state, const dynamics::State& goal,
-                     const loop::ProposalSample* proposal, loop::CommandSample& command) const;
+  void ChooseCommand(const loop::StateSample& state, const loop::ProposalSample* proposal,
+                     loop::CommandSample& command);
   /// Verify-time statistics and the safe/replaced counters for one command.
   void CountCommand(const loop::CommandSample& command);
   bool Ready(const loop::StateSample& state) const;
@@ -112,7 +117,7 @@ class SafetyVerifierCore {
   static void Keep(std::map<uint64_t, Sample>& by_seq, uint64_t seq, const Sample& sample);
 
   SafetyVerifierConfig config_;
-  dynamics::DiscreteLinearModel model_;
+  dynamics::PredictionModel prediction_;
   control::LqrBackupController backup_;
   std::unique_ptr<shield::ReachabilityShield> shield_;
   std::unique_ptr<shield::ActionReplacement> replacement_;
@@ -125,7 +130,9 @@ class SafetyVerifierCore {
   std::map<uint64_t, loop::GoalSample> goals_;
   int proposal_missing_streak_ = 0;
   int bounds_missing_streak_ = 0;
-  zonotope::Box W_{Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6)};  ///< the decision's W (storage reused)
+  zonotope::Box W_{Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6)};  ///< the decision's W, model coordinates
+  Eigen::VectorXd W_lower_, W_upper_;   ///< W_ being assembled (storage reused)
+  Eigen::VectorXd x_model_, goal_model_;  ///< the decision's state and goal in the model's coordinates
 
   SafetyVerifierCounters counters_;
   loop::RejectionCounter rejections_;

@@ -11,6 +11,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "dynamics/linear_model.h"
+#include "dynamics/prediction_model.h"
 
 namespace skyshield::control {
 namespace {
@@ -288,6 +289,45 @@ TEST(LqrBackupControllerTest, ThrowsWhenTheErrorOverflows) {
   EXPECT_THROW(c.DeviationInput(x, goal), std::invalid_argument);
   EXPECT_THROW(c.Command(x, goal), std::invalid_argument);
   EXPECT_THROW(c.UnclippedDeviationInput(x, goal), std::invalid_argument);
+}
+
+
+// The backup on the attitude-lag model (dynamics/prediction_model.h): a stabilizing gain over [p; v; θ; φ], the
+// paper's gain in the limit of a fast lag, and states of the wrong size rejected.
+TEST(LqrBackupControllerTest, OnTheAttitudeLagModelTheLoopIsStableAndTendsToThePapersGain) {
+  const QuadrotorParams p;
+  dynamics::PredictionModelConfig lag;
+  lag.kind = dynamics::PlantModelKind::kAttitudeLag;
+  lag.attitude_time_constant_s = 0.05;
+  const dynamics::PredictionModel model(lag, p, kDt);
+  const LqrBackupController c(model.discrete(), p, LqrWeights::Default(p));
+  ASSERT_EQ(c.state_dim(), 8);
+  const Eigen::MatrixXd closed = model.discrete().A_d - model.discrete().B_d * c.gain();
+  const double radius = closed.eigenvalues().cwiseAbs().maxCoeff();
+  EXPECT_LT(radius, 1.0);
+  // Stable also on a plant whose lag is slower than the model's (τ = 0.08 s against 0.05 s).
+  lag.attitude_time_constant_s = 0.08;
+  const dynamics::PredictionModel slower(lag, p, kDt);
+  EXPECT_LT((slower.discrete().A_d - slower.discrete().B_d * c.gain()).eigenvalues().cwiseAbs().maxCoeff(), 1.0);
+  // A fast lag: the attitude then equals the previous command (θ_{t+1} = θ_c,t), so its weight q_θ = 1/max_tilt²
+  // acts as extra input weight on roll and pitch, and the gain on [p; v] approaches the paper model's LQR with
+  // R + diag(0, q_θ, q_θ).
+  lag.attitude_time_constant_s = 1e-4;
+  const dynamics::PredictionModel fast(lag, p, kDt);
+  const LqrBackupController c_fast(fast.discrete(), p, LqrWeights::Default(p));
+  LqrWeights shifted = LqrWeights::Default(p);
+  shifted.r_diag(dynamics::kRollIndex) += 1.0 / (p.max_tilt_rad * p.max_tilt_rad);
+  shifted.r_diag(dynamics::kPitchIndex) += 1.0 / (p.max_tilt_rad * p.max_tilt_rad);
+  const Eigen::MatrixXd K6 = LqrBackupController(dynamics::DiscretizeHoverModel(p, kDt), p, shifted).gain();
+  EXPECT_LT((c_fast.gain().leftCols<6>() - K6).cwiseAbs().maxCoeff(), 1e-2 * K6.cwiseAbs().maxCoeff());
+  EXPECT_GT((c_fast.gain().leftCols<6>() - DefaultController(p).gain()).cwiseAbs().maxCoeff(), 0.1);
+  // The 8-D controller wants 8-D states.
+  const State x = State::Zero();
+  EXPECT_THROW(c.Command(x, x), std::invalid_argument);
+  EXPECT_NO_THROW(c.Command(model.StateOf(x, Eigen::Vector3d::Zero()), model.GoalOf(x)));
+  // A pitch already reached needs less pitch command to hold still: the gain acts on θ.
+  const Eigen::VectorXd pitched = model.StateOf(x, Eigen::Vector3d(0.0, 0.1, 0.0));
+  EXPECT_LT(c.DeviationInput(pitched, model.GoalOf(x))(dynamics::kPitchIndex), 0.0);
 }
 
 }  // namespace

@@ -5,4 +5,5 @@ skyshield_add_test(dynamics_test
     nonlinear_model_test.cc
     linear_model_test.cc
     attitude_lag_identification_test.cc
+    prediction_model_test.cc
   DEPS skyshield::dynamics)

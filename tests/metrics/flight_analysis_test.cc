@@ -1,5 +1,6 @@
 // The per-flight and per-mode measures on small synthetic flights with hand-computed values, and the step table
 // they are computed from (BuildFlightTrace: alignment, the disturbance w_k of paper §III-B, missing samples).
+#include "dynamics/prediction_model.h"
 #include "metrics/flight_analysis.h"
 
 #include <cmath>
@@ -21,7 +22,7 @@ using testing::SyntheticFlightSpec;
 class ExperimentAnalysisTest : public ::testing::Test {
  protected:
   config::Scenario scenario_ = SmallCanyon();
-  dynamics::DiscreteLinearModel model_ = dynamics::DiscretizeHoverModel(scenario_.quadrotor, scenario_.control_period_s);
+  dynamics::PredictionModel model_{scenario_.prediction_model, scenario_.quadrotor, scenario_.control_period_s};
 
   FlightTrace Trace(const std::vector<loop::TimedSample>& samples) const {
     return BuildFlightTrace(samples, model_, scenario_.quadrotor.HoverInput());

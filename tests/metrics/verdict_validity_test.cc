@@ -1,5 +1,6 @@
 // Verdict validity (DESIGN §3) of small synthetic flights with hand-counted answers: which safe verdicts' windows
 // held, which did not, which are undecidable (end of flight, a lost state, the floor, an unknown box), per region.
+#include "dynamics/prediction_model.h"
 #include "metrics/verdict_validity.h"
 
 #include <cmath>
@@ -22,7 +23,7 @@ using testing::SyntheticFlightSpec;
 class VerdictValidityTest : public ::testing::Test {
  protected:
   config::Scenario scenario_ = SmallCanyon();
-  dynamics::DiscreteLinearModel model_ = dynamics::DiscretizeHoverModel(scenario_.quadrotor, scenario_.control_period_s);
+  dynamics::PredictionModel model_{scenario_.prediction_model, scenario_.quadrotor, scenario_.control_period_s};
   int N_ = scenario_.shield.horizon_steps;
 
   FlightTrace Trace(const std::vector<loop::TimedSample>& samples) const {

@@ -28,7 +28,7 @@ TEST(ExperimentFiguresTest, FootprintsEveryTenCentimetresBetweenEntranceAndExit)
   spec.dy_per_step_m = 0.003;  // off the decimal grid: no sample sits exactly on 1.0, 1.1, …
   spec.steps = 450;            // y from 0.5005 to 1.85
   const auto samples = testing::MakeSyntheticFlight(spec, scenario);
-  const metrics::FlightTrace trace = metrics::BuildFlightTrace(samples, dynamics::DiscretizeHoverModel(scenario.quadrotor, scenario.control_period_s),
+  const metrics::FlightTrace trace = metrics::BuildFlightTrace(samples, dynamics::PredictionModel(scenario.prediction_model, scenario.quadrotor, scenario.control_period_s),
                                              scenario.quadrotor.HoverInput());
   const auto centres = FootprintCentres(trace, scenario, 0.1);
   // The canyon's walls span y ∈ [1.0, 1.7]: the first sample past 1.0, then the first past each +0.1.

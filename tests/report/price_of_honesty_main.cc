@@ -20,7 +20,7 @@
 
 #include "config/scenario_loader.h"
 #include "dds/recording_codec.h"
-#include "dynamics/linear_model.h"
+#include "dynamics/prediction_model.h"
 #include "metrics/flight_analysis.h"
 #include "metrics/flight_trace.h"
 #include "metrics/safe_ratio_grid.h"
@@ -66,7 +66,7 @@ metrics::DisturbanceBox BoxFor(const Rule& rule, const metrics::FlightStep& step
 }
 
 Outcome Redecide(const std::vector<Flight>& flights, const Rule& rule, const config::Scenario& scenario,
-                 shield::ReachabilityShield& shield) {
+                 const dynamics::PredictionModel& model, shield::ReachabilityShield& shield) {
   Outcome out;
   const dynamics::Input hover = scenario.quadrotor.HoverInput();
   for (const Flight& flight : flights) {
@@ -79,8 +79,11 @@ Outcome Redecide(const std::vector<Flight>& flights, const Rule& rule, const con
       }
       const metrics::DisturbanceBox box = BoxFor(rule, step, scenario.worst_case_envelope, scenario.dlu.learned_dimensions);
       shield.SetPositionUncertainty(step.position_std_m);
-      const zonotope::Box W(box.lower, box.upper);
-      const shield::SafetyVerdict verdict = shield.Evaluate(step.x, step.proposal->u - hover, W);
+      Eigen::VectorXd lower, upper;
+      model.ExtendDisturbanceBox(box.lower, box.upper, &lower, &upper);
+      const zonotope::Box W(lower, upper);
+      const shield::SafetyVerdict verdict =
+          shield.Evaluate(model.StateOf(step.x, step.attitude_rad), step.proposal->u - hover, W);
       if (followed) {
         ++out.verdicts;
         out.safe += verdict.safe ? 1 : 0;
@@ -120,7 +123,7 @@ int main(int argc, char** argv) {
     const std::string mode_name = argc > 2 ? argv[2] : "learned";
     const report::ExperimentManifest manifest = report::ReadManifest(run_dir);
     const config::Scenario scenario = config::LoadScenarioFile(run_dir + "/" + manifest.scenario_file);
-    const dynamics::DiscreteLinearModel model = dynamics::DiscretizeHoverModel(scenario.quadrotor, scenario.control_period_s);
+    const dynamics::PredictionModel model(scenario.prediction_model, scenario.quadrotor, scenario.control_period_s);
     std::vector<Flight> flights;
     for (const metrics::FlightRun& run : manifest.flights) {
       if (mode_name != config::ShieldModeName(run.mode)) continue;
@@ -131,7 +134,9 @@ int main(int argc, char** argv) {
       std::cerr << "price_of_honesty: no flight of mode " << mode_name << " in " << run_dir << "\n";
       return 2;
     }
-    shield::ReachabilityShield shield(model.A_d, model.B_d, scenario.shield);
+    shield::ShieldParams params = scenario.shield;
+    params.target_half_widths = model.TargetHalfWidths(params.target_half_widths);
+    shield::ReachabilityShield shield(model.discrete().A_d, model.discrete().B_d, params);
     const metrics::XyRegion region = metrics::EvaluationRegionOf(scenario);
     std::vector<Rule> rules;
     for (double s : {0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.7, 1.0}) rules.push_back({"fixed box, s × envelope", s, true});
@@ -141,7 +146,7 @@ int main(int argc, char** argv) {
     std::printf("| rule | parameter | canyon safe ratio | safe share | verdict validity (whole / open space / narrow part) | decided safe verdicts | agree with recorded verdicts |\n");
     std::printf("|---|---|---|---|---|---|---|\n");
     for (const Rule& rule : rules) {
-      const Outcome o = Redecide(flights, rule, scenario, shield);
+      const Outcome o = Redecide(flights, rule, scenario, model, shield);
       const metrics::SafeRatioGrid::RegionRatio canyon = o.grid.InRegion(region);
       std::printf("| %s | %g | %s | %s | %s / %s / %s | %lld | %s |\n", rule.name.c_str(), rule.parameter,
                   Percent(canyon.mean_ratio).c_str(),

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "dynamics/linear_model.h"
+#include "dynamics/prediction_model.h"
 #include "metrics/flight_trace.h"
 #include "synthetic_flight.h"
 
@@ -126,7 +127,7 @@ TEST(SummaryJsonTest, FlightAnalysisCarriesTheRunAndTheFlightMetrics) {
   const config::Scenario scenario = testing::SmallCanyon();
   const auto samples = testing::MakeSyntheticFlight(testing::SyntheticFlightSpec{}, scenario);
   const metrics::FlightTrace trace = metrics::BuildFlightTrace(
-      samples, dynamics::DiscretizeHoverModel(scenario.quadrotor, scenario.control_period_s), scenario.quadrotor.HoverInput());
+      samples, dynamics::PredictionModel(scenario.prediction_model, scenario.quadrotor, scenario.control_period_s), scenario.quadrotor.HoverInput());
   const metrics::FlightAnalysis a = metrics::AnalyzeFlight(
       metrics::FlightRun{config::ShieldMode::kRestrictive, 2, 9, "recordings/restrictive-3.skyrec"}, samples, trace, scenario);
   const nlohmann::json j = FlightAnalysisToJson(a);

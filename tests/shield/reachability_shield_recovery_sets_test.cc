@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "dynamics/prediction_model.h"
 #include "shield/block_structure.h"
 #include "shield/feedback_recoverable_sets.h"
 #include "shield/reachability_shield.h"
@@ -146,16 +147,69 @@ TEST(ReachabilityShieldRecoverySets, FeedbackFailsClosedOnBadInput) {
   EXPECT_NE(v.detail.find("P_j"), std::string::npos) << v.detail;
 }
 
-TEST(ReachabilityShieldRecoverySets, FeedbackNeedsBlocksOfAtMostThreeStates) {
+TEST(ReachabilityShieldRecoverySets, BlocksAboveTheFeedbackLimitUseOpenLoopSets) {
   auto model = DroneModel();
   model.A_d(3, 4) = 1e-3;  // couples x and y: one 4-D block (and z)
-  EXPECT_THROW(ReachabilityShield(model.A_d, model.B_d, WithRecovery(RecoverySets::kFeedback)), std::invalid_argument);
-  EXPECT_NO_THROW(ReachabilityShield(model.A_d, model.B_d, WithRecovery(RecoverySets::kOpenLoop)));
+  // The 4-D block takes Ω_j, z keeps P_j: the decision is then that of open-loop on the coupled block.
+  const ReachabilityShield mixed(model.A_d, model.B_d, WithRecovery(RecoverySets::kFeedback));
+  const ReachabilityShield open_loop(model.A_d, model.B_d, WithRecovery(RecoverySets::kOpenLoop));
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(6);
+  x(2) = 1.0;
+  EXPECT_TRUE(open_loop.Evaluate(x, Eigen::Vector3d::Zero(), SymmetricW(0.001, 0.01)).safe);
+  EXPECT_TRUE(mixed.Evaluate(x, Eigen::Vector3d::Zero(), SymmetricW(0.001, 0.01)).safe);
   ShieldParams bad = WithRecovery(RecoverySets::kFeedback);
   bad.recovery_sets = static_cast<RecoverySets>(7);
   EXPECT_THROW(bad.Validate(6, 3), std::invalid_argument);
+  bad = WithRecovery(RecoverySets::kFeedback);
+  bad.feedback_max_block_states = 4;
+  EXPECT_THROW(bad.Validate(6, 3), std::invalid_argument);
+  bad.feedback_max_block_states = 0;
+  EXPECT_THROW(bad.Validate(6, 3), std::invalid_argument);
   EXPECT_STREQ(RecoverySetsName(RecoverySets::kFeedback), "feedback");
   EXPECT_STREQ(RecoverySetsName(RecoverySets::kOpenLoop), "open_loop");
+}
+
+
+// The attitude-lag model (8-D: [x, v_x, θ], [y, v_y, φ], [z, v_z]): open-loop everywhere, or P_j where a block has
+// at most 2 states (z) and Ω_j in the 3-D blocks. Per block Ω_j ⊆ P_j, so every verdict proven open-loop is proven
+// by the mixed construction. (P_j on the 3-D blocks is not compared here: the facet-clipping sets reach the row
+// capacity at j = 10 for this model, 462 rows at j = 9, and fail closed there; README "The attitude-lag model".)
+TEST(ReachabilityShieldRecoverySets, OnTheAttitudeLagModelTheMixedConstructionProvesAtLeastOpenLoop) {
+  std::mt19937 rng(47);
+  dynamics::PredictionModelConfig lag;
+  lag.kind = dynamics::PlantModelKind::kAttitudeLag;
+  lag.attitude_time_constant_s = 0.05;
+  const dynamics::PredictionModel model(lag, dynamics::QuadrotorParams{}, 0.02);
+  const auto shield_with = [&](RecoverySets recovery) {
+    ShieldParams params = WithRecovery(recovery);
+    params.target_half_widths = model.TargetHalfWidths(params.target_half_widths);
+    params.feedback_max_block_states = 2;
+    return ReachabilityShield(model.discrete().A_d, model.discrete().B_d, params);
+  };
+  const ReachabilityShield open_loop = shield_with(RecoverySets::kOpenLoop);
+  const ReachabilityShield mixed = shield_with(RecoverySets::kFeedback);
+  const Box states(Eigen::VectorXd((Eigen::VectorXd(8) << -0.2, -0.2, 0.8, -0.3, -0.3, -0.3, -0.1, -0.1).finished()),
+                   Eigen::VectorXd((Eigen::VectorXd(8) << 0.2, 0.4, 1.2, 0.3, 0.3, 0.3, 0.1, 0.1).finished()));
+  const Box& U = open_loop.params().deviation_input_box;
+  const Box actions(U.lower() * 0.3, U.upper() * 0.3);
+  int ol_safe = 0, mixed_safe = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const Eigen::VectorXd x = UniformIn(states, rng);
+    const Eigen::VectorXd du = UniformIn(actions, rng);
+    Eigen::VectorXd lower, upper;
+    const Box W6 = SymmetricW(0.0005 + 0.0005 * (trial % 3), 0.004 + 0.004 * (trial % 4));
+    model.ExtendDisturbanceBox(W6.lower(), W6.upper(), &lower, &upper);
+    const Box W(lower, upper);
+    const SafetyVerdict ol = open_loop.Evaluate(x, du, W);
+    const SafetyVerdict mx = mixed.Evaluate(x, du, W);
+    if (ol.safe) {
+      EXPECT_TRUE(mx.safe) << "trial " << trial << ": " << mx.detail;
+    }
+    ol_safe += ol.safe;
+    mixed_safe += mx.safe;
+  }
+  EXPECT_GT(ol_safe, 10);
+  EXPECT_GE(mixed_safe, ol_safe);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 //   build/tests/shield/shield_benchmark
 #include <benchmark/benchmark.h>
 
+#include "dynamics/prediction_model.h"
 #include "shield/feedback_recoverable_sets.h"
 #include "shield/reachability_shield.h"
 #include "shield/reachable_sets.h"
@@ -86,6 +87,35 @@ BENCHMARK_CAPTURE(BM_ShieldDecisionSafe, OpenLoop, CanyonLikeParams(), false);
 BENCHMARK_CAPTURE(BM_ShieldDecisionSafe, Feedback, FeedbackCanyonLikeParams(), false);
 BENCHMARK_CAPTURE(BM_ShieldDecisionSafe, OpenLoopWChanges, CanyonLikeParams(), true);
 BENCHMARK_CAPTURE(BM_ShieldDecisionSafe, FeedbackWChanges, FeedbackCanyonLikeParams(), true);
+
+// The same decision on the attitude-lag model (dynamics::PlantModelKind::kAttitudeLag, 8-D: blocks [x, v_x, θ],
+// [y, v_y, φ], [z, v_z]), τ = 0.05 s. feedback_max_block_states = 2: the 3-D blocks use Ω_j, z uses P_j; 3: every
+// block P_j (the 3-D shapes are built once: W fixed).
+void BM_ShieldDecisionSafeLag(benchmark::State& state, int feedback_max_block_states, bool alternate_W) {
+  dynamics::PredictionModelConfig lag;
+  lag.kind = dynamics::PlantModelKind::kAttitudeLag;
+  lag.attitude_time_constant_s = 0.05;
+  const dynamics::PredictionModel model(lag, dynamics::QuadrotorParams{}, 0.02);
+  ShieldParams params = FeedbackCanyonLikeParams();
+  params.target_half_widths = model.TargetHalfWidths(params.target_half_widths);
+  params.feedback_max_block_states = feedback_max_block_states;
+  const ReachabilityShield shield(model.discrete().A_d, model.discrete().B_d, params);
+  Box W[2] = {SymmetricW(0.0005, 0.005), SymmetricW(0.0005, alternate_W ? 0.0051 : 0.005)};
+  for (Box& w : W) {
+    Eigen::VectorXd lower, upper;
+    model.ExtendDisturbanceBox(w.lower(), w.upper(), &lower, &upper);
+    w = Box(lower, upper);
+  }
+  const Eigen::VectorXd x = model.StateOf(dynamics::State(State(1.2, 0.0)), Eigen::Vector3d::Zero());
+  if (!shield.Evaluate(x, Eigen::Vector3d::Zero(), W[1]).safe) state.SkipWithError("expected a safe case");
+  int i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(shield.Evaluate(x, Eigen::Vector3d::Zero(), W[i ^= 1]));
+}
+BENCHMARK_CAPTURE(BM_ShieldDecisionSafeLag, OpenLoop3D, 2, false);
+BENCHMARK_CAPTURE(BM_ShieldDecisionSafeLag, OpenLoop3DWChanges, 2, true);
+BENCHMARK_CAPTURE(BM_ShieldDecisionSafeLag, Feedback3D, 3, false);
+// (With W changing every call, feedback on the 3-D blocks rebuilds two sets of BM_FeedbackSets3DLagAxis per
+// decision: about 2 × that figure. Not registered, to keep the benchmark's ctest run short.)
 
 // P_0..P_10 of one 3-D block [p, v, θ] with a first-order attitude lag (facet clipping, DESIGN §3's 9-D model).
 void BM_FeedbackSets3DLagAxis(benchmark::State& state) {

@@ -38,6 +38,7 @@
 #include "config/scenario_loader.h"
 #include "control/lqr_backup_controller.h"
 #include "dynamics/linear_model.h"
+#include "dynamics/prediction_model.h"
 #include "learning/disturbance_learning_unit.h"
 #include "learning/learning_controller.h"
 #include "shield/action_replacement.h"
@@ -167,10 +168,10 @@ std::vector<std::uint64_t> Seeds(std::uint64_t first, int count) {
 
 /// The LQR tracking a goal that moves at most speed_mps towards the plan's goal in x and y (with
 /// the matching goal velocity), so that a goal step becomes a ramp; z and the plan are unchanged.
-sim::Controller MakeRampedGoalLqr(const control::LqrBackupController& lqr, double speed_mps,
-                                  double dt_s) {
+sim::Controller MakeRampedGoalLqr(const control::LqrBackupController& lqr, const dynamics::PredictionModel& model,
+                                  double speed_mps, double dt_s) {
   auto goal = std::make_shared<std::optional<dynamics::State>>();
-  return [lqr, speed_mps, dt_s, goal](const sim::Measurement& m, const mission::PlanStep& plan) {
+  return [lqr, model, speed_mps, dt_s, goal](const sim::Measurement& m, const mission::PlanStep& plan) {
     if (!goal->has_value()) *goal = plan.goal;
     dynamics::State& g = **goal;
     const Eigen::Vector2d to_goal = plan.goal.head<2>() - g.head<2>();
@@ -181,7 +182,8 @@ sim::Controller MakeRampedGoalLqr(const control::LqrBackupController& lqr, doubl
     g.segment<2>(3) = move / dt_s;
     g(2) = plan.goal(2);
     g(5) = plan.goal(5);
-    return lqr.Command(m.state, g);
+    return lqr.Command(model.StateOf(m.state, Eigen::Vector3d(m.attitude_rad(0), m.attitude_rad(1), 0.0)),
+                       model.GoalOf(g));
   };
 }
 
@@ -214,16 +216,15 @@ BudgetResult RunBudget(const config::Scenario& scenario, const BudgetVariant& va
   setup.envelope.reset();
   if (variant.modify) variant.modify(&setup);
   const sim::CanyonRegions& regions = setup.sim.world.regions();
-  const dynamics::DiscreteLinearModel model =
-      dynamics::DiscretizeHoverModel(setup.sim.quadrotor, setup.sim.control_period_s);
-  const control::LqrBackupController lqr(model, setup.sim.quadrotor, setup.lqr);
+  const dynamics::PredictionModel prediction(setup.prediction_model, setup.sim.quadrotor, setup.sim.control_period_s);
+  const control::LqrBackupController lqr(prediction.discrete(), setup.sim.quadrotor, setup.lqr);
   BudgetResult result;
   double w_squares[2] = {0, 0}, residual_squares[2] = {0, 0}, w_sums[2] = {0, 0};
   double max_abs[2] = {0, 0};
   for (std::uint64_t seed : seeds) {
     const sim::Controller controller =
-        variant.ramp_goals ? MakeRampedGoalLqr(lqr, 0.05, setup.sim.control_period_s)
-                           : sim::MakeLqrController(lqr);
+        variant.ramp_goals ? MakeRampedGoalLqr(lqr, prediction, 0.05, setup.sim.control_period_s)
+                           : sim::MakeLqrController(lqr, prediction);
     int since_goal = 0;
     Eigen::Vector2d attitude = Eigen::Vector2d::Zero();
     const sim::FlightSummary summary =

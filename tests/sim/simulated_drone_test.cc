@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -10,6 +11,7 @@
 
 #include "config/scenario_loader.h"
 #include "dynamics/linear_model.h"
+#include "dynamics/prediction_model.h"
 
 namespace skyshield::sim {
 namespace {
@@ -261,6 +263,35 @@ TEST(SimulatedDroneTest, GroundEffectPushesUpNearTheFloor) {
       c.quadrotor.gravity_mps2 * (1.0 / (1.0 - std::pow(R / (4.0 * 0.1), 2)) - 1.0);
   EXPECT_NEAR(drone.truth().disturbance_accel_mps2(2), expected, 1e-3 * expected);
   EXPECT_GT(drone.truth().state(5), 0.0);
+}
+
+
+// The attitude-lag prediction model (dynamics/prediction_model.h) with the simulator's τ explains the horizontal
+// response to tilt steps that the paper's model misses: on the true states in calm air, its per-step velocity
+// residual is a small fraction of the paper model's (what is left is the small-angle nonlinearity).
+TEST(SimulatedDroneTest, TheAttitudeLagModelExplainsTheTiltResponse) {
+  SimConfig c = CalmConfig();
+  dynamics::PredictionModelConfig lag;
+  lag.kind = dynamics::PlantModelKind::kAttitudeLag;
+  lag.attitude_time_constant_s = c.drone.attitude_time_constant_s;
+  const dynamics::PredictionModel model(lag, c.quadrotor, c.control_period_s);
+  SimulatedDrone drone(c, Eigen::Vector3d(0.0, 0.0, 1.0), 1);
+  const auto model_state = [&](const Truth& t) {
+    return model.StateOf(t.state, Eigen::Vector3d(t.attitude_rad(0), t.attitude_rad(1), 0.0));
+  };
+  double paper_max = 0.0, lag_max = 0.0;
+  for (int k = 0; k < 100; ++k) {
+    const double tilt = (k / 5) % 2 == 0 ? 0.05 : -0.05;
+    const dynamics::Input u(c.quadrotor.HoverThrustN(), -0.6 * tilt, tilt);
+    const Eigen::VectorXd before = model_state(drone.truth());
+    drone.Step(u);
+    const Eigen::VectorXd w = model.Disturbance(before, u - c.quadrotor.HoverInput(), model_state(drone.truth()));
+    paper_max = std::max(paper_max, drone.truth().model_disturbance.segment<2>(3).cwiseAbs().maxCoeff());
+    lag_max = std::max(lag_max, w.segment<2>(3).cwiseAbs().maxCoeff());
+    EXPECT_LT(w.tail<2>().cwiseAbs().maxCoeff(), 1e-8);  // the sim's attitude is the lag (RK4 substeps)
+  }
+  EXPECT_GT(paper_max, 5e-3);
+  EXPECT_LT(lag_max, 0.02 * paper_max);
 }
 
 }  // namespace
