@@ -111,9 +111,11 @@ LqrBackupController::LqrBackupController(const dynamics::DiscreteLinearModel& mo
   params_.Validate();
   weights.Validate();
 
-  // The paper state's weights; the attitude states of the lag model (DESIGN §3) by Bryson's rule with the whole
-  // tilt range as their largest deviation.
-  Eigen::VectorXd q = Eigen::VectorXd::Constant(n, 1.0 / (params_.max_tilt_rad * params_.max_tilt_rad));
+  // The paper state's weights; none on the attitude states of the lag model (DESIGN §3): the attitude is the means
+  // of moving, not an objective, and the input weight already limits the tilt. (Measured with Q_θθ = 1/max_tilt²,
+  // Bryson's rule with the whole tilt range: tracking RMS 3.0 cm against 2.6 cm with 0 on the seed-1 canyon LQR
+  // flight, and one collision in the ten envelope-calibration flights; README "The attitude-lag model".)
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(n);
   q.head<6>() = weights.q_diag;
   const Eigen::MatrixXd Q = q.asDiagonal();
   const Eigen::MatrixXd R = weights.r_diag.asDiagonal();

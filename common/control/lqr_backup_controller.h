@@ -55,8 +55,8 @@ struct LqrWeights {
 class LqrBackupController {
  public:
   /// @param model discrete drone model, A_d 6 × 6 and B_d 6 × 3 (paper §IV-A), or 8 × 8 and 8 × 3 (the attitude-lag
-  ///        model, dynamics::PlantModelKind::kAttitudeLag; its two attitude states get Q_ii = 1/max_tilt², Bryson's
-  ///        rule with the whole tilt range); dt_s is not used.
+  ///        model, dynamics::PlantModelKind::kAttitudeLag; its two attitude states get no weight, Q_ii = 0: the
+  ///        detectable attitude modes are stable, so the DARE has its stabilizing solution); dt_s is not used.
   /// @param params the input box U and hover input.
   /// @param weights LQR weights.
   /// @throws std::invalid_argument if model.A_d is not 6 × 6 or 8 × 8, or model.B_d is not n × 3.

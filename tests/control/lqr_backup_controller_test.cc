@@ -309,18 +309,16 @@ TEST(LqrBackupControllerTest, OnTheAttitudeLagModelTheLoopIsStableAndTendsToTheP
   lag.attitude_time_constant_s = 0.08;
   const dynamics::PredictionModel slower(lag, p, kDt);
   EXPECT_LT((slower.discrete().A_d - slower.discrete().B_d * c.gain()).eigenvalues().cwiseAbs().maxCoeff(), 1.0);
-  // A fast lag: the attitude then equals the previous command (θ_{t+1} = θ_c,t), so its weight q_θ = 1/max_tilt²
-  // acts as extra input weight on roll and pitch, and the gain on [p; v] approaches the paper model's LQR with
-  // R + diag(0, q_θ, q_θ).
+  // A fast lag: with no weight on the attitude states, the gain on [p; v] tends to the paper model's LQR, and the
+  // gain on the attitude vanishes.
   lag.attitude_time_constant_s = 1e-4;
   const dynamics::PredictionModel fast(lag, p, kDt);
   const LqrBackupController c_fast(fast.discrete(), p, LqrWeights::Default(p));
-  LqrWeights shifted = LqrWeights::Default(p);
-  shifted.r_diag(dynamics::kRollIndex) += 1.0 / (p.max_tilt_rad * p.max_tilt_rad);
-  shifted.r_diag(dynamics::kPitchIndex) += 1.0 / (p.max_tilt_rad * p.max_tilt_rad);
-  const Eigen::MatrixXd K6 = LqrBackupController(dynamics::DiscretizeHoverModel(p, kDt), p, shifted).gain();
+  const Eigen::MatrixXd K6 = DefaultController(p).gain();
   EXPECT_LT((c_fast.gain().leftCols<6>() - K6).cwiseAbs().maxCoeff(), 1e-2 * K6.cwiseAbs().maxCoeff());
-  EXPECT_GT((c_fast.gain().leftCols<6>() - DefaultController(p).gain()).cwiseAbs().maxCoeff(), 0.1);
+  EXPECT_LT(c_fast.gain().rightCols<2>().cwiseAbs().maxCoeff(), 1e-2);
+  // With τ = 0.05 s the gain feeds back the attitude reached.
+  EXPECT_GT(std::abs(c.gain()(dynamics::kPitchIndex, dynamics::kLagPitchStateIndex)), 0.1);
   // The 8-D controller wants 8-D states.
   const State x = State::Zero();
   EXPECT_THROW(c.Command(x, x), std::invalid_argument);
