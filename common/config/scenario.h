@@ -26,13 +26,23 @@ enum class ShieldMode {
   kRestrictive,  ///< the paper's baseline: always the worst-case envelope
   kLearned,      ///< DLU bounds (worst case during warm-up)
   kFixedBox,     ///< one state-independent box calibrated to a target verdict validity (Scenario::fixed_box)
+  /// DLU bounds with dlu.bound_rule = CALIBRATED (adaptive conformal, dlu.validity_calibration) whatever the
+  /// scenario's dlu.bound_rule says; the verifier and the policy treat it as kLearned.
+  kLearnedCalibrated,
 };
 
-/// "restrictive", "learned" or "fixed_box". With ParseShieldMode, the one conversion between a mode and its
-/// text (JSON, command lines, file names).
+/// "restrictive", "learned", "fixed_box" or "learned_calibrated". With ParseShieldMode, the one conversion
+/// between a mode and its text (JSON, command lines, file names).
 const char* ShieldModeName(ShieldMode mode);
-/// The mode named "restrictive", "learned" or "fixed_box"; std::nullopt for any other text.
+/// The mode named by ShieldModeName; std::nullopt for any other text.
 std::optional<ShieldMode> ParseShieldMode(const std::string& name);
+/// Every mode's name, in the order of the enum (for command-line checks and messages).
+const std::vector<std::string>& ShieldModeNames();
+/// The mode for people (report tables, figure legends, the page): "restrictive", "learned", "fixed box",
+/// "learned, calibrated".
+const char* ShieldModeLabel(ShieldMode mode);
+/// kLearned or kLearnedCalibrated: the DLU's learned bounds are published (its bound rule applies).
+bool IsLearnedMode(ShieldMode mode);
 
 struct ScenarioSeeds {
   std::uint64_t simulation = 1;
@@ -41,7 +51,9 @@ struct ScenarioSeeds {
 };
 
 struct ExperimentConfig {
-  std::vector<ShieldMode> modes = {ShieldMode::kRestrictive, ShieldMode::kLearned};
+  /// The loader's default when the scenario lists none: restrictive, fixed_box (only if the scenario has a
+  /// fixed_box), learned, learned_calibrated.
+  std::vector<ShieldMode> modes = {ShieldMode::kRestrictive, ShieldMode::kLearned, ShieldMode::kLearnedCalibrated};
   /// Flight i of a mode uses the simulation seed seeds.simulation + i.
   int flights_per_mode = 5;
 };
@@ -95,7 +107,8 @@ struct Scenario {
   /// The in-process flight of the scenario (sim/closed_loop_flight.h), with the envelope to check
   /// (none if has_worst_case_envelope is false).
   sim::FlightSetup MakeFlightSetup() const;
-  /// `dlu` with restrictive set for `mode`.
+  /// `dlu` with restrictive set for `mode`, and bound_rule = CALIBRATED for kLearnedCalibrated (every other mode
+  /// keeps dlu.bound_rule).
   learning::DluConfig DluConfigFor(ShieldMode mode) const;
   /// The fixed box, for a run in `mode` (only kFixedBox needs one).
   /// @throws util::InputError naming the field `fixed_box` if mode is kFixedBox and there is none.

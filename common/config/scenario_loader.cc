@@ -661,9 +661,12 @@ ShieldMode ReadMode(int value, const std::string& path) {
       return ShieldMode::kLearned;
     case proto::SHIELD_MODE_FIXED_BOX:
       return ShieldMode::kFixedBox;
+    case proto::SHIELD_MODE_LEARNED_CALIBRATED:
+      return ShieldMode::kLearnedCalibrated;
     default:
       throw InputError(path, value == proto::SHIELD_MODE_UNSPECIFIED
-                                 ? "missing: SHIELD_MODE_RESTRICTIVE, SHIELD_MODE_LEARNED or SHIELD_MODE_FIXED_BOX"
+                                 ? "missing: SHIELD_MODE_RESTRICTIVE, SHIELD_MODE_LEARNED, SHIELD_MODE_FIXED_BOX or "
+                                   "SHIELD_MODE_LEARNED_CALIBRATED"
                                  : "unknown mode " + std::to_string(value));
   }
 }
@@ -747,6 +750,7 @@ const char* ShieldModeName(ShieldMode mode) {
     case ShieldMode::kRestrictive: return "restrictive";
     case ShieldMode::kLearned: return "learned";
     case ShieldMode::kFixedBox: return "fixed_box";
+    case ShieldMode::kLearnedCalibrated: return "learned_calibrated";
   }
   return "learned";
 }
@@ -755,8 +759,28 @@ std::optional<ShieldMode> ParseShieldMode(const std::string& name) {
   if (name == "restrictive") return ShieldMode::kRestrictive;
   if (name == "learned") return ShieldMode::kLearned;
   if (name == "fixed_box") return ShieldMode::kFixedBox;
+  if (name == "learned_calibrated") return ShieldMode::kLearnedCalibrated;
   return std::nullopt;
 }
+
+const std::vector<std::string>& ShieldModeNames() {
+  static const std::vector<std::string> names = {
+      ShieldModeName(ShieldMode::kRestrictive), ShieldModeName(ShieldMode::kLearned),
+      ShieldModeName(ShieldMode::kFixedBox), ShieldModeName(ShieldMode::kLearnedCalibrated)};
+  return names;
+}
+
+const char* ShieldModeLabel(ShieldMode mode) {
+  switch (mode) {
+    case ShieldMode::kRestrictive: return "restrictive";
+    case ShieldMode::kLearned: return "learned";
+    case ShieldMode::kFixedBox: return "fixed box";
+    case ShieldMode::kLearnedCalibrated: return "learned, calibrated";
+  }
+  return "learned";
+}
+
+bool IsLearnedMode(ShieldMode mode) { return mode == ShieldMode::kLearned || mode == ShieldMode::kLearnedCalibrated; }
 
 void Scenario::RequireFixedBoxFor(ShieldMode m) const {
   if (m == ShieldMode::kFixedBox && !fixed_box) {
@@ -779,6 +803,7 @@ sim::FlightSetup Scenario::MakeFlightSetup() const {
 learning::DluConfig Scenario::DluConfigFor(ShieldMode m) const {
   learning::DluConfig c = dlu;
   c.restrictive = m == ShieldMode::kRestrictive;
+  if (m == ShieldMode::kLearnedCalibrated) c.bound_rule = learning::BoundRule::kCalibrated;
   return c;
 }
 
@@ -873,6 +898,11 @@ Scenario ScenarioFromProto(const proto::Scenario& s, bool require_envelope) {
                          out.sim.world.walls()[clearance.nearest_wall].name + "'");
   }
 
+  // The default experiment: every mode the scenario can fly (fixed_box only with a fixed box), paired seeds.
+  out.experiment.modes = {ShieldMode::kRestrictive};
+  if (out.fixed_box) out.experiment.modes.push_back(ShieldMode::kFixedBox);
+  out.experiment.modes.push_back(ShieldMode::kLearned);
+  out.experiment.modes.push_back(ShieldMode::kLearnedCalibrated);
   if (s.has_experiment()) {
     const auto& e = s.experiment();
     if (e.modes_size() > 0) {

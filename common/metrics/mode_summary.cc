@@ -15,7 +15,7 @@ ModeSummary SummarizeMode(config::ShieldMode mode, const std::vector<const Fligh
   if (flights.empty()) throw std::invalid_argument(std::string("SummarizeMode: no flights for mode '") + config::ShieldModeName(mode) + "'");
   ModeSummary s;
   s.mode = mode;
-  if (mode == config::ShieldMode::kLearned) s.bound_rule = bound_rule;
+  if (config::IsLearnedMode(mode)) s.bound_rule = bound_rule;
   s.min_clearance_m = std::numeric_limits<double>::infinity();
   std::vector<double> verify, latency;
   int64_t safe = 0;

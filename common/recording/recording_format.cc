@@ -54,6 +54,7 @@ const char* ShieldModeName(proto::ShieldMode mode) {
     case proto::SHIELD_MODE_LEARNED: return "learned";
     case proto::SHIELD_MODE_RESTRICTIVE: return "restrictive";
     case proto::SHIELD_MODE_FIXED_BOX: return "fixed_box";
+    case proto::SHIELD_MODE_LEARNED_CALIBRATED: return "learned_calibrated";
     default: return "unspecified";
   }
 }
@@ -62,7 +63,9 @@ proto::ShieldMode ShieldModeFromName(const std::string& name) {
   if (name == "learned") return proto::SHIELD_MODE_LEARNED;
   if (name == "restrictive") return proto::SHIELD_MODE_RESTRICTIVE;
   if (name == "fixed_box") return proto::SHIELD_MODE_FIXED_BOX;
-  throw std::invalid_argument("unknown shield mode '" + name + "' (expected learned, restrictive or fixed_box)");
+  if (name == "learned_calibrated") return proto::SHIELD_MODE_LEARNED_CALIBRATED;
+  throw std::invalid_argument("unknown shield mode '" + name +
+                              "' (expected learned, restrictive, fixed_box or learned_calibrated)");
 }
 
 }  // namespace skyshield::recording

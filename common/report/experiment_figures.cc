@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "plot/color.h"
@@ -21,10 +22,11 @@ using metrics::SafeRatioGrid;
 using metrics::XyRegion;
 
 plot::Color ModeColor(config::ShieldMode mode, int shade) {
-  // Restrictive in oranges, learned in blues, fixed box in greens; later flights lighter.
-  const plot::Color base = mode == config::ShieldMode::kRestrictive ? plot::Rgb(230, 120, 20)
-                           : mode == config::ShieldMode::kFixedBox  ? plot::Rgb(40, 150, 70)
-                                                                    : plot::Rgb(31, 100, 180);
+  // Restrictive in oranges, learned in blues, fixed box in greens, learned calibrated in purples; later flights lighter.
+  const plot::Color base = mode == config::ShieldMode::kRestrictive          ? plot::Rgb(230, 120, 20)
+                           : mode == config::ShieldMode::kFixedBox           ? plot::Rgb(40, 150, 70)
+                           : mode == config::ShieldMode::kLearnedCalibrated ? plot::Rgb(130, 60, 160)
+                                                                             : plot::Rgb(31, 100, 180);
   const double lighten = std::min(0.6, 0.12 * shade);
   return plot::Color{base.r + (1 - base.r) * lighten, base.g + (1 - base.g) * lighten, base.b + (1 - base.b) * lighten, 1.0};
 }
@@ -126,7 +128,7 @@ void DrawSafeRatioHeatmap(const metrics::ModeSummary& mode, const config::Scenar
   }
   const double pad = 0.05;
   plot::Figure figure(1500, 950, 1, 2);
-  figure.SetTitle(std::string(config::ShieldModeName(mode.mode)) + " shield: safe verdicts / all verdicts per 2 cm cell, " + std::to_string(mode.flights) +
+  figure.SetTitle(std::string(config::ShieldModeLabel(mode.mode)) + " shield: safe verdicts / all verdicts per 2 cm cell, " + std::to_string(mode.flights) +
                   " flight(s); canyon safe ratio " + FormatPercent(mode.canyon.mean_ratio) + " over " +
                   std::to_string(mode.canyon.nonempty_cells) + " cells");
   struct Panel {
@@ -201,7 +203,7 @@ void DrawFlightTimeSeries(const FlightTrace& trace, const metrics::FlightRun& ru
     if (rt >= zoom_start && rt <= zoom_end) zoom_replaced_t.push_back(rt);
   }
   plot::Figure figure(1600, 1400, 4, 1);
-  figure.SetTitle(std::string(config::ShieldModeName(run.mode)) + " flight " + std::to_string(run.index + 1) + " (seed " + std::to_string(run.seed) + ")");
+  figure.SetTitle(std::string(config::ShieldModeLabel(run.mode)) + " flight " + std::to_string(run.index + 1) + " (seed " + std::to_string(run.seed) + ")");
   plot::Axes& py = figure.At(0, 0);
   py.SetTitle("position along the canyon; red: the shield replaced the learner's action");
   py.SetYLabel("y [m]");
@@ -256,12 +258,63 @@ void DrawTrainingFigure(const std::vector<const FlightAnalysis*>& flights, const
   steps.SetXLabel("simulated time [s]");
   for (const FlightAnalysis* f : flights) {
     const plot::Color color = ModeColor(f->run.mode, f->run.index);
-    const std::string label = std::string(config::ShieldModeName(f->run.mode)) + " " + std::to_string(f->run.index + 1);
+    const std::string label = std::string(config::ShieldModeLabel(f->run.mode)) + " " + std::to_string(f->run.index + 1);
     loss.Line(f->training_loss.t_s, MovingMean(f->training_loss.value, 25), plot::LineStyle{color, 1.2, {}}, label);
     steps.Line(f->training_steps_over_time.t_s, f->training_steps_over_time.value, plot::LineStyle{color, 1.5, {}}, label);
   }
   loss.SetLegend(true);
   steps.SetLegend(true);
+  Write(figure, stem);
+}
+
+void DrawPriceOfHonestyFigure(const nlohmann::json& points, const std::vector<metrics::ModeSummary>& modes, const std::string& stem) {
+  plot::Figure figure(1400, 950, 1, 1);
+  plot::Axes& axes = figure.At(0, 0);
+  int undrawn = 0;
+  struct Family {
+    const char* rule;
+    const char* label;
+    plot::Color color;
+    plot::MarkerShape shape;
+  };
+  const Family families[] = {{"fixed_box", "fixed box, s × worst-case envelope (re-decided)", plot::Rgb(40, 150, 70), plot::MarkerShape::kSquare},
+                             {"dlu_k", "DLU μ̂ ± kσ̂ (re-decided)", plot::Rgb(31, 100, 180), plot::MarkerShape::kCircle}};
+  for (const Family& family : families) {
+    std::vector<double> x, y;
+    std::vector<std::string> labels;
+    for (const nlohmann::json& p : points) {
+      if (p.at("rule").get<std::string>() != family.rule) continue;
+      if (p.at("verdict_validity").is_null() || p.at("canyon_safe_ratio").is_null()) {
+        ++undrawn;
+        continue;
+      }
+      x.push_back(100.0 * p.at("verdict_validity").get<double>());
+      y.push_back(100.0 * p.at("canyon_safe_ratio").get<double>());
+      char buf[32];
+      std::snprintf(buf, sizeof buf, family.rule == std::string("fixed_box") ? "s=%g" : "k=%g", p.at("parameter").get<double>());
+      labels.push_back(buf);
+    }
+    if (x.empty()) continue;
+    axes.Line(x, y, plot::LineStyle{family.color, 1.5, {}}, family.label);
+    axes.Markers(x, y, plot::MarkerStyle{family.color, family.shape, 6.0});
+    for (size_t i = 0; i < x.size(); ++i) axes.Text(x[i] + 0.8, y[i] + 1.5, labels[i], family.color, 12);
+  }
+  for (const metrics::ModeSummary& m : modes) {
+    const double validity = m.validity.whole_flight.Validity(), ratio = m.canyon.mean_ratio;
+    if (!std::isfinite(validity) || !std::isfinite(ratio)) {
+      ++undrawn;
+      continue;
+    }
+    axes.Markers({100.0 * validity}, {100.0 * ratio}, plot::MarkerStyle{ModeColor(m.mode, 0), plot::MarkerShape::kCross, 12.0},
+                 std::string("mode ") + config::ShieldModeLabel(m.mode) + " (flown)");
+  }
+  figure.SetTitle("Price of honesty: the learned flights re-decided under other bound rules; " + std::to_string(undrawn) +
+                  " rule(s) or mode(s) without a safe verdict (validity undefined) not drawn");
+  axes.SetXLabel("verdict validity of the safe verdicts, whole flights [%]");
+  axes.SetYLabel("canyon safe ratio [%]");
+  axes.SetXRange(0.0, 100.0);
+  axes.SetYRange(0.0, 105.0);
+  axes.SetLegend(true);
   Write(figure, stem);
 }
 

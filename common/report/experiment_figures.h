@@ -4,6 +4,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <nlohmann/json.hpp>
 
 #include "config/scenario.h"
 #include "metrics/flight_analysis.h"
@@ -33,6 +34,13 @@ void DrawFlightTimeSeries(const metrics::FlightTrace& trace, const metrics::Flig
 /// simulated time, one line per flight.
 /// @throws std::runtime_error if a file cannot be written.
 void DrawTrainingFigure(const std::vector<const metrics::FlightAnalysis*>& flights, const std::string& stem);
+
+/// The price of honesty: canyon safe ratio against verdict validity, one line per rule family (fixed box s ×
+/// envelope, DLU μ̂ ± kσ̂) through `points` (summary.json "price_of_honesty", PriceOfHonestyToJson), each point
+/// labelled with its parameter, and each mode's own measured point (ModeSummary: canyon safe ratio, whole-flight
+/// verdict validity) marked. Points without a safe verdict (validity undefined) are not drawn; the title says how many.
+/// @throws std::runtime_error if a file cannot be written.
+void DrawPriceOfHonestyFigure(const nlohmann::json& points, const std::vector<metrics::ModeSummary>& modes, const std::string& stem);
 
 /// Footprint centres for the heatmap: the measured xy of `trace` each time it has advanced `every_m` further in y
 /// while airborne between the canyon's entrance and exit.

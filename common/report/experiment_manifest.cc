@@ -33,7 +33,7 @@ std::string RequireRelativePath(const nlohmann::json& object, const char* key, c
 
 const std::vector<config::ShieldMode>& ExperimentModes() {
   static const std::vector<config::ShieldMode> modes = {config::ShieldMode::kRestrictive, config::ShieldMode::kFixedBox,
-                                                        config::ShieldMode::kLearned};
+                                                        config::ShieldMode::kLearned, config::ShieldMode::kLearnedCalibrated};
   return modes;
 }
 
@@ -75,7 +75,7 @@ ExperimentManifest ManifestFromJson(const nlohmann::json& json) {
     metrics::FlightRun run;
     const std::string mode = RequireString(f, "mode", path);
     const std::optional<config::ShieldMode> parsed = config::ParseShieldMode(mode);
-    if (!parsed) throw util::InputError(util::JoinPath(path, "mode"), "must be restrictive, fixed_box or learned, got '" + mode + "'");
+    if (!parsed) throw util::InputError(util::JoinPath(path, "mode"), "must be restrictive, fixed_box, learned or learned_calibrated, got '" + mode + "'");
     run.mode = *parsed;
     run.index = static_cast<int>(util::RequireIntegerInRange(util::RequireMember(f, "index", path), 0, 100000, util::JoinPath(path, "index")));
     const nlohmann::json& seed = util::RequireMember(f, "seed", path);

@@ -1,6 +1,7 @@
 #include "report/experiment_page.h"
 
 #include <algorithm>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -38,7 +39,13 @@ std::string HtmlEscape(const std::string& text) {
 
 namespace {
 
-/// The modes of summary.json in report order (restrictive, fixed_box, learned), not the JSON object's alphabetical one;
+/// The mode's label (config::ShieldModeLabel) for a name of summary.json; the name itself if it is no mode.
+std::string Label(const std::string& mode) {
+  const std::optional<config::ShieldMode> parsed = config::ParseShieldMode(mode);
+  return parsed ? config::ShieldModeLabel(*parsed) : mode;
+}
+
+/// The modes of summary.json in report order (restrictive, fixed_box, learned, learned_calibrated), not the JSON object's alphabetical one;
 /// modes the experiment does not know follow.
 std::vector<std::string> ReportOrder(const nlohmann::json& modes) {
   std::vector<std::string> order;
@@ -79,14 +86,14 @@ void WriteModeTable(std::ostream& html, const nlohmann::json& summary, const std
   const nlohmann::json& paper = summary.at("comparison").at("paper_canyon_safe_ratio");
   const bool papers_canyon = IsThePapersCanyon(summary);
   html << "<h2>Summary per mode</h2>\n<table>\n<tr><th>measure</th>";
-  for (const std::string& mode : order) html << "<th>" << HtmlEscape(mode) << "</th>";
+  for (const std::string& mode : order) html << "<th>" << HtmlEscape(Label(mode)) << "</th>";
   html << "</tr>\n";
   const auto row = [&](const std::string& name, auto cell) {
     html << "<tr><td>" << name << "</td>";
     for (const std::string& mode : order) html << "<td>" << cell(mode, modes.at(mode)) << "</td>";
     html << "</tr>\n";
   };
-  row("bounds (the learned mode's bound rule)", [](const std::string& mode, const nlohmann::json& m) {
+  row("bounds (the learned modes' bound rule)", [](const std::string& mode, const nlohmann::json& m) {
     if (!m.at("bound_rule").is_null()) return HtmlEscape(m.at("bound_rule").get<std::string>());
     return mode == config::ShieldModeName(config::ShieldMode::kFixedBox) ? std::string("fixed box (scenario fixed_box)")
                                                                           : std::string("worst case");
@@ -152,6 +159,18 @@ void WriteModeTable(std::ostream& html, const nlohmann::json& summary, const std
     html << " Learned over fixed box (the same stated verdict validity): "
          << FormatNumber(summary.at("comparison").at("learned_over_fixed_box"), "%.2f×") << ".";
   }
+  // Every other mode against both baselines.
+  const nlohmann::json& comparison = summary.at("comparison");
+  for (const std::string& mode : order) {
+    if (mode == "restrictive" || mode == "learned" || mode == "fixed_box") continue;
+    if (comparison.contains("over_restrictive") && comparison.at("over_restrictive").contains(mode)) {
+      html << " " << HtmlEscape(Label(mode)) << " over restrictive: " << FormatNumber(comparison.at("over_restrictive").at(mode), "%.2f×");
+      if (modes.contains("fixed_box") && comparison.contains("over_fixed_box") && comparison.at("over_fixed_box").contains(mode)) {
+        html << ", over fixed box: " << FormatNumber(comparison.at("over_fixed_box").at(mode), "%.2f×");
+      }
+      html << ".";
+    }
+  }
   if (ratio.is_null()) {
     html << " It is n/a because the restrictive ratio is 0 or missing (no restrictive flight, or none of its "
             "verdicts inside the evaluation region): the quotient is undefined.";
@@ -176,7 +195,7 @@ void WriteSummaryFigures(std::ostream& html, const nlohmann::json& summary, cons
   html << "<h2>Safe ratio per 2 cm cell (paper Figs. 4–5)</h2>\n";
   for (const std::string& mode : order) {
     if (!figures.at("heatmaps").contains(mode)) continue;
-    Figure(html, figures.at("heatmaps").at(mode).get<std::string>(), mode + ": safe verdicts / all verdicts per cell, all flights");
+    Figure(html, figures.at("heatmaps").at(mode).get<std::string>(), Label(mode) + ": safe verdicts / all verdicts per cell, all flights");
   }
   html << "<h2>Training</h2>\n";
   Figure(html, figures.at("training").get<std::string>(), "policy loss and training steps received, per flight");
@@ -205,6 +224,32 @@ void WriteFlightRow(std::ostream& html, const nlohmann::json& f) {
        << "</a>" << flags << "</td></tr>\n";
 }
 
+/// The price of honesty: the learned flights re-decided under other bound rules (summary.json "price_of_honesty").
+void WritePriceOfHonesty(std::ostream& html, const nlohmann::json& summary) {
+  if (!summary.contains("price_of_honesty") || summary.at("price_of_honesty").empty()) return;
+  const nlohmann::json& source = summary.at("price_of_honesty_source");
+  html << "<h2>The price of honesty</h2>\n<p>The " << source.at("flights").get<int>() << " "
+       << HtmlEscape(source.at("mode").get<std::string>())
+       << " flight(s) re-decided offline by the shield under other bound rules: the states are the recorded ones, only the "
+          "verdicts change. A rule's verdict validity is that of its own safe verdicts (their next N measured w in the "
+          "rule's box). DLU k = 3 re-makes the paper rule's verdicts (its agreement with the recorded ones is listed).</p>\n";
+  html << "<table>\n<tr><th>rule</th><th>canyon safe ratio</th><th>verdict validity (whole / open space / narrow part)</th>"
+       << "<th>safe verdicts</th><th>decided</th><th>agree with recorded</th></tr>\n";
+  for (const nlohmann::json& p : summary.at("price_of_honesty")) {
+    html << "<tr><td>" << HtmlEscape(p.at("label").get<std::string>()) << "</td><td>" << FormatPercent(p.at("canyon_safe_ratio"))
+         << "</td><td>" << FormatPercent(p.at("verdict_validity")) << " / " << FormatPercent(p.at("verdict_validity_open_space"))
+         << " / " << FormatPercent(p.at("verdict_validity_narrow_part")) << "</td><td>" << p.at("safe_verdicts").get<long long>()
+         << "</td><td>" << p.at("decided_safe_verdicts").get<long long>() << "</td><td>" << FormatPercent(p.at("agree_with_recorded"))
+         << "</td></tr>\n";
+  }
+  html << "</table>\n";
+  const nlohmann::json& figures = summary.at("figures");
+  if (figures.contains("price_of_honesty")) {
+    Figure(html, figures.at("price_of_honesty").get<std::string>(),
+           "canyon safe ratio against verdict validity per rule, with each mode's own measured point");
+  }
+}
+
 /// The per-flight table.
 void WriteFlightTable(std::ostream& html, const nlohmann::json& summary) {
   html << "<h2>Flights</h2>\n<table>\n<tr><th>flight</th><th>seed</th><th>completed</th><th>collided</th>"
@@ -220,7 +265,7 @@ void WriteFlightFigures(std::ostream& html, const nlohmann::json& summary) {
   html << "<h2>Time series per flight (paper Fig. 3)</h2>\n";
   for (const nlohmann::json& f : figures.at("flights")) {
     Figure(html, f.at("stem").get<std::string>(),
-           f.at("mode").get<std::string>() + " flight " + std::to_string(f.at("index").get<int>() + 1) + ", seed " +
+           Label(f.at("mode").get<std::string>()) + " flight " + std::to_string(f.at("index").get<int>() + 1) + ", seed " +
                std::to_string(f.at("seed").get<unsigned long long>()));
   }
 }
@@ -233,6 +278,7 @@ std::string RenderExperimentPage(const nlohmann::json& summary) {
   const std::vector<std::string> order = ReportOrder(summary.at("modes"));
   WriteModeTable(html, summary, order);
   WriteSummaryFigures(html, summary, order);
+  WritePriceOfHonesty(html, summary);
   WriteFlightTable(html, summary);
   WriteFlightFigures(html, summary);
   html << "</body>\n</html>\n";

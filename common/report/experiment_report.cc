@@ -1,5 +1,6 @@
 #include "report/experiment_report.h"
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,7 @@
 #include "report/experiment_figures.h"
 #include "report/experiment_manifest.h"
 #include "report/experiment_page.h"
+#include "report/price_of_honesty.h"
 #include "report/summary_json.h"
 
 namespace skyshield::report {
@@ -78,9 +80,11 @@ std::string LoadFlight(const RunInputs& in, const FlightRun& run, const Recordin
 /// Analyses every flight of the manifest, one at a time (a full canyon flight is ~15,000 steps), and draws its
 /// time series. Usable flights first (manifest order), then the others. `footprints` receives the footprint
 /// centres of each mode's first usable flight.
+/// The learned mode's usable flights are also re-decided under the price of honesty's rules (`price`, `seconds`
+/// its wall time).
 std::vector<ReportedFlight> AnalyzeFlights(const RunInputs& in, const RecordingLoader& load,
                                            std::map<config::ShieldMode, std::vector<Eigen::Vector2d>>& footprints,
-                                           Outputs& out) {
+                                           Outputs& out, PriceOfHonesty& price, double& seconds) {
   std::vector<ReportedFlight> usable, unusable;
   for (const FlightRun& run : in.manifest.flights) {
     metrics::LoadedRecording loaded;
@@ -99,6 +103,11 @@ std::vector<ReportedFlight> AnalyzeFlights(const RunInputs& in, const RecordingL
     const std::string mode = config::ShieldModeName(run.mode);
     const std::string stem = "figures/flight_" + mode + "_" + std::to_string(run.index + 1);
     DrawFlightTimeSeries(trace, run, in.scenario, (in.dir / stem).string());
+    if (run.mode == config::ShieldMode::kLearned) {
+      const auto start = std::chrono::steady_clock::now();
+      price.AddFlight(trace);
+      seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
     out.figures["flights"].push_back({{"mode", mode}, {"index", run.index}, {"seed", run.seed}, {"stem", stem}});
     out.AddFigure(stem);
   }
@@ -144,7 +153,8 @@ nlohmann::json ReportedFlightToJson(const ReportedFlight& f) {
 }
 
 /// The paper's canyon safe ratios and ours, learned over restrictive and learned over fixed box (what learning
-/// buys at the fixed box's stated verdict validity); null if a ratio is missing or the denominator is 0.
+/// buys at the fixed box's stated verdict validity), and every mode's ratio over restrictive and over fixed box
+/// ("over_restrictive", "over_fixed_box", keyed by mode); null if a ratio is missing or the denominator is 0.
 nlohmann::json ComparisonToJson(const std::vector<ModeSummary>& modes) {
   std::map<config::ShieldMode, double> canyon;
   for (const ModeSummary& m : modes) canyon[m.mode] = m.canyon.mean_ratio;
@@ -160,10 +170,18 @@ nlohmann::json ComparisonToJson(const std::vector<ModeSummary>& modes) {
   };
   comparison["learned_over_restrictive"] = ratio(config::ShieldMode::kLearned, config::ShieldMode::kRestrictive);
   comparison["learned_over_fixed_box"] = ratio(config::ShieldMode::kLearned, config::ShieldMode::kFixedBox);
+  nlohmann::json over_restrictive = nlohmann::json::object(), over_fixed_box = nlohmann::json::object();
+  for (const ModeSummary& m : modes) {
+    if (m.mode != config::ShieldMode::kRestrictive) over_restrictive[config::ShieldModeName(m.mode)] = ratio(m.mode, config::ShieldMode::kRestrictive);
+    if (m.mode != config::ShieldMode::kFixedBox) over_fixed_box[config::ShieldModeName(m.mode)] = ratio(m.mode, config::ShieldMode::kFixedBox);
+  }
+  comparison["over_restrictive"] = over_restrictive;
+  comparison["over_fixed_box"] = over_fixed_box;
   return comparison;
 }
 
-nlohmann::json SummaryToJson(const RunInputs& in, const ExperimentReport& report, const nlohmann::json& figures) {
+nlohmann::json SummaryToJson(const RunInputs& in, const ExperimentReport& report, const nlohmann::json& figures,
+                             const nlohmann::json& price_of_honesty) {
   nlohmann::json modes = nlohmann::json::object(), seeds = nlohmann::json::object();
   for (const ModeSummary& m : report.modes) {
     modes[config::ShieldModeName(m.mode)] = ModeSummaryToJson(m);
@@ -184,6 +202,8 @@ nlohmann::json SummaryToJson(const RunInputs& in, const ExperimentReport& report
           {"seeds", seeds},
           {"modes", modes},
           {"comparison", ComparisonToJson(report.modes)},
+          {"price_of_honesty", price_of_honesty},
+          {"price_of_honesty_source", {{"mode", config::ShieldModeName(config::ShieldMode::kLearned)}, {"flights", report.price_of_honesty_flights}}},
           {"flights", flights},
           {"figures", figures}};
 }
@@ -202,7 +222,9 @@ ExperimentReport WriteExperimentReport(const std::string& run_dir, const Recordi
   ExperimentReport report;
   Outputs out;
   std::map<config::ShieldMode, std::vector<Eigen::Vector2d>> footprints;  // of each mode's first flight
-  report.flights = AnalyzeFlights(in, load, footprints, out);
+  PriceOfHonesty price(in.scenario, in.model, DefaultHonestyRules());
+  report.flights = AnalyzeFlights(in, load, footprints, out, price, report.price_of_honesty_seconds);
+  report.price_of_honesty_flights = price.flights();
   std::vector<const FlightAnalysis*> all;
   for (const ReportedFlight& f : report.flights) {
     if (f.usable()) all.push_back(&*f.analysis);
@@ -212,7 +234,14 @@ ExperimentReport WriteExperimentReport(const std::string& run_dir, const Recordi
   out.figures["training"] = "figures/training";
   out.AddFigure("figures/training");
 
-  report.summary = SummaryToJson(in, report, out.figures);
+  const metrics::XyRegion region = metrics::EvaluationRegionOf(in.scenario);
+  const nlohmann::json price_json = price.flights() > 0 ? PriceOfHonestyToJson(price, region) : nlohmann::json::array();
+  if (price.flights() > 0) {
+    DrawPriceOfHonestyFigure(price_json, report.modes, (dir / "figures/price_of_honesty").string());
+    out.figures["price_of_honesty"] = "figures/price_of_honesty";
+    out.AddFigure("figures/price_of_honesty");
+  }
+  report.summary = SummaryToJson(in, report, out.figures, price_json);
   report.files = std::move(out.files);
   WriteText(dir / "summary.json", report.summary.dump(2) + "\n");
   report.files.push_back("summary.json");

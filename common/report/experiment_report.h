@@ -44,11 +44,16 @@ struct ExperimentReport {
   std::vector<ReportedFlight> flights;      ///< the usable ones in manifest order, then the others (summary.json order)
   nlohmann::json summary;                   ///< what summary.json holds
   std::vector<std::string> files;           ///< every file written, relative to the run directory
+  /// The price of honesty's re-decision (price_of_honesty.h): the learned mode's usable flights under
+  /// DefaultHonestyRules; 0 flights when the run has no learned flight (summary.json's list is then empty).
+  int price_of_honesty_flights = 0;
+  double price_of_honesty_seconds = 0.0;  ///< its wall time (not in summary.json: it measures the machine)
 };
 
 /// Computes an experiment's measures and draws its figures from the run directory alone (manifest.json, the
 /// scenario copy, the recordings; experiment_manifest.h) and writes summary.json, figures/ and index.html
-/// into it. A flight whose recording cannot be read, holds no state, or whose header disagrees with the
+/// into it. The learned mode's flights are re-decided under other bound rules (the price of honesty:
+/// summary.json "price_of_honesty", figures/price_of_honesty). A flight whose recording cannot be read, holds no state, or whose header disagrees with the
 /// manifest (mode, seed) is listed in summary.json with `"usable": false` and the reason, and left out of the
 /// measures; a recording that ends truncated or has corrupt records is used and flagged (`recording_end`,
 /// `corrupt_records`).

@@ -19,13 +19,20 @@ int Main(int argc, char** argv) {
   bool restrictive = false;
   bool learned = false;
   bool fixed_box = false;
+  bool learned_calibrated = false;
   auto* restrictive_flag =
       app.add_flag("--restrictive", restrictive, "always publish the worst-case envelope (the paper's baseline)");
   auto* learned_flag =
       app.add_flag("--learned", learned, "publish learned bounds whatever the scenario's mode")->excludes(restrictive_flag);
-  app.add_flag("--fixed-box", fixed_box, "always publish the scenario's fixed_box (the calibrated fixed-box baseline)")
+  auto* fixed_box_flag =
+      app.add_flag("--fixed-box", fixed_box, "always publish the scenario's fixed_box (the calibrated fixed-box baseline)")
+          ->excludes(restrictive_flag)
+          ->excludes(learned_flag);
+  app.add_flag("--learned-calibrated", learned_calibrated,
+               "publish learned bounds with bound rule CALIBRATED whatever the scenario's mode and dlu.bound_rule")
       ->excludes(restrictive_flag)
-      ->excludes(learned_flag);
+      ->excludes(learned_flag)
+      ->excludes(fixed_box_flag);
 
   return dds::RunServiceMain("disturbance_predictor", app, options, argc, argv, [&](auto set_stop) {
     const config::Scenario scenario = config::LoadScenarioFile(options.scenario_path);
@@ -33,6 +40,7 @@ int Main(int argc, char** argv) {
     if (restrictive) mode = config::ShieldMode::kRestrictive;
     if (learned) mode = config::ShieldMode::kLearned;
     if (fixed_box) mode = config::ShieldMode::kFixedBox;
+    if (learned_calibrated) mode = config::ShieldMode::kLearnedCalibrated;
     DisturbancePredictorConfig service_config = BuildDisturbancePredictorConfig(scenario, mode);
     service_config.drone_id = options.drone_id;
 

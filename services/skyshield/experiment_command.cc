@@ -280,6 +280,11 @@ bool PrintOutcome(const report::ExperimentReport& report, std::ostream& out, std
         << report::FormatPercent(m.validity.open_space.Validity()) << ", narrow part "
         << report::FormatPercent(m.validity.narrow_part.Validity()) << ")\n";
   }
+  if (report.price_of_honesty_flights > 0) {
+    out << "  price of honesty: " << report.price_of_honesty_flights << " learned flight(s) re-decided under "
+        << report.summary.at("price_of_honesty").size() << " bound rules in " << report::FormatNumber(report.price_of_honesty_seconds, "%.1f")
+        << " s (summary.json price_of_honesty)\n";
+  }
   const std::vector<std::string> incomplete = report::IncompleteFlights(report);
   for (const std::string& problem : incomplete) err << "skyshield experiment: " << problem << '\n';
   bool all_ok = incomplete.empty();
@@ -345,7 +350,7 @@ void AddExperimentCommand(CLI::App& app) {
   auto options = std::make_shared<ExperimentOptions>();
   auto quiet = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand(
-      "experiment", "Fly the canyon experiment (restrictive vs learned shield) through the services and write its report");
+      "experiment", "Fly the canyon experiment (every mode of experiment.modes, paired seeds) through the services and write its report");
   cmd->add_option("-s,--scenario", options->scenario_path, "scenario file (text format)")->capture_default_str()->check(CLI::ExistingFile);
   cmd->add_option("--flights", options->flights, "flights per mode (default: the scenario's experiment.flights_per_mode)")
       ->check(CLI::Range(1, 1000));

@@ -258,7 +258,7 @@ void AddFlyCommand(CLI::App& app) {
   fly->add_option("--stack", options->stack, "inprocess, or dds: through the five services (skyshield up)")
       ->check(CLI::IsMember({"inprocess", "dds"}))
       ->capture_default_str();
-  AddShieldModeOption(*fly, options->mode, "--stack dds: learned, restrictive or fixed_box shield; default: the scenario's mode");
+  AddShieldModeOption(*fly, options->mode, "--stack dds: restrictive, learned, fixed_box or learned_calibrated shield; default: the scenario's mode");
   fly->add_option("--domain", options->domain_id, "--stack dds: DDS domain id")->check(CLI::Range(0, 232))->capture_default_str();
   fly->add_flag("--real-time", options->real_time, "--stack dds: 50 Hz wall clock instead of lockstep");
   fly->add_option("--rt-priority", options->rt_priority, "--stack dds: run the services SCHED_FIFO at this priority (root)")

@@ -57,6 +57,7 @@ std::vector<std::string> LocalStack::ServiceArgs(const std::string& name) const 
       case config::ShieldMode::kRestrictive: args.push_back("--restrictive"); break;
       case config::ShieldMode::kLearned: args.push_back("--learned"); break;
       case config::ShieldMode::kFixedBox: args.push_back("--fixed-box"); break;
+      case config::ShieldMode::kLearnedCalibrated: args.push_back("--learned-calibrated"); break;
     }
   }
   if (options_.rt_priority > 0) {

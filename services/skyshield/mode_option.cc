@@ -6,8 +6,8 @@ CLI::Option* AddShieldModeOption(CLI::App& command, std::optional<config::Shield
   return command
       .add_option_function<std::string>(
           "--mode", [&mode](const std::string& name) { mode = config::ParseShieldMode(name); }, help)
-      ->check(CLI::IsMember({"learned", "restrictive", "fixed_box"}))
-      ->type_name("learned|restrictive|fixed_box");
+      ->check(CLI::IsMember(config::ShieldModeNames()))
+      ->type_name("restrictive|learned|fixed_box|learned_calibrated");
 }
 
 }  // namespace skyshield::cli

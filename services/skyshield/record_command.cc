@@ -260,7 +260,7 @@ void AddRecordCommand(CLI::App& app) {
                 "stop 1 s after the first goal with plan_complete, or 300 ms after the gateway reports its flight "
                 "finished, whichever comes first");
   cmd->add_option("--mode", options->mode, "shield mode of the run (default: the scenario's)")
-      ->check(CLI::IsMember({"learned", "restrictive", "fixed_box"}));
+      ->check(CLI::IsMember(config::ShieldModeNames()));
   cmd->add_option("--seed", options->seed, "simulation seed of the run, 0 to 2^63-1 (default: the scenario's)")
       ->check(CLI::Range(std::uint64_t{0}, static_cast<std::uint64_t>(INT64_MAX)));
   cmd->add_flag("--lockstep,!--real-time", options->lockstep, "how the run's services step (stored in the header for replay)");

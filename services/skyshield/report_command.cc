@@ -15,6 +15,10 @@ int RunReportCommand(const std::string& run_dir, std::ostream& out, std::ostream
     const report::ExperimentReport report = report::WriteExperimentReport(run_dir, dds::LoadValidatedRecording);
     out << "skyshield report: wrote " << report.files.size() << " files into " << run_dir << " (open "
         << run_dir << "/index.html)\n";
+    if (report.price_of_honesty_flights > 0) {
+      out << "skyshield report: price of honesty: " << report.price_of_honesty_flights << " learned flight(s) re-decided under "
+          << report.summary.at("price_of_honesty").size() << " bound rules in " << report.price_of_honesty_seconds << " s\n";
+    }
     // The report is written either way; its data are incomplete when a recording is damaged or unusable.
     const std::vector<std::string> incomplete = report::IncompleteFlights(report);
     for (const std::string& problem : incomplete) err << "skyshield report: " << problem << '\n';

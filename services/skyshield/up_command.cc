@@ -86,7 +86,7 @@ void AddUpCommand(CLI::App& app) {
   auto options = std::make_shared<UpOptions>();
   CLI::App* up = app.add_subcommand("up", "Start the five services of one drone locally and supervise them");
   up->add_option("--scenario", options->stack.scenario_path, "scenario file")->required()->check(CLI::ExistingFile);
-  AddShieldModeOption(*up, options->mode, "learned (DLU bounds), restrictive (worst case) or fixed_box (the scenario's fixed_box); default: the scenario's mode");
+  AddShieldModeOption(*up, options->mode, "learned (DLU bounds, dlu.bound_rule), restrictive (worst case), fixed_box (the scenario's fixed_box) or learned_calibrated (DLU bounds, bound rule CALIBRATED); default: the scenario's mode");
   up->add_option("--seed", options->seed, "simulation seed (default: the scenario's)")->check(CLI::Range(int64_t{0}, INT64_MAX));
   up->add_option("--domain", options->stack.domain_id, "DDS domain id")->check(CLI::Range(0, 232))->capture_default_str();
   up->add_option("--drone-id", options->stack.drone_id, "drone id")->capture_default_str();
