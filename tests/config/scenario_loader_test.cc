@@ -73,9 +73,18 @@ void ExpectSyntaxError(const std::string& text, int line, const std::string& pro
 }
 
 TEST(ShieldModeTest, NamesRoundTripAndOthersAreRefused) {
-  for (ShieldMode mode : {ShieldMode::kRestrictive, ShieldMode::kLearned, ShieldMode::kFixedBox}) {
+  for (ShieldMode mode : {ShieldMode::kRestrictive, ShieldMode::kLearned, ShieldMode::kFixedBox, ShieldMode::kLearnedCalibrated}) {
     EXPECT_EQ(ParseShieldMode(ShieldModeName(mode)), mode);
   }
+  EXPECT_EQ(ShieldModeNames(), (std::vector<std::string>{"restrictive", "learned", "fixed_box", "learned_calibrated"}));
+  EXPECT_STREQ(ShieldModeName(ShieldMode::kLearnedCalibrated), "learned_calibrated");
+  EXPECT_STREQ(ShieldModeLabel(ShieldMode::kLearnedCalibrated), "learned, calibrated");
+  EXPECT_STREQ(ShieldModeLabel(ShieldMode::kFixedBox), "fixed box");
+  EXPECT_TRUE(IsLearnedMode(ShieldMode::kLearned));
+  EXPECT_TRUE(IsLearnedMode(ShieldMode::kLearnedCalibrated));
+  EXPECT_FALSE(IsLearnedMode(ShieldMode::kFixedBox));
+  EXPECT_FALSE(IsLearnedMode(ShieldMode::kRestrictive));
+  EXPECT_FALSE(ParseShieldMode("learned-calibrated").has_value());
   EXPECT_STREQ(ShieldModeName(ShieldMode::kRestrictive), "restrictive");
   EXPECT_FALSE(ParseShieldMode("Learned").has_value());
   EXPECT_FALSE(ParseShieldMode("").has_value());
@@ -106,7 +115,15 @@ TEST(ScenarioLoaderTest, ShippedScenariosLoadAndAreConsistent) {
     EXPECT_EQ(s.policy.sampling_seed, s.seeds.policy_sampling);
     EXPECT_EQ(s.sim.quadrotor.mass_kg, s.quadrotor.mass_kg);
     EXPECT_EQ(s.sim.control_period_s, 0.02);
-    EXPECT_EQ(s.experiment.modes.size(), 2u);
+    // The default experiment: four modes, paired seeds.
+    EXPECT_EQ(s.experiment.modes, (std::vector<ShieldMode>{ShieldMode::kRestrictive, ShieldMode::kFixedBox, ShieldMode::kLearned,
+                                                          ShieldMode::kLearnedCalibrated}))
+        << file;
+    // The shipped rule is the paper's; only the calibrated mode changes it.
+    EXPECT_EQ(s.dlu.bound_rule, learning::BoundRule::kPaperK3) << file;
+    EXPECT_EQ(s.DluConfigFor(ShieldMode::kLearned).bound_rule, learning::BoundRule::kPaperK3) << file;
+    EXPECT_EQ(s.DluConfigFor(ShieldMode::kLearnedCalibrated).bound_rule, learning::BoundRule::kCalibrated) << file;
+    EXPECT_FALSE(s.DluConfigFor(ShieldMode::kLearnedCalibrated).restrictive) << file;
     EXPECT_TRUE(s.has_worst_case_envelope);
     EXPECT_GE(s.envelope_provenance.calibration_seeds.size(), 10u);
     EXPECT_NO_THROW(s.MakeFlightSetup().Validate());
@@ -288,6 +305,14 @@ TEST(ScenarioValidationTest, BoundRuleAndItsValidityCalibration) {
   EXPECT_EQ(calibrated.dlu.validity_calibration.k_min, 1.0);
   EXPECT_EQ(calibrated.dlu.validity_calibration.k_max, 8.0);
   EXPECT_EQ(calibrated.DluConfigFor(ShieldMode::kLearned).bound_rule, learning::BoundRule::kCalibrated);
+  // SHIELD_MODE_LEARNED_CALIBRATED: CALIBRATED whatever dlu.bound_rule says, with the scenario's calibration settings.
+  const Scenario windowed = ParseScenario(With("dlu { bound_rule: WINDOWED_COVERAGE }"), "t");
+  EXPECT_EQ(windowed.DluConfigFor(ShieldMode::kLearned).bound_rule, learning::BoundRule::kWindowedCoverage);
+  EXPECT_EQ(windowed.DluConfigFor(ShieldMode::kLearnedCalibrated).bound_rule, learning::BoundRule::kCalibrated);
+  EXPECT_EQ(calibrated.DluConfigFor(ShieldMode::kLearnedCalibrated).validity_calibration.target_validity, 0.95);
+  const Scenario single = ParseScenario(Edit("mode: SHIELD_MODE_LEARNED", "mode: SHIELD_MODE_LEARNED_CALIBRATED"), "t");
+  EXPECT_EQ(single.mode, ShieldMode::kLearnedCalibrated);
+  EXPECT_EQ(single.DluConfigFor(single.mode).bound_rule, learning::BoundRule::kCalibrated);
   EXPECT_EQ(ParseScenario(With("dlu { calibration { enabled: true } }"), "t").dlu.bound_rule,
             learning::BoundRule::kWindowedCoverage);
   EXPECT_EQ(ParseScenario(With("dlu { bound_rule: PAPER_K3 }"), "t").dlu.bound_rule, learning::BoundRule::kPaperK3);
@@ -360,6 +385,10 @@ TEST(ScenarioValidationTest, TheFixedBoxModeNeedsAFixedBox) {
   EXPECT_NO_THROW(s.RequireFixedBoxFor(ShieldMode::kLearned));
   const Scenario fixed = ParseScenario(Edit("mode: SHIELD_MODE_LEARNED", "mode: SHIELD_MODE_FIXED_BOX") + kFixedBox, "t");
   EXPECT_EQ(fixed.mode, ShieldMode::kFixedBox);
+  // Without experiment.modes, every mode the scenario can fly: fixed_box only with a fixed box.
+  EXPECT_EQ(s.experiment.modes, (std::vector<ShieldMode>{ShieldMode::kRestrictive, ShieldMode::kLearned, ShieldMode::kLearnedCalibrated}));
+  EXPECT_EQ(fixed.experiment.modes, (std::vector<ShieldMode>{ShieldMode::kRestrictive, ShieldMode::kFixedBox, ShieldMode::kLearned,
+                                                            ShieldMode::kLearnedCalibrated}));
 }
 
 TEST(ScenarioValidationTest, WrongSizes) {

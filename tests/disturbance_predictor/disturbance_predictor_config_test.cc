@@ -65,5 +65,18 @@ TEST(BuildDisturbancePredictorConfig, TheFixedBoxModePublishesTheScenariosBoxWit
   EXPECT_THROW(BuildDisturbancePredictorConfig(without, config::ShieldMode::kFixedBox), util::InputError);
 }
 
+TEST(BuildDisturbancePredictorConfig, TheCalibratedModeLearnsWithTheCalibratedRuleWhateverTheScenarioSays) {
+  const config::Scenario scenario = config::LoadScenarioFile(kCanyon);
+  ASSERT_EQ(scenario.dlu.bound_rule, learning::BoundRule::kPaperK3);
+  // The learned mode keeps dlu.bound_rule (the paper's μ̂ ± 3σ̂ in the shipped scenarios).
+  EXPECT_EQ(BuildDisturbancePredictorConfig(scenario, config::ShieldMode::kLearned).dlu.bound_rule, learning::BoundRule::kPaperK3);
+  const DisturbancePredictorConfig c = BuildDisturbancePredictorConfig(scenario, config::ShieldMode::kLearnedCalibrated);
+  EXPECT_EQ(c.dlu.bound_rule, learning::BoundRule::kCalibrated);
+  EXPECT_FALSE(c.dlu.restrictive);
+  EXPECT_FALSE(c.fixed_box.has_value());
+  EXPECT_EQ(c.dlu.validity_calibration.target_validity, scenario.dlu.validity_calibration.target_validity);
+  EXPECT_NO_THROW(DisturbancePredictorCore core(c));
+}
+
 }  // namespace
 }  // namespace skyshield::disturbance_predictor

@@ -21,6 +21,13 @@ skyshield_add_test(dlu_replay_test
   DEPS skyshield::report)
 target_include_directories(dlu_replay_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/learning)
 
+# The price of honesty's re-decision against the live verifier core's verdicts (synthetic runs of
+# tests/safety_verifier).
+skyshield_add_test(price_of_honesty_test
+  SOURCES price_of_honesty_test.cc
+  DEPS skyshield::report safety_verifier_test_support)
+target_compile_definitions(price_of_honesty_test PRIVATE SKYSHIELD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # Analysis tool (not a test): the canyon safe ratio against verdict validity for fixed boxes and for the DLU's
 # μ̂ ± kσ̂ at several k, by re-deciding an experiment's recorded flights offline. Run
 #   build/tests/report/price_of_honesty RUN_DIR [mode]

@@ -22,7 +22,19 @@ Clock::time_point At(int64_t t_ns) { return Clock::time_point(std::chrono::nanos
 
 }  // namespace
 
+SyntheticRun MakeSyntheticRunImpl(const std::string& source_dir, uint64_t steps, uint32_t seed, bool real_time,
+                                  const BoundsRewrite& rewrite);
+
 SyntheticRun MakeSyntheticRun(const std::string& source_dir, uint64_t steps, uint32_t seed, bool real_time) {
+  return MakeSyntheticRunImpl(source_dir, steps, seed, real_time, nullptr);
+}
+
+SyntheticRun MakeSyntheticRunWithBounds(const std::string& source_dir, uint64_t steps, uint32_t seed, const BoundsRewrite& rewrite) {
+  return MakeSyntheticRunImpl(source_dir, steps, seed, false, rewrite);
+}
+
+SyntheticRun MakeSyntheticRunImpl(const std::string& source_dir, uint64_t steps, uint32_t seed, bool real_time,
+                                  const BoundsRewrite& rewrite) {
   SyntheticRun run;
   const std::string path = source_dir + "/deploy/scenarios/canyon.textproto";
   std::ifstream file(path);
@@ -109,6 +121,7 @@ SyntheticRun MakeSyntheticRun(const std::string& source_dir, uint64_t steps, uin
     bounds.lower = run.scenario.worst_case_envelope.lower * scale;
     bounds.upper = run.scenario.worst_case_envelope.upper * scale;
     bounds.kind = k < 3 ? loop::BoundsKind::kWarmup : loop::BoundsKind::kLearned;
+    if (rewrite) rewrite(k, run.scenario, bounds);
     if (!(k == 5 || k == 6 || (k >= 30 && k <= 37))) events.emplace(t_state + 3 * kMs, bounds);
 
     loop::TruthSample truth;

@@ -7,6 +7,7 @@
 // the verifier (seeded jitter, less than the 1 ms spacing of the inputs, so their order is kept).
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -33,5 +34,13 @@ struct SyntheticRun {
 /// With `real_time` the gateway publishes a state every control period (20 ms) whatever the commands, and
 /// the verifier decides 5 ms after each state at the latest.
 SyntheticRun MakeSyntheticRun(const std::string& source_dir, uint64_t steps = 60, uint32_t seed = 1, bool real_time = false);
+
+/// Rewrites the bounds sample of step k before it is sent (its drone, seq and stamp are set; kind, lower, upper,
+/// mean, std_dev may be changed).
+using BoundsRewrite = std::function<void(uint64_t k, const config::Scenario& scenario, loop::BoundsSample& bounds)>;
+
+/// MakeSyntheticRun (lockstep) with the predictor's bounds rewritten by `rewrite` (e.g. a DLU's μ̂ ± kσ̂ or the
+/// worst case); which bounds are missing or late is unchanged.
+SyntheticRun MakeSyntheticRunWithBounds(const std::string& source_dir, uint64_t steps, uint32_t seed, const BoundsRewrite& rewrite);
 
 }  // namespace skyshield::synthetic

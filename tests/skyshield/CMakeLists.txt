@@ -2,9 +2,9 @@
 # Unit tests run the commands' code in-process or the built `skyshield` executable; the DDS ones run real
 # processes on a domain of their own (loopback, DomainLease).
 
-# `skyshield verify`: cases, exit codes and messages of the executable.
+# `skyshield verify`: cases, exit codes and messages of the executable; `--mode` and the local stack's mode flags.
 skyshield_add_test(skyshield_cli_test
-  SOURCES verify_case_test.cc
+  SOURCES verify_case_test.cc mode_option_test.cc
   DEPS skyshield_cli)
 target_compile_definitions(skyshield_cli_test PRIVATE
   SKYSHIELD_CLI_PATH="$<TARGET_FILE:skyshield>" SKYSHIELD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -34,6 +34,19 @@ std::string Slurp(const std::string& path) {
   return std::string((std::istreambuf_iterator<char>(in)), {});
 }
 
+/// The small canyon's experiment modes (the default experiment's four).
+const std::string kFourModes =
+    "modes: [SHIELD_MODE_RESTRICTIVE, SHIELD_MODE_FIXED_BOX, SHIELD_MODE_LEARNED, SHIELD_MODE_LEARNED_CALIBRATED]";
+
+/// The small canyon with its experiment modes replaced by `modes` (e.g. "modes: [SHIELD_MODE_LEARNED]").
+std::string SmallCanyonWithModes(const std::string& modes) {
+  std::string text = Slurp(kSmallCanyon);
+  const size_t at = text.find(kFourModes);
+  EXPECT_NE(at, std::string::npos) << "the small canyon does not fly the four modes";
+  if (at != std::string::npos) text.replace(at, kFourModes.size(), modes);
+  return text;
+}
+
 class ExperimentCommandTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -41,10 +54,14 @@ class ExperimentCommandTest : public ::testing::Test {
     fs::remove_all(root_);
     fs::create_directories(root_);
   }
+  /// One flight per mode of the small canyon, restrictive and learned only (the four modes' wall time is the
+  /// README's; the other modes have tests of their own below).
   std::string Experiment(const std::string& out_name, int* exit_code, const std::string& extra = "") {
     const std::string out = (root_ / out_name).string();
     const std::string log = out + ".log";
-    *exit_code = RunSkyshield("experiment --scenario " + kSmallCanyon + " --flights 1 --seed 3 --no-progress --domain " +
+    const std::string scenario = (root_ / "two_modes.textproto").string();
+    if (!fs::exists(scenario)) std::ofstream(scenario) << SmallCanyonWithModes("modes: [SHIELD_MODE_RESTRICTIVE, SHIELD_MODE_LEARNED]");
+    *exit_code = RunSkyshield("experiment --scenario " + scenario + " --flights 1 --seed 3 --no-progress --domain " +
                          std::to_string(lease_.id()) + " --out " + out + " " + extra,
                      log);
     return out;
@@ -60,6 +77,7 @@ TEST_F(ExperimentCommandTest, ShortExperimentWritesACompleteRunAndTheSameSeedGiv
   ASSERT_EQ(code, 0) << Slurp(a + ".log");
   const nlohmann::json summary_a = testing::CheckRunDirectory(a);
   EXPECT_EQ(summary_a["scenario"], "canyon_small");
+  EXPECT_EQ(summary_a["modes"].size(), 2u);
   EXPECT_EQ(summary_a["seeds"]["restrictive"], nlohmann::json::array({3}));
   EXPECT_EQ(summary_a["seeds"]["learned"], nlohmann::json::array({3}));
   for (const char* mode : {"restrictive", "learned"}) {
@@ -80,6 +98,24 @@ TEST_F(ExperimentCommandTest, ShortExperimentWritesACompleteRunAndTheSameSeedGiv
   EXPECT_GE(summary_a["modes"]["learned"]["verdict_validity"].get<double>(), 0.0);
   EXPECT_LE(summary_a["modes"]["learned"]["verdict_validity"].get<double>(), 1.0);
   EXPECT_GE(summary_a["modes"]["learned"]["training_steps"].get<int>(), summary_a["modes"]["restrictive"]["training_steps"].get<int>());
+  // The price of honesty: the learned flight re-decided under the report's rules; DLU k = 3 is the rule it flew
+  // (PAPER_K3), so it re-makes the live verifier's verdicts.
+  const nlohmann::json& price = summary_a["price_of_honesty"];
+  ASSERT_EQ(price.size(), 10u) << summary_a.dump();
+  EXPECT_EQ(summary_a["price_of_honesty_source"]["flights"], 1);
+  bool found_k3 = false;
+  for (const nlohmann::json& p : price) {
+    if (p["rule"] == "dlu_k" && p["parameter"] == 3.0) {
+      found_k3 = true;
+      EXPECT_EQ(p["agree_with_recorded"], 1.0) << p.dump();
+      EXPECT_EQ(p["verdicts"], summary_a["modes"]["learned"]["verdicts"]) << p.dump();
+      EXPECT_NEAR(p["safe_share"].get<double>(), summary_a["modes"]["learned"]["safe_share"].get<double>(), 1e-12) << p.dump();
+    }
+  }
+  EXPECT_TRUE(found_k3);
+  EXPECT_TRUE(fs::exists(fs::path(a) / "figures/price_of_honesty.png"));
+  EXPECT_NE(Slurp(a + ".log").find("price of honesty: 1 learned flight(s) re-decided under 10 bound rules"), std::string::npos)
+      << Slurp(a + ".log");
 
   // Lockstep: the same seeds fly the same flights, so every measure but the machine's timing agrees.
   const std::string b = Experiment("b", &code);
@@ -100,16 +136,11 @@ TEST_F(ExperimentCommandTest, ShortExperimentWritesACompleteRunAndTheSameSeedGiv
   EXPECT_EQ(testing::CheckRunDirectory(a), summary_a);
 }
 
-TEST_F(ExperimentCommandTest, AScenarioCopyWithTheCalibratedBoundRuleFliesEndToEnd) {
-  // The small canyon with bound_rule CALIBRATED, the learned mode only: the predictor flies the rule the
-  // scenario names, and the report says which rule it was.
-  std::string text = Slurp(kSmallCanyon);
-  const std::string paper = "bound_rule: PAPER_K3";
-  ASSERT_NE(text.find(paper), std::string::npos);
-  text.replace(text.find(paper), paper.size(), "bound_rule: CALIBRATED");
-  const std::string both = "modes: [SHIELD_MODE_RESTRICTIVE, SHIELD_MODE_LEARNED]";
-  ASSERT_NE(text.find(both), std::string::npos);
-  text.replace(text.find(both), both.size(), "modes: [SHIELD_MODE_LEARNED]");
+TEST_F(ExperimentCommandTest, TheCalibratedModeFliesTheCalibratedRuleBesideTheLearnedModesPaperRule) {
+  // The small canyon (bound_rule PAPER_K3) with the learned and learned_calibrated modes: the predictor of the
+  // learned flight uses the scenario's rule, that of the calibrated flight CALIBRATED, and the report says so.
+  const std::string text = SmallCanyonWithModes("modes: [SHIELD_MODE_LEARNED, SHIELD_MODE_LEARNED_CALIBRATED]");
+  ASSERT_NE(text.find("bound_rule: PAPER_K3"), std::string::npos);
   const std::string scenario = (root_ / "calibrated.textproto").string();
   std::ofstream(scenario) << text;
   const std::string out = (root_ / "calibrated").string();
@@ -119,20 +150,27 @@ TEST_F(ExperimentCommandTest, AScenarioCopyWithTheCalibratedBoundRuleFliesEndToE
   ASSERT_EQ(code, 0) << Slurp(out + ".log");
   const nlohmann::json summary = testing::CheckRunDirectory(out);
   ASSERT_TRUE(summary["modes"].contains("learned"));
+  ASSERT_TRUE(summary["modes"].contains("learned_calibrated"));
   EXPECT_FALSE(summary["modes"].contains("restrictive"));
-  EXPECT_EQ(summary["modes"]["learned"]["bound_rule"], "CALIBRATED");
-  EXPECT_NE(Slurp(out + ".log").find("learned (CALIBRATED)"), std::string::npos) << Slurp(out + ".log");
-  EXPECT_NE(Slurp(out + "/logs/learned-1/disturbance_predictor.log").find("bound rule CALIBRATED"), std::string::npos);
+  EXPECT_EQ(summary["modes"]["learned"]["bound_rule"], "PAPER_K3");
+  EXPECT_EQ(summary["modes"]["learned_calibrated"]["bound_rule"], "CALIBRATED");
+  EXPECT_EQ(summary["seeds"]["learned_calibrated"], nlohmann::json::array({3}));
+  EXPECT_NE(Slurp(out + ".log").find("learned (PAPER_K3)"), std::string::npos) << Slurp(out + ".log");
+  EXPECT_NE(Slurp(out + ".log").find("learned_calibrated (CALIBRATED)"), std::string::npos) << Slurp(out + ".log");
+  EXPECT_NE(Slurp(out + "/logs/learned-1/disturbance_predictor.log").find("bound rule PAPER_K3"), std::string::npos);
+  EXPECT_NE(Slurp(out + "/logs/learned_calibrated-1/disturbance_predictor.log").find("bound rule CALIBRATED"), std::string::npos);
+  EXPECT_TRUE(fs::exists(fs::path(out) / "recordings/learned_calibrated-1.skyrec"));
+  // Both modes in the comparison against the baselines (none flown here: null) and on the page.
+  EXPECT_TRUE(summary["comparison"]["over_restrictive"].contains("learned_calibrated"));
+  EXPECT_TRUE(summary["comparison"]["over_restrictive"]["learned_calibrated"].is_null());
+  EXPECT_NE(Slurp(out + "/index.html").find("learned, calibrated"), std::string::npos);
 }
 
 TEST_F(ExperimentCommandTest, TheFixedBoxModeFliesEndToEndAndReportsItsVerdictValidity) {
   // The small canyon's calibrated fixed_box, the fixed-box mode only: every bounds sample the verifier used is
   // the fixed box, and the summary has the mode with its verdict validity.
-  std::string text = Slurp(kSmallCanyon);
+  const std::string text = SmallCanyonWithModes("modes: [SHIELD_MODE_FIXED_BOX]");
   ASSERT_NE(text.find("fixed_box {"), std::string::npos);
-  const std::string both = "modes: [SHIELD_MODE_RESTRICTIVE, SHIELD_MODE_LEARNED]";
-  ASSERT_NE(text.find(both), std::string::npos);
-  text.replace(text.find(both), both.size(), "modes: [SHIELD_MODE_FIXED_BOX]");
   const std::string scenario = (root_ / "fixed_box.textproto").string();
   std::ofstream(scenario) << text;
   const std::string out = (root_ / "fixed_box").string();
