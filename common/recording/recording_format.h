@@ -40,9 +40,9 @@ uint32_t RecordedSampleCrc32(const proto::RecordedSample& sample);
 proto::RecordedSample MakeRecordedSample(std::string topic, std::string type_name, int64_t receive_time_ns,
                                          std::string cdr);
 
-/// "learned", "restrictive"; "unspecified" for SHIELD_MODE_UNSPECIFIED or a value outside the enum.
+/// "learned", "restrictive", "fixed_box", "learned_calibrated"; "unspecified" for SHIELD_MODE_UNSPECIFIED or a value outside the enum.
 const char* ShieldModeName(proto::ShieldMode mode);
-/// Inverse of ShieldModeName for "learned", "restrictive" and "fixed_box".
+/// Inverse of ShieldModeName for "learned", "restrictive", "fixed_box" and "learned_calibrated".
 /// @throws std::invalid_argument for any other name (the name is in the message).
 proto::ShieldMode ShieldModeFromName(const std::string& name);
 

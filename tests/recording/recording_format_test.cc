@@ -43,6 +43,14 @@ TEST(ShieldModeTest, NamesRoundTrip) {
   EXPECT_STREQ(ShieldModeName(static_cast<proto::ShieldMode>(42)), "unspecified");
   EXPECT_EQ(ShieldModeFromName("learned"), proto::SHIELD_MODE_LEARNED);
   EXPECT_EQ(ShieldModeFromName("restrictive"), proto::SHIELD_MODE_RESTRICTIVE);
+  EXPECT_STREQ(ShieldModeName(proto::SHIELD_MODE_FIXED_BOX), "fixed_box");
+  EXPECT_STREQ(ShieldModeName(proto::SHIELD_MODE_LEARNED_CALIBRATED), "learned_calibrated");
+  EXPECT_EQ(ShieldModeFromName("fixed_box"), proto::SHIELD_MODE_FIXED_BOX);
+  EXPECT_EQ(ShieldModeFromName("learned_calibrated"), proto::SHIELD_MODE_LEARNED_CALIBRATED);
+  // Every mode of the scenario has its recording header value, under the same name.
+  for (const std::string& name : {"restrictive", "learned", "fixed_box", "learned_calibrated"}) {
+    EXPECT_EQ(ShieldModeName(ShieldModeFromName(name)), name);
+  }
 }
 
 TEST(ShieldModeTest, UnknownNameThrows) {

@@ -37,8 +37,58 @@ TEST(ExperimentReportTest, WritesACompleteValidRunDirectoryFromRecordingsAlone) 
   EXPECT_TRUE(summary["comparison"]["learned_over_restrictive"].is_null());  // restrictive 0: no ratio
   EXPECT_EQ(summary["flights"].size(), 2u);
   EXPECT_EQ(summary["flights"][0]["rejected_samples"].get<int>(), 0);
-  // 2 flights + 2 heatmaps + training, PNG and SVG each, summary.json and index.html.
-  EXPECT_EQ(report.files.size(), 12u);
+  // 2 flights + 2 heatmaps + training + the price of honesty, PNG and SVG each, summary.json and index.html.
+  EXPECT_EQ(report.files.size(), 14u);
+  // The price of honesty: the learned flight re-decided under the report's ten rules.
+  EXPECT_EQ(report.price_of_honesty_flights, 1);
+  EXPECT_EQ(summary["price_of_honesty"].size(), 10u);
+  EXPECT_EQ(summary["price_of_honesty_source"]["mode"], "learned");
+  EXPECT_EQ(summary["figures"]["price_of_honesty"], "figures/price_of_honesty");
+}
+
+TEST(ExperimentReportTest, FourModesAreReportedEverywhere) {
+  const std::vector<config::ShieldMode> modes = {config::ShieldMode::kRestrictive, config::ShieldMode::kFixedBox,
+                                                 config::ShieldMode::kLearned, config::ShieldMode::kLearnedCalibrated};
+  const std::string dir = MakeSyntheticRunDirectory("report_four_modes", modes);
+  const ExperimentReport report = WriteExperimentReport(dir, LoadValidatedRecording);
+  const nlohmann::json summary = testing::CheckRunDirectory(dir);
+  ASSERT_EQ(report.modes.size(), 4u);
+  for (size_t i = 0; i < modes.size(); ++i) EXPECT_EQ(report.modes[i].mode, modes[i]);  // report order
+  for (const char* mode : {"restrictive", "fixed_box", "learned", "learned_calibrated"}) {
+    ASSERT_TRUE(summary["modes"].contains(mode)) << mode;
+    EXPECT_EQ(summary["seeds"][mode], nlohmann::json::array({1})) << mode;
+    EXPECT_TRUE(summary["figures"]["heatmaps"].contains(mode)) << mode;
+    EXPECT_TRUE(summary["modes"][mode].contains("verdict_validity")) << mode;
+  }
+  // The bound rule: the scenario's for learned, CALIBRATED for learned_calibrated, none for the others.
+  EXPECT_EQ(summary["modes"]["learned"]["bound_rule"], "PAPER_K3");
+  EXPECT_EQ(summary["modes"]["learned_calibrated"]["bound_rule"], "CALIBRATED");
+  EXPECT_TRUE(summary["modes"]["fixed_box"]["bound_rule"].is_null());
+  EXPECT_TRUE(summary["modes"]["restrictive"]["bound_rule"].is_null());
+  // Every mode against both baselines: the restrictive ratio is 0 here (no quotient), the fixed box's 0.5.
+  const nlohmann::json& c = summary["comparison"];
+  for (const char* mode : {"fixed_box", "learned", "learned_calibrated"}) {
+    ASSERT_TRUE(c["over_restrictive"].contains(mode)) << mode;
+    EXPECT_TRUE(c["over_restrictive"][mode].is_null()) << mode;
+  }
+  EXPECT_DOUBLE_EQ(c["over_fixed_box"]["learned"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(c["over_fixed_box"]["learned_calibrated"].get<double>(), 1.0);
+  EXPECT_FALSE(c["over_fixed_box"].contains("fixed_box"));
+  EXPECT_DOUBLE_EQ(c["learned_over_fixed_box"].get<double>(), 1.0);
+  // Only the learned mode's flights are re-decided.
+  EXPECT_EQ(summary["price_of_honesty_source"]["flights"], 1);
+  // The page: a column per mode with its label, the heatmaps, the comparison and the price of honesty.
+  std::ifstream in(dir + "/index.html");
+  const std::string page((std::istreambuf_iterator<char>(in)), {});
+  for (const char* header : {"<th>restrictive</th>", "<th>fixed box</th>", "<th>learned</th>", "<th>learned, calibrated</th>"}) {
+    EXPECT_NE(page.find(header), std::string::npos) << header;
+  }
+  EXPECT_NE(page.find("figures/safe_ratio_learned_calibrated.png"), std::string::npos);
+  EXPECT_NE(page.find("figures/safe_ratio_fixed_box.png"), std::string::npos);
+  EXPECT_NE(page.find("learned, calibrated over restrictive: n/a, over fixed box: 1.00×"), std::string::npos);
+  EXPECT_NE(page.find("The price of honesty"), std::string::npos);
+  EXPECT_NE(page.find("figures/price_of_honesty.png"), std::string::npos);
+  EXPECT_NE(page.find("DLU μ̂ ± 3σ̂"), std::string::npos);
 }
 
 TEST(ExperimentReportTest, RegeneratingGivesTheSameSummaryAndPage) {

@@ -72,7 +72,7 @@ nlohmann::json CheckRunDirectory(const std::string& run_dir) {
     if (!in) return summary;
     summary = nlohmann::json::parse(in);
   }
-  for (const char* mode : {"restrictive", "learned"}) {
+  for (const std::string& mode : config::ShieldModeNames()) {
     if (!summary["modes"].contains(mode)) continue;
     for (const char* key : {"canyon_safe_ratio", "collisions", "training_steps", "skipped_training_steps", "coverage",
                             "tracking_error_m", "verify_time_us_p50", "verify_time_us_p99", "loop_latency_ms_p99", "seeds"}) {
@@ -99,6 +99,18 @@ nlohmann::json CheckRunDirectory(const std::string& run_dir) {
   for (const auto& [mode, stem] : summary["figures"]["heatmaps"].items()) stems.push_back(stem.get<std::string>());
   for (const auto& f : summary["figures"]["flights"]) stems.push_back(f["stem"].get<std::string>());
   stems.push_back(summary["figures"]["training"].get<std::string>());
+  // The price of honesty (the learned flights re-decided): its list, and its figure when there were flights.
+  EXPECT_TRUE(summary["price_of_honesty"].is_array());
+  for (const nlohmann::json& p : summary["price_of_honesty"]) {
+    for (const char* key : {"rule", "parameter", "canyon_safe_ratio", "verdict_validity", "safe_verdicts"}) {
+      EXPECT_TRUE(p.contains(key)) << "price_of_honesty." << key;
+    }
+    for (const char* key : {"canyon_safe_ratio", "verdict_validity", "agree_with_recorded"}) {
+      EXPECT_TRUE(p[key].is_null() || (p[key].get<double>() >= 0.0 && p[key].get<double>() <= 1.0)) << key << ": " << p[key];
+    }
+  }
+  EXPECT_EQ(summary["figures"].contains("price_of_honesty"), !summary["price_of_honesty"].empty());
+  if (summary["figures"].contains("price_of_honesty")) stems.push_back(summary["figures"]["price_of_honesty"].get<std::string>());
   for (const std::string& stem : stems) {
     const auto [width, height] = DecodePng((dir / (stem + ".png")).string());
     EXPECT_GT(width, 100) << stem;
@@ -128,6 +140,10 @@ void WriteSyntheticRecording(const std::string& path, const std::vector<loop::Ti
 }
 
 std::string MakeSyntheticRunDirectory(const std::string& name) {
+  return MakeSyntheticRunDirectory(name, {config::ShieldMode::kRestrictive, config::ShieldMode::kLearned});
+}
+
+std::string MakeSyntheticRunDirectory(const std::string& name, const std::vector<config::ShieldMode>& modes) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::path(::testing::TempDir()) / name;
   fs::remove_all(dir);
@@ -139,15 +155,15 @@ std::string MakeSyntheticRunDirectory(const std::string& name) {
   restrictive.trained = [](int) { return false; };
   learned.safe = [](int k) { return k % 2 == 0; };
   learned.trained = [](int k) { return k % 2 == 1; };
-  WriteSyntheticRecording((dir / "recordings/restrictive-1.skyrec").string(), MakeSyntheticFlight(restrictive, scenario),
-                          config::ShieldMode::kRestrictive);
-  WriteSyntheticRecording((dir / "recordings/learned-1.skyrec").string(), MakeSyntheticFlight(learned, scenario),
-                          config::ShieldMode::kLearned);
   report::ExperimentManifest manifest;
   manifest.scenario_name = scenario.name;
   manifest.created_utc = "2026-12-12T10:00:00Z";
-  manifest.flights = {{config::ShieldMode::kRestrictive, 0, 1, "recordings/restrictive-1.skyrec"},
-                      {config::ShieldMode::kLearned, 0, 1, "recordings/learned-1.skyrec"}};
+  for (const config::ShieldMode mode : modes) {
+    const std::string recording = std::string("recordings/") + config::ShieldModeName(mode) + "-1.skyrec";
+    WriteSyntheticRecording((dir / recording).string(),
+                            MakeSyntheticFlight(mode == config::ShieldMode::kRestrictive ? restrictive : learned, scenario), mode);
+    manifest.flights.push_back({mode, 0, 1, recording});
+  }
   report::WriteManifest(dir.string(), manifest);
   return dir.string();
 }

@@ -31,5 +31,8 @@ void WriteSyntheticRecording(const std::string& path, const std::vector<loop::Ti
 /// A run directory <TempDir>/<name> with one synthetic flight per mode (seed 1): restrictive never safe, learned
 /// safe every other step. Returns its path.
 std::string MakeSyntheticRunDirectory(const std::string& name);
+/// The same with one flight of each mode listed (restrictive: never safe; the others the learned flight's
+/// verdicts, every second step safe).
+std::string MakeSyntheticRunDirectory(const std::string& name, const std::vector<config::ShieldMode>& modes);
 
 }  // namespace skyshield::testing
