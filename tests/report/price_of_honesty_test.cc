@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 
@@ -145,8 +146,9 @@ TEST(PriceOfHonesty, DefaultRulesJsonAndRefusals) {
   EXPECT_EQ(rules[7].Label(), "DLU μ̂ ± 3σ̂");
 
   const Recorded r = Record(DluK3Bounds);
-  EXPECT_THROW(PriceOfHonesty(r.scenario, r.model, {}), std::invalid_argument);
-  EXPECT_THROW(PriceOfHonesty(r.scenario, r.model, {{HonestyRule::Kind::kDluSigma, -1.0}}), std::invalid_argument);
+  const std::vector<HonestyRule> negative = {{HonestyRule::Kind::kDluSigma, -1.0}};
+  EXPECT_THROW(PriceOfHonesty(r.scenario, r.model, std::vector<HonestyRule>{}), std::invalid_argument);
+  EXPECT_THROW(PriceOfHonesty(r.scenario, r.model, negative), std::invalid_argument);
   PriceOfHonesty price(r.scenario, r.model, rules);
   price.AddFlight(r.trace);
   const nlohmann::json j = PriceOfHonestyToJson(price, metrics::EvaluationRegionOf(r.scenario));
