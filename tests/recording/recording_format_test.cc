@@ -48,7 +48,7 @@ TEST(ShieldModeTest, NamesRoundTrip) {
   EXPECT_EQ(ShieldModeFromName("fixed_box"), proto::SHIELD_MODE_FIXED_BOX);
   EXPECT_EQ(ShieldModeFromName("learned_calibrated"), proto::SHIELD_MODE_LEARNED_CALIBRATED);
   // Every mode of the scenario has its recording header value, under the same name.
-  for (const std::string& name : {"restrictive", "learned", "fixed_box", "learned_calibrated"}) {
+  for (const std::string name : {"restrictive", "learned", "fixed_box", "learned_calibrated"}) {
     EXPECT_EQ(ShieldModeName(ShieldModeFromName(name)), name);
   }
 }

@@ -22,7 +22,11 @@ constexpr uint64_t kSteps = 80;
 
 /// The DLU's bounds as it publishes them: on the learned dimensions [μ̂ − 3σ̂, μ̂ + 3σ̂] ∩ envelope with σ̂ a
 /// varying share of the envelope's half-width, the envelope elsewhere.
-void DluK3Bounds(uint64_t k, const config::Scenario& scenario, loop::BoundsSample& b) {
+/// Every step's bounds are sent: after a gap of several steps the lockstep verifier presumes the predictor dead and
+/// decides without waiting for bounds(k), with the newest fresh ones (k − 1), and a recording cannot tell which of
+/// two LEARNED samples a verdict used.
+void DluK3Bounds(uint64_t k, const config::Scenario& scenario, loop::BoundsSample& b, bool& send) {
+  send = true;
   const sim::DisturbanceEnvelope& env = scenario.worst_case_envelope;
   b.lower = env.lower;
   b.upper = env.upper;
@@ -42,7 +46,8 @@ void DluK3Bounds(uint64_t k, const config::Scenario& scenario, loop::BoundsSampl
   }
 }
 
-void WorstCaseBounds(uint64_t, const config::Scenario& scenario, loop::BoundsSample& b) {
+/// With the usual gaps: the verifier's fallback is the worst case too.
+void WorstCaseBounds(uint64_t, const config::Scenario& scenario, loop::BoundsSample& b, bool&) {
   b.lower = scenario.worst_case_envelope.lower;
   b.upper = scenario.worst_case_envelope.upper;
   b.kind = loop::BoundsKind::kWorstCase;
@@ -54,18 +59,11 @@ struct Recorded {
   metrics::FlightTrace trace;
 };
 
-/// The run's trace. Commands decided with bounds older than their own state's (the synthetic predictor misses
-/// steps 5–6; the verifier then reuses step 4's) are dropped: the recording does not say which box they used, and
-/// the re-decision (like the verdict validity) takes the envelope for them.
+/// The run's trace, as the report builds it from a recording.
 Recorded Record(const synthetic::BoundsRewrite& rewrite) {
   const synthetic::SyntheticRun run = synthetic::MakeSyntheticRunWithBounds(SKYSHIELD_SOURCE_DIR, kSteps, 1, rewrite);
-  std::vector<loop::TimedSample> samples;
-  for (const loop::TimedSample& s : run.recorded) {
-    if (const auto* c = std::get_if<loop::CommandSample>(&s.sample); c && (c->state_seq == 5 || c->state_seq == 6)) continue;
-    samples.push_back(s);
-  }
   const dynamics::DiscreteLinearModel model = dynamics::DiscretizeHoverModel(run.scenario.quadrotor, run.scenario.control_period_s);
-  metrics::FlightTrace trace = metrics::BuildFlightTrace(samples, model, run.scenario.quadrotor.HoverInput());
+  metrics::FlightTrace trace = metrics::BuildFlightTrace(run.recorded, model, run.scenario.quadrotor.HoverInput());
   return {run.scenario, model, std::move(trace)};
 }
 

@@ -121,8 +121,9 @@ SyntheticRun MakeSyntheticRunImpl(const std::string& source_dir, uint64_t steps,
     bounds.lower = run.scenario.worst_case_envelope.lower * scale;
     bounds.upper = run.scenario.worst_case_envelope.upper * scale;
     bounds.kind = k < 3 ? loop::BoundsKind::kWarmup : loop::BoundsKind::kLearned;
-    if (rewrite) rewrite(k, run.scenario, bounds);
-    if (!(k == 5 || k == 6 || (k >= 30 && k <= 37))) events.emplace(t_state + 3 * kMs, bounds);
+    bool send = !(k == 5 || k == 6 || (k >= 30 && k <= 37));
+    if (rewrite) rewrite(k, run.scenario, bounds, send);
+    if (send) events.emplace(t_state + 3 * kMs, bounds);
 
     loop::TruthSample truth;
     truth.drone_id = "cf1";

@@ -36,11 +36,12 @@ struct SyntheticRun {
 SyntheticRun MakeSyntheticRun(const std::string& source_dir, uint64_t steps = 60, uint32_t seed = 1, bool real_time = false);
 
 /// Rewrites the bounds sample of step k before it is sent (its drone, seq and stamp are set; kind, lower, upper,
-/// mean, std_dev may be changed).
-using BoundsRewrite = std::function<void(uint64_t k, const config::Scenario& scenario, loop::BoundsSample& bounds)>;
+/// mean, std_dev may be changed), and whether it is sent (`send` comes set to MakeSyntheticRun's pattern: false
+/// on steps 5–6 and 30–37).
+using BoundsRewrite = std::function<void(uint64_t k, const config::Scenario& scenario, loop::BoundsSample& bounds, bool& send)>;
 
 /// MakeSyntheticRun (lockstep) with the predictor's bounds rewritten by `rewrite` (e.g. a DLU's μ̂ ± kσ̂ or the
-/// worst case); which bounds are missing or late is unchanged.
+/// worst case, every step or with the usual gaps).
 SyntheticRun MakeSyntheticRunWithBounds(const std::string& source_dir, uint64_t steps, uint32_t seed, const BoundsRewrite& rewrite);
 
 }  // namespace skyshield::synthetic
