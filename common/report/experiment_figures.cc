@@ -312,8 +312,8 @@ void DrawPriceOfHonestyFigure(const nlohmann::json& points, const std::vector<me
                   " rule(s) or mode(s) without a safe verdict (validity undefined) not drawn");
   axes.SetXLabel("verdict validity of the safe verdicts, whole flights [%]");
   axes.SetYLabel("canyon safe ratio [%]");
-  axes.SetXRange(0.0, 100.0);
-  axes.SetYRange(0.0, 105.0);
+  axes.SetXRange(0.0, 102.0);  // points at 100 % and at 0 % stay inside the frame
+  axes.SetYRange(-2.0, 105.0);
   axes.SetLegend(true);
   Write(figure, stem);
 }
