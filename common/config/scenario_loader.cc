@@ -912,7 +912,9 @@ Scenario ScenarioFromProto(const proto::Scenario& s, bool require_envelope) {
         const std::string mp = IndexPath("experiment.modes", i);
         const ShieldMode m = ReadMode(e.modes(i), mp);
         if (!seen.insert(e.modes(i)).second) throw InputError(mp, "duplicate mode");
-        if (m == ShieldMode::kFixedBox && !out.fixed_box) {
+        // Loaded without an envelope (for its calibration, ScenarioFromProto's require_envelope) the fixed box is
+        // not read and the experiment is not flown: its FIXED_BOX is checked when the envelope is there.
+        if (m == ShieldMode::kFixedBox && !out.fixed_box && out.has_worst_case_envelope) {
           throw InputError(mp, "FIXED_BOX needs the scenario's fixed_box (`skyshield fly --calibrate-fixed-box N`)");
         }
         out.experiment.modes.push_back(m);

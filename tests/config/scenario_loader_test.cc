@@ -226,6 +226,13 @@ TEST(ScenarioLoaderTest, CalibrationMayLoadWithoutAnEnvelope) {
   const Scenario s = ParseScenario(text, "t", /*require_envelope=*/false);
   EXPECT_FALSE(s.has_worst_case_envelope);
   EXPECT_FALSE(s.MakeFlightSetup().envelope.has_value());
+  // An experiment that lists FIXED_BOX (the shipped four modes) still loads for the envelope's calibration: without
+  // an envelope the fixed box is not read, and the experiment is not flown.
+  const Scenario listed = ParseScenario(
+      text + "experiment { modes: [SHIELD_MODE_RESTRICTIVE, SHIELD_MODE_FIXED_BOX, SHIELD_MODE_LEARNED] }\n", "t",
+      /*require_envelope=*/false);
+  EXPECT_FALSE(listed.fixed_box.has_value());
+  EXPECT_EQ(listed.experiment.modes.size(), 3u);
 }
 
 // ---- Each kind of bad input gives its own error.

@@ -112,6 +112,11 @@ TEST(FlyCommandTest, CalibrationPrintsAnEnvelopeBlockThatLoadsBack) {
   // Pasted in place of the scenario's block, it loads.
   std::string text = ReadFile(kSmall);
   text = text.substr(0, text.find("# Regenerate:")) + r.out;
+  // The cut dropped the fixed box too (it must be recalibrated inside a new envelope), so the experiment's
+  // FIXED_BOX mode goes with it.
+  const std::string fixed_box_mode = "SHIELD_MODE_FIXED_BOX, ";
+  ASSERT_NE(text.find(fixed_box_mode), std::string::npos);
+  text.erase(text.find(fixed_box_mode), fixed_box_mode.size());
   const config::Scenario s = config::ParseScenario(text, "pasted");
   EXPECT_EQ(s.envelope_provenance.calibration_seeds.size(), 3u);
   EXPECT_GT(s.worst_case_envelope.upper(4), 0.01);
