@@ -74,19 +74,26 @@ BENCHMARK(BM_Containment6DBlocksAuto);
 // unsafe full tilt (early exit), with either recoverability construction. `alternate_W` alternates two W boxes,
 // so that every call of the feedback shield rebuilds its shapes (the learned mode, where the DLU's box changes
 // every step); with a fixed W they are built once and only translated.
-void BM_ShieldDecisionSafe(benchmark::State& state, const ShieldParams& params, bool alternate_W) {
+// `alternate_x` alternates two states (y = 1.2 and 0.3 m, whose boxes [y − h, y + h] have radii differing in the last bit)
+// with W fixed, as in flight (the restrictive and fixed-box modes): the
+// feedback shapes must then not be rebuilt.
+void BM_ShieldDecisionSafe(benchmark::State& state, const ShieldParams& params, bool alternate_W, bool alternate_x) {
   const auto model = DroneModel();
   const ReachabilityShield shield(model.A_d, model.B_d, params);
   const Box W[2] = {SymmetricW(0.0005, 0.005), SymmetricW(0.0005, alternate_W ? 0.0051 : 0.005)};
-  const Eigen::VectorXd x = State(1.2, 0.0);
-  if (!shield.Evaluate(x, Eigen::Vector3d::Zero(), W[1]).safe) state.SkipWithError("expected a safe case");
+  const Eigen::VectorXd x[2] = {State(1.2, 0.0), State(alternate_x ? 0.3 : 1.2, 0.0)};
+  if (!shield.Evaluate(x[1], Eigen::Vector3d::Zero(), W[1]).safe) state.SkipWithError("expected a safe case");
   int i = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(shield.Evaluate(x, Eigen::Vector3d::Zero(), W[i ^= 1]));
+  for (auto _ : state) {
+    i ^= 1;
+    benchmark::DoNotOptimize(shield.Evaluate(x[i], Eigen::Vector3d::Zero(), W[i]));
+  }
 }
-BENCHMARK_CAPTURE(BM_ShieldDecisionSafe, OpenLoop, CanyonLikeParams(), false);
-BENCHMARK_CAPTURE(BM_ShieldDecisionSafe, Feedback, FeedbackCanyonLikeParams(), false);
-BENCHMARK_CAPTURE(BM_ShieldDecisionSafe, OpenLoopWChanges, CanyonLikeParams(), true);
-BENCHMARK_CAPTURE(BM_ShieldDecisionSafe, FeedbackWChanges, FeedbackCanyonLikeParams(), true);
+BENCHMARK_CAPTURE(BM_ShieldDecisionSafe, OpenLoop, CanyonLikeParams(), false, false);
+BENCHMARK_CAPTURE(BM_ShieldDecisionSafe, Feedback, FeedbackCanyonLikeParams(), false, false);
+BENCHMARK_CAPTURE(BM_ShieldDecisionSafe, FeedbackStateChanges, FeedbackCanyonLikeParams(), false, true);
+BENCHMARK_CAPTURE(BM_ShieldDecisionSafe, OpenLoopWChanges, CanyonLikeParams(), true, false);
+BENCHMARK_CAPTURE(BM_ShieldDecisionSafe, FeedbackWChanges, FeedbackCanyonLikeParams(), true, false);
 
 // The same decision on the attitude-lag model (dynamics::PlantModelKind::kAttitudeLag, 8-D: blocks [x, v_x, θ],
 // [y, v_y, φ], [z, v_z]), τ = 0.05 s. feedback_max_block_states = 2: the 3-D blocks use Ω_j, z uses P_j; 3: every
