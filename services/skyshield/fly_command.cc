@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "config/scenario_loader.h"
+#include "dds/service_runtime.h"
 #include "exit_codes.h"
 #include "report/number_format.h"
 #include "fly_dds.h"
@@ -265,6 +266,10 @@ void AddFlyCommand(CLI::App& app) {
       ->check(CLI::Range(0, 99));
   fly->add_option("--record", options->record_path, "--stack dds: keep the recording here");
   fly->add_option("--log-dir", options->log_dir, "--stack dds: the services' logs (default: a new temporary directory)");
+  dds::AddQosOption(*fly, options->qos);
+  fly->add_option("--services", options->services,
+                  "--stack dds: the services started here, comma-separated (default: all five; the others run on other "
+                  "hosts of the domain; must include drone_gateway)");
   fly->add_option("--trace", options->trace_path,
                   "write a CSV trace: time, state, measurement, goal, input, true disturbance");
   fly->add_option("--calibrate-envelope", options->calibrate_envelope_flights,

@@ -37,6 +37,10 @@ struct FlyCommandOptions {
   int rt_priority = 0;
   std::string record_path;
   std::string log_dir;
+  std::string qos = "default";  ///< --stack dds: QoS profile (default, udp_only or an XML file)
+  /// --stack dds: the services started here (comma-separated; empty: all five). The gateway and the recorder
+  /// must be among them (the summary is computed from the recording); the others run on other hosts.
+  std::string services;
 };
 
 /// The first line of the CSV trace (one row per control step, written by RunFlyCommand).

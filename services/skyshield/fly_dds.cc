@@ -1,5 +1,7 @@
 #include "fly_dds.h"
 
+#include <algorithm>
+
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -41,6 +43,19 @@ int RunFlyThroughServices(const FlyCommandOptions& options, std::ostream& out, s
   } catch (const std::exception& e) {
     err << "skyshield fly: " << options.scenario_path << ": " << e.what() << '\n';
     return kExitBadInput;
+  }
+  stack_options.qos = options.qos;
+  if (!options.services.empty()) {
+    try {
+      stack_options.run_here = ParseServiceList(options.services, stack_options.services);
+    } catch (const std::invalid_argument& e) {
+      err << "skyshield fly: " << e.what() << '\n';
+      return kExitBadInput;
+    }
+    if (std::find(stack_options.run_here.begin(), stack_options.run_here.end(), "drone_gateway") == stack_options.run_here.end()) {
+      err << "skyshield fly: --services must include drone_gateway (the flight's summary comes from beside it)\n";
+      return kExitBadInput;
+    }
   }
   stack_options.seed = options.seed;
   stack_options.lockstep = !options.real_time;

@@ -125,7 +125,31 @@ void LocalStack::Start() {
     spec.log_path = log_dir_ + "/record.log";
     supervisor_.Start(spec);
   }
-  for (const std::string& name : options_.services) StartService(name);
+  for (const std::string& name : options_.services) {
+    const bool here = options_.run_here.empty() ||
+                      std::find(options_.run_here.begin(), options_.run_here.end(), name) != options_.run_here.end();
+    if (here) StartService(name);
+  }
+}
+
+std::vector<std::string> ParseServiceList(const std::string& list, const std::vector<std::string>& known) {
+  std::vector<std::string> out;
+  size_t begin = 0;
+  while (begin <= list.size()) {
+    const size_t end = std::min(list.find(',', begin), list.size());
+    const std::string name = list.substr(begin, end - begin);
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      std::string names;
+      for (const std::string& k : known) names += (names.empty() ? "" : ", ") + k;
+      throw std::invalid_argument("--services: unknown service '" + name + "' (one of " + names + ")");
+    }
+    if (std::find(out.begin(), out.end(), name) != out.end()) {
+      throw std::invalid_argument("--services: '" + name + "' listed twice");
+    }
+    out.push_back(name);
+    begin = end + 1;
+  }
+  return out;
 }
 
 std::vector<util::ProcessSupervisor::Exit> LocalStack::WaitForFlight(std::chrono::milliseconds timeout) {

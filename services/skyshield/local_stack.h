@@ -29,12 +29,19 @@ struct LocalStackOptions {
   std::string record_path;        ///< if set, `skyshield record` runs beside the services into this file
   std::string bin_dir;            ///< where the service executables are; empty: next to this executable
   std::vector<std::string> services = {"mission", "disturbance_predictor", "policy", "safety_verifier", "drone_gateway"};
+  /// The services started on this machine (empty: all of `services`); the others run on other hosts of the same
+  /// domain, and the gateway, wherever it runs, still waits for every one of `services` (README "Across machines").
+  std::vector<std::string> run_here;
   /// State readers outside the stack that the gateway should wait for too (e.g. the experiment's progress
   /// monitor), on top of the services' and the recorder's.
   int extra_state_readers = 0;
   /// Extra arguments per service name (e.g. {"drone_gateway", {"--command-timeout-ms", "20"}}).
   std::map<std::string, std::vector<std::string>> extra_args;
 };
+
+/// Parses a comma-separated list of service names (`--services`), each one of `known`, no repeats.
+/// @throws std::invalid_argument naming the first bad entry.
+std::vector<std::string> ParseServiceList(const std::string& list, const std::vector<std::string>& known);
 
 /// Path of a service executable: $SKYSHIELD_BIN_DIR/<name>; else, with bin_dir, <bin_dir>/<name>/<name> (a
 /// build tree's services/) or <bin_dir>/<name> (an install); else the build tree's services/<name>/<name>

@@ -18,6 +18,7 @@ namespace {
 
 struct UpOptions {
   LocalStackOptions stack;
+  std::string services;  ///< --services: the ones started here (empty: all)
   std::optional<config::ShieldMode> mode;  ///< unset: the scenario's
   int64_t seed = -1;
   double timeout_s = 3600.0;
@@ -27,6 +28,7 @@ int RunUp(const UpOptions& options) {
   LocalStackOptions stack_options = options.stack;
   if (options.seed >= 0) stack_options.seed = static_cast<uint64_t>(options.seed);
   try {
+    if (!options.services.empty()) stack_options.run_here = ParseServiceList(options.services, stack_options.services);
     const config::Scenario scenario = config::LoadScenarioFile(stack_options.scenario_path);
     stack_options.mode = options.mode ? *options.mode : scenario.mode;
     scenario.RequireFixedBoxFor(stack_options.mode);
@@ -45,7 +47,8 @@ int RunUp(const UpOptions& options) {
     stack.Stop();
     return kExitFailure;
   }
-  std::cerr << "skyshield up: " << stack_options.services.size() << " services on domain " << stack_options.domain_id
+  std::cerr << "skyshield up: " << (stack_options.run_here.empty() ? stack_options.services.size() : stack_options.run_here.size())
+            << " services on domain " << stack_options.domain_id
             << ", logs in " << stack.log_dir() << '\n';
 
   std::vector<util::ProcessSupervisor::Exit> early;
@@ -98,6 +101,9 @@ void AddUpCommand(CLI::App& app) {
   up->add_option("--log-level", options->stack.log_level, "services' log level")->capture_default_str();
   up->add_option("--record", options->stack.record_path, "also record every topic into this file");
   up->add_option("--timeout-s", options->timeout_s, "give up after this long")->check(CLI::PositiveNumber)->capture_default_str();
+  up->add_option("--services", options->services,
+                 "the services started here, comma-separated (default: all five); the others run on other hosts of the "
+                 "domain, and the gateway waits for all five (README \"Across machines\")");
   up->callback([options]() { throw CLI::RuntimeError(RunUp(*options)); });
 }
 

@@ -46,3 +46,8 @@ target_compile_definitions(service_exit_codes_integration_test PRIVATE
   SKYSHIELD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKYSHIELD_SERVICES_DIR="${PROJECT_BINARY_DIR}/services"
   SKYSHIELD_VERSION="${PROJECT_VERSION}")
 add_dependencies(service_exit_codes_integration_test drone_gateway safety_verifier policy disturbance_predictor mission)
+
+# The shield on another machine: three network namespaces as hosts on one bridge, UDP only (README "Across machines").
+add_test(NAME multi_host_integration_test
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/multi_host_test.sh $<TARGET_FILE:skyshield> ${PROJECT_SOURCE_DIR})
+set_tests_properties(multi_host_integration_test PROPERTIES LABELS integration TIMEOUT 600 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)

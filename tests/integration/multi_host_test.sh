@@ -1,0 +1,137 @@
+#!/usr/bin/env bash
+# The shield on another machine (README "Across machines"). Three network namespaces are three hosts on one
+# bridge (in a fourth namespace, on a subnet of the test's own): the gateway with the recorder, the safety
+# verifier, and the mission, predictor and policy. Each runs its part with `--services` and a host profile of
+# `deploy/qos/make_profiles.sh host --interface IP` (UDP only on its own address: no shared memory, no
+# data-sharing). Two variants: multicast discovery across the bridge, and discovery through a Fast DDS discovery
+# server on the gateway's host (`fastdds discovery`, profiles with --discovery-server). Each lockstep flight of
+# the small canyon must give the same summary as the same flight on one host, and the verifier's host must have
+# carried the traffic.
+# Needs root and iproute2; otherwise exits 77 (ctest: skipped).
+# Usage: multi_host_test.sh SKYSHIELD_EXECUTABLE SOURCE_DIR
+set -euo pipefail
+skyshield="$1"
+source_dir="$2"
+if [ "$(id -u)" -ne 0 ] || ! command -v ip >/dev/null; then
+  echo "skipped: network namespaces need root and iproute2"
+  exit 77
+fi
+scenario="$source_dir/deploy/scenarios/canyon_small.textproto"
+id=$$
+bridge_ns="skyshield-br-$id"
+hosts=(gw verifier rest)
+declare -A addr
+work="$(mktemp -d)"
+pids=()
+server_pid=""
+cleanup() {
+  [ -n "$server_pid" ] && kill "$server_pid" 2>/dev/null || true
+  for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null || true; done
+  for pid in "${pids[@]}"; do wait "$pid" 2>/dev/null || true; done
+  for h in "${hosts[@]}"; do ip netns del "skyshield-$h-$id" 2>/dev/null || true; done
+  ip netns del "$bridge_ns" 2>/dev/null || true
+  rm -rf "$work"
+}
+trap cleanup EXIT
+if ! ip netns add "$bridge_ns" 2>/dev/null; then
+  echo "skipped: cannot create network namespaces here"
+  exit 77
+fi
+ip netns exec "$bridge_ns" sysctl -qw net.ipv6.conf.all.disable_ipv6=1
+ip -n "$bridge_ns" link add br0 type bridge mcast_snooping 0
+ip -n "$bridge_ns" link set br0 up
+i=0
+for h in "${hosts[@]}"; do
+  ns="skyshield-$h-$id"
+  i=$((i + 1))
+  ip netns add "$ns"
+  ip netns exec "$ns" sysctl -qw net.ipv6.conf.all.disable_ipv6=1
+  ip link add eth0 netns "$ns" type veth peer name "port$i" netns "$bridge_ns"
+  ip -n "$bridge_ns" link set "port$i" master br0 up
+  ip -n "$ns" link set lo up
+  ip -n "$ns" addr add "10.215.0.$i/24" dev eth0
+  ip -n "$ns" link set eth0 up
+  ip -n "$ns" route add 224.0.0.0/4 dev eth0
+  addr[$h]="10.215.0.$i"
+done
+sleep 0.5
+in_ns() { local h="$1"; shift; ip netns exec "skyshield-$h-$id" "$@"; }
+tx() { in_ns "$1" cat /sys/class/net/eth0/statistics/tx_packets; }
+
+# The reference: the same flight on one host (the gateway's namespace, UDP on loopback only).
+in_ns gw "$skyshield" fly --stack dds --scenario "$scenario" --domain 9 --qos udp_only --log-dir "$work/single" \
+  > "$work/single.json" || { echo "FAIL: the one-host flight failed:"; cat "$work/single.json"; exit 1; }
+
+# One three-host flight with the profiles given by make_profiles.sh's extra arguments ($2 ...); $1 names it.
+fly_three_hosts() {
+  local name="$1"; shift
+  for h in "${hosts[@]}"; do
+    bash "$source_dir/deploy/qos/make_profiles.sh" host --interface "${addr[$h]}" "$@" > "$work/$name-$h.xml"
+  done
+  local verifier_tx_before verifier_tx_after started finished
+  verifier_tx_before=$(tx verifier)
+  # Directly (not through a function), so that $! is the stack's own pid (ip netns exec execs it).
+  ip netns exec "skyshield-verifier-$id" "$skyshield" up --scenario "$scenario" --domain 9 --qos "$work/$name-verifier.xml" \
+    --services safety_verifier --log-dir "$work/$name-verifier" --timeout-s 600 > "$work/$name-verifier.json" 2>/dev/null &
+  pids+=($!)
+  ip netns exec "skyshield-rest-$id" "$skyshield" up --scenario "$scenario" --domain 9 --qos "$work/$name-rest.xml" \
+    --services mission,disturbance_predictor,policy --log-dir "$work/$name-rest" --timeout-s 600 > "$work/$name-rest.json" 2>/dev/null &
+  pids+=($!)
+  started=$(date +%s.%N)
+  in_ns gw "$skyshield" fly --stack dds --scenario "$scenario" --domain 9 --qos "$work/$name-gw.xml" --services drone_gateway \
+    --log-dir "$work/$name-gw" > "$work/$name.json" || {
+      echo "FAIL ($name): the three-host flight failed:"; cat "$work/$name.json"; for f in "$work/$name-gw"/*.log; do echo "== $f"; tail -n 5 "$f"; done; exit 1; }
+  finished=$(date +%s.%N)
+  verifier_tx_after=$(tx verifier)
+  # The other hosts' stacks run until stopped; SIGTERM is their clean stop.
+  for pid in "${pids[@]}"; do kill -TERM "$pid"; done
+  for pid in "${pids[@]}"; do
+    wait "$pid" || { echo "FAIL ($name): a remote stack did not stop cleanly"; cat "$work/$name-verifier.json" "$work/$name-rest.json"; exit 1; }
+  done
+  pids=()
+  for h in verifier rest; do
+    grep -q '"result":"interrupted"' "$work/$name-$h.json" || { echo "FAIL ($name): the $h host's stack: $(cat "$work/$name-$h.json")"; exit 1; }
+  done
+  compare "$work/single.json" "$work/$name.json" "$name"
+  echo "$name: the verifier's host sent $((verifier_tx_after - verifier_tx_before)) packets through its card; flight $(python3 -c "print(round($finished - $started, 1))") s"
+  if [ $((verifier_tx_after - verifier_tx_before)) -lt 1000 ]; then
+    echo "FAIL ($name): the verifier's host carried almost no traffic, so the flight did not cross hosts"
+    exit 1
+  fi
+}
+
+# Same summary, but for the timing figures and paths.
+compare() {
+  python3 - "$1" "$2" "$3" <<'PY'
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+skip = {"log_dir", "recording", "wall_time_s", "steps_per_s", "loop_latency_ms_p50", "loop_latency_ms_p99",
+        "verify_time_us_p50", "verify_time_us_p99"}
+diff = {k: (a.get(k), b.get(k)) for k in sorted(set(a) | set(b)) if k not in skip and a.get(k) != b.get(k)}
+for label, s in (("one host", a), (sys.argv[3], b)):
+    print("%s: steps %s, safe %s, replaced %s, completed %s, collided %s, loop latency p50/p99 %.2f/%.2f ms"
+          % (label, s["steps"], s["safe"], s["replaced"], s["completed"], s["collided"], s["loop_latency_ms_p50"],
+             s["loop_latency_ms_p99"]))
+if diff:
+    print("FAIL: the summaries differ:", diff)
+    sys.exit(1)
+PY
+}
+
+unset ROS_DISCOVERY_SERVER
+fly_three_hosts multicast
+# The discovery server on the gateway's host (server id 0: the prefix make_profiles.sh's clients expect).
+if ! command -v fast-discovery-server >/dev/null; then
+  echo "FAIL: fast-discovery-server (Debian fastdds-tools) is not installed"
+  exit 1
+fi
+# fast-discovery-server itself (the `fastdds discovery` wrapper would leave it running when stopped), with its
+# own UDP-only profile (make_profiles.sh server).
+bash "$source_dir/deploy/qos/make_profiles.sh" server --interface "${addr[gw]}" --port 11811 > "$work/server.xml"
+ip netns exec "skyshield-gw-$id" fast-discovery-server -x "$work/server.xml" > "$work/server.log" 2>&1 &
+server_pid=$!
+sleep 1
+fly_three_hosts discovery_server --discovery-server "${addr[gw]}:11811"
+kill -TERM "$server_pid"; wait "$server_pid" 2>/dev/null || true
+server_pid=""
+echo "PASS"
