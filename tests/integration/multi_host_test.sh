@@ -6,7 +6,10 @@
 # data-sharing). Two variants: multicast discovery across the bridge, and discovery through a Fast DDS discovery
 # server on the gateway's host (`fastdds discovery`, profiles with --discovery-server). Each lockstep flight of
 # the small canyon must give the same summary as the same flight on one host, and the verifier's host must have
-# carried the traffic.
+# carried the traffic. Then in real time (50 Hz of wall clock, multicast discovery): the verifier's link cut for
+# 2 s mid-flight (`ip link set eth0 down`) must give fail-safe steps, no collision, and shielded flight again
+# after it (the fail-safe steps about the partition's length, not the rest of the flight). A delayed, lossy link
+# (`tc netem`) is flown too where the kernel has netem; this machine's has not (the test says so and goes on).
 # Needs root and iproute2; otherwise exits 77 (ctest: skipped).
 # Usage: multi_host_test.sh SKYSHIELD_EXECUTABLE SOURCE_DIR
 set -euo pipefail
@@ -134,4 +137,61 @@ sleep 1
 fly_three_hosts discovery_server --discovery-server "${addr[gw]}:11811"
 kill -TERM "$server_pid"; wait "$server_pid" 2>/dev/null || true
 server_pid=""
+# Real time: one three-host flight with the verifier's link cut for `cut_s` seconds `cut_after_s` seconds after the
+# gateway's host started (0: no cut); prints the summary's fail-safe steps.
+fly_real_time() {
+  local name="$1" cut_after_s="$2" cut_s="$3"; shift 3
+  for h in "${hosts[@]}"; do
+    bash "$source_dir/deploy/qos/make_profiles.sh" host --interface "${addr[$h]}" > "$work/$name-$h.xml"
+  done
+  ip netns exec "skyshield-verifier-$id" "$skyshield" up --real-time --scenario "$scenario" --domain 9 \
+    --qos "$work/$name-verifier.xml" --services safety_verifier --log-dir "$work/$name-verifier" --timeout-s 600 \
+    > "$work/$name-verifier.json" 2>/dev/null &
+  pids+=($!)
+  ip netns exec "skyshield-rest-$id" "$skyshield" up --real-time --scenario "$scenario" --domain 9 \
+    --qos "$work/$name-rest.xml" --services mission,disturbance_predictor,policy --log-dir "$work/$name-rest" \
+    --timeout-s 600 > "$work/$name-rest.json" 2>/dev/null &
+  pids+=($!)
+  ip netns exec "skyshield-gw-$id" "$skyshield" fly --stack dds --real-time --scenario "$scenario" --domain 9 \
+    --qos "$work/$name-gw.xml" --services drone_gateway --log-dir "$work/$name-gw" > "$work/$name.json" &
+  local fly_pid=$!
+  if [ "$cut_s" != 0 ]; then
+    sleep "$cut_after_s"
+    ip -n "skyshield-verifier-$id" link set eth0 down
+    sleep "$cut_s"
+    ip -n "skyshield-verifier-$id" link set eth0 up
+  fi
+  wait "$fly_pid" || true
+  for pid in "${pids[@]}"; do kill -TERM "$pid"; done
+  for pid in "${pids[@]}"; do wait "$pid" || true; done
+  pids=()
+  python3 - "$work/$name.json" "$name" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+print("%s: completed %s, collided %s, steps %s, fail-safe steps %s, commands %s, safe %s, loop latency p50/p99 %.2f/%.2f ms"
+      % (sys.argv[2], s["completed"], s["collided"], s["steps"], s["failsafe_steps"], s["commands"], s["safe"],
+         s["loop_latency_ms_p50"], s["loop_latency_ms_p99"]))
+if not s["completed"] or s["collided"]:
+    print("FAIL (%s): the flight did not complete without collision" % sys.argv[2])
+    sys.exit(1)
+PY
+}
+json_field() { python3 -c "import json,sys; print(json.load(open(sys.argv[1]))[sys.argv[2]])" "$1" "$2"; }
+
+fly_real_time real_time 0 0
+baseline_failsafes=$(json_field "$work/real_time.json" failsafe_steps)
+fly_real_time partition 8 2
+partition_failsafes=$(json_field "$work/partition.json" failsafe_steps)
+# 2 s at 50 Hz is 100 steps: at least most of them in fail-safe (the gateway acts once a command is late by its
+# timeout), and shielded flight again afterwards: far fewer than the 700 steps left of the flight.
+if [ "$partition_failsafes" -lt $((baseline_failsafes + 80)) ] || [ "$partition_failsafes" -gt $((baseline_failsafes + 300)) ]; then
+  echo "FAIL (partition): $partition_failsafes fail-safe steps against $baseline_failsafes without the cut"
+  exit 1
+fi
+if ip netns exec "skyshield-verifier-$id" tc qdisc add dev eth0 root netem delay 10ms 5ms loss 5% 2>/dev/null; then
+  fly_real_time netem 0 0
+  ip netns exec "skyshield-verifier-$id" tc qdisc del dev eth0 root
+else
+  echo "netem: not available in this kernel (tc: qdisc kind netem unknown); the delayed, lossy link is not flown here"
+fi
 echo "PASS"
