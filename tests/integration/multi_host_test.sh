@@ -65,6 +65,9 @@ tx() { in_ns "$1" cat /sys/class/net/eth0/statistics/tx_packets; }
 in_ns gw "$skyshield" fly --stack dds --scenario "$scenario" --domain 9 --qos udp_only --log-dir "$work/single" \
   > "$work/single.json" || { echo "FAIL: the one-host flight failed:"; cat "$work/single.json"; exit 1; }
 
+# The gateway's own round trip (state published → command received, its clock alone), from its log.
+gateway_round_trip() { grep -o 'loop latency p50 [0-9]* us p99 [0-9]* us' "$1/drone_gateway.log" | tail -n 1; }
+
 # One three-host flight with the profiles given by make_profiles.sh's extra arguments ($2 ...); $1 names it.
 fly_three_hosts() {
   local name="$1"; shift
@@ -96,6 +99,7 @@ fly_three_hosts() {
     grep -q '"result":"interrupted"' "$work/$name-$h.json" || { echo "FAIL ($name): the $h host's stack: $(cat "$work/$name-$h.json")"; exit 1; }
   done
   compare "$work/single.json" "$work/$name.json" "$name"
+  echo "$name: gateway's own clock: $(gateway_round_trip "$work/$name-gw"); one host: $(gateway_round_trip "$work/single")"
   echo "$name: the verifier's host sent $((verifier_tx_after - verifier_tx_before)) packets through its card; flight $(python3 -c "print(round($finished - $started, 1))") s"
   if [ $((verifier_tx_after - verifier_tx_before)) -lt 1000 ]; then
     echo "FAIL ($name): the verifier's host carried almost no traffic, so the flight did not cross hosts"
@@ -162,6 +166,7 @@ fly_real_time() {
     ip -n "skyshield-verifier-$id" link set eth0 up
   fi
   wait "$fly_pid" || true
+  echo "$name: gateway's own clock: $(gateway_round_trip "$work/$name-gw")"
   for pid in "${pids[@]}"; do kill -TERM "$pid"; done
   for pid in "${pids[@]}"; do wait "$pid" || true; done
   pids=()
