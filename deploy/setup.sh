@@ -17,6 +17,7 @@ PACKAGES=(
   libfastrtps-dev libfastcdr-dev            # Fast DDS 2.9
   fastddsgen default-jre-headless           # IDL code generator (Java)
   fastdds-tools                             # fastdds CLI (discovery server, shm tools)
+  cyclonedds-dev cyclonedds-tools           # the interop test: a Cyclone DDS reader of the topics (idlc)
   libcairo2-dev                             # figures (PNG and SVG)
   libxml2-dev                               # tests parse the generated SVG and HTML
   iproute2                                  # network namespaces for multi-host tests
