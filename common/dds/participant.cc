@@ -37,6 +37,10 @@ Participant::Participant(const Options& options) : domain_id_(options.domain_id)
     throw std::runtime_error(std::string("QoS file '") + qos_file + "' has no participant profile '" + kParticipantProfile + "'");
   }
   if (!options.name.empty()) qos.name(options.name);
+  for (const auto& [key, value] : options.properties) qos.properties().properties().emplace_back(key, value, true);
+  if (!options.statistics_topics.empty()) {
+    qos.properties().properties().emplace_back("fastdds.statistics", options.statistics_topics, false);
+  }
   participant_ = factory->create_participant(options.domain_id, qos, nullptr, StatusMask::none());
   if (participant_ == nullptr) throw std::runtime_error("cannot create a DDS participant on domain " + std::to_string(options.domain_id));
   publisher_ = participant_->create_publisher(eprosima::fastdds::dds::PUBLISHER_QOS_DEFAULT, nullptr, StatusMask::none());

@@ -5,6 +5,8 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -28,7 +30,19 @@ class Participant {
     int domain_id = 0;       ///< 0 … 232 (RTPS port mapping limit)
     std::string qos_file;    ///< XML profile file; empty: deploy/qos/default.xml
     std::string name;        ///< participant name seen by DDS tools, e.g. "skyshield.safety_verifier.cf1"
+    /// Properties announced in discovery (propagated: DDS tools such as Fast DDS Monitor show them), e.g.
+    /// {"skyshield.service", "safety_verifier"}, {"skyshield.drone_id", "cf1"}, {"skyshield.host", "hostname"}.
+    std::vector<std::pair<std::string, std::string>> properties;
+    /// Fast DDS statistics topics to enable (the `fastdds.statistics` property; Debian's build has the module),
+    /// e.g. kDefaultStatisticsTopics; empty: none.
+    std::string statistics_topics;
   };
+
+  /// The statistics topics `--statistics` enables: latency, throughput, losses and discovery.
+  static constexpr const char* kDefaultStatisticsTopics =
+      "HISTORY_LATENCY_TOPIC;NETWORK_LATENCY_TOPIC;PUBLICATION_THROUGHPUT_TOPIC;SUBSCRIPTION_THROUGHPUT_TOPIC;"
+      "RTPS_LOST_TOPIC;HEARTBEAT_COUNT_TOPIC;ACKNACK_COUNT_TOPIC;NACKFRAG_COUNT_TOPIC;DISCOVERY_TOPIC;"
+      "PHYSICAL_DATA_TOPIC";
 
   /// @throws std::invalid_argument domain id out of range.
   /// @throws std::runtime_error the QoS file cannot be loaded or an entity cannot be created.

@@ -5,6 +5,7 @@
 #include <mutex>
 #include <sched.h>
 #include <stdexcept>
+#include <unistd.h>
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -25,6 +26,8 @@ void AddServiceOptions(CLI::App& app, ServiceOptions& options) {
   AddQosOption(app, options.qos);
   app.add_option("--log-level", options.log_level, "trace, debug, info, warn, error, off")->capture_default_str();
   app.add_flag("--lockstep,!--real-time", options.lockstep, "lockstep (default) or 50 Hz real time");
+  app.add_flag("--statistics", options.statistics,
+               "enable Fast DDS's statistics topics (latency, throughput, losses; for Fast DDS Monitor or any statistics reader)");
   app.add_option("--rt-priority", options.rt_priority,
                  "real-time scheduling (SCHED_FIFO) at this priority, 1-99; needs CAP_SYS_NICE (0: normal scheduling)")
       ->check(CLI::Range(0, 99))
@@ -41,6 +44,10 @@ Participant::Options ParticipantOptionsFor(const std::string& service, const Ser
   p.domain_id = options.domain_id;
   p.qos_file = ResolveQosFile(options.qos);
   p.name = "skyshield." + service + "." + options.drone_id;
+  char host[256] = {0};
+  if (gethostname(host, sizeof host - 1) != 0) host[0] = '\0';
+  p.properties = {{"skyshield.service", service}, {"skyshield.drone_id", options.drone_id}, {"skyshield.host", host}};
+  if (options.statistics) p.statistics_topics = Participant::kDefaultStatisticsTopics;
   return p;
 }
 

@@ -21,6 +21,7 @@ struct ServiceOptions {
   std::string log_level = "info";
   bool lockstep = true;          ///< --lockstep / --real-time
   int rt_priority = 0;           ///< --rt-priority: SCHED_FIFO priority 1–99 for the whole process (0: normal)
+  bool statistics = false;       ///< --statistics: enable Fast DDS's statistics topics (Participant::Options)
 };
 
 /// Adds the common options to a service's CLI11 app (with ranges: domain 0..232, drone id 1..64 chars).
@@ -30,7 +31,9 @@ void AddServiceOptions(CLI::App& app, ServiceOptions& options);
 /// spelling of that option for every service and tool.
 CLI::Option* AddQosOption(CLI::App& app, std::string& qos);
 
-/// Participant options for a service: its name on the bus is "skyshield.<service>.<drone_id>".
+/// Participant options for a service: its name on the bus is "skyshield.<service>.<drone_id>", with the
+/// properties skyshield.service, skyshield.drone_id and skyshield.host (the machine's host name), and the
+/// statistics topics when options.statistics.
 /// @throws std::invalid_argument if the QoS name/path is not valid.
 Participant::Options ParticipantOptionsFor(const std::string& service, const ServiceOptions& options);
 

@@ -50,7 +50,7 @@ std::string UtcNow(const char* format) {
 class ProgressMonitor {
  public:
   ProgressMonitor(int domain_id, const std::string& qos_path, ExperimentProgress& progress)
-      : participant_(dds::Participant::Options{domain_id, qos_path, "skyshield.experiment"}),
+      : participant_(dds::Participant::Options{domain_id, qos_path, "skyshield.experiment", {}, {}}),
         state_(participant_, dds::kStateTopic,
                [&progress](msg::State&& m) { progress.OnState(m.position_m().y(), m.sim_time_s()); },
                dds::kRecordReaderProfile),
@@ -76,7 +76,7 @@ struct FlightOutcome {
 /// Writers of `state` or `command` already on the domain: another stack flying there would mix its samples
 /// into this experiment's lockstep loop and recordings.
 int ForeignLoopWriters(int domain_id, const std::string& qos_path) {
-  dds::Participant participant(dds::Participant::Options{domain_id, qos_path, "skyshield.experiment.probe"});
+  dds::Participant participant(dds::Participant::Options{domain_id, qos_path, "skyshield.experiment.probe", {}, {}});
   dds::TypedReader<msg::StatePubSubType> state(participant, dds::kStateTopic, [](msg::State&&) {}, dds::kRecordReaderProfile);
   dds::TypedReader<msg::CommandPubSubType> command(participant, dds::kCommandTopic, [](msg::Command&&) {}, dds::kRecordReaderProfile);
   // Discovery on loopback completes within a few hundred ms (the participants announce every 100 ms or so).

@@ -142,7 +142,7 @@ recording::proto::RecordingHeader MakeRecordingHeader(const RecordOptions& optio
 /// the readiness announcement if asked for. Returns the malformed payloads the readers dropped.
 /// @throws std::exception if the participant or a reader cannot be created.
 uint64_t RecordUntilStopped(const RecordOptions& options, const std::string& qos_path, RecordingSink& sink, util::EventLoop& loop) {
-  dds::Participant participant(dds::Participant::Options{options.domain_id, qos_path, "skyshield.record." + options.drone_id});
+  dds::Participant participant(dds::Participant::Options{options.domain_id, qos_path, "skyshield.record." + options.drone_id, {}, {}});
   AllTopicReaders<RecordingSink> readers(participant, sink);
   loop.Every(std::chrono::milliseconds(20), [&sink] { sink.Tick(); });
   std::unique_ptr<dds::HealthPublisher> health;

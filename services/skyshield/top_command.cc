@@ -81,7 +81,7 @@ int RunTopCommand(const TopOptions& options, std::ostream& out, std::ostream& er
     out.flush();
   };
   try {
-    dds::Participant participant(dds::Participant::Options{options.domain_id, qos_path, "skyshield.top"});
+    dds::Participant participant(dds::Participant::Options{options.domain_id, qos_path, "skyshield.top", {}, {}});
     TopSink sink{*loop, model, options.drone_id};
     AllTopicReaders<TopSink> readers(participant, sink);
     bool done = false;

@@ -14,3 +14,10 @@ target_include_directories(dds_service_node_test PRIVATE ${PROJECT_SOURCE_DIR}/t
 skyshield_add_test(recording_codec_test
   SOURCES recording_codec_test.cc
   DEPS skyshield::recording_codec)
+
+# What DDS tools see of a service's participant: name, properties, statistics writers (a leased domain).
+skyshield_add_test(dds_participant_discovery_test
+  SOURCES participant_discovery_test.cc
+  DEPS skyshield::dds
+  LABEL integration)
+target_include_directories(dds_participant_discovery_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration)

@@ -24,7 +24,7 @@ using namespace std::chrono_literals;
 using Clock = ServiceNode::Clock;
 
 Participant::Options OptionsFor(int domain, const std::string& name) {
-  return Participant::Options{domain, QosFilePath(QosFile::kDefault), name};
+  return Participant::Options{domain, QosFilePath(QosFile::kDefault), name, {}, {}};
 }
 
 loop::StateSample State(uint64_t seq) {

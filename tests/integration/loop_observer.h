@@ -22,7 +22,7 @@ namespace skyshield::testing {
 class LoopObserver {
  public:
   LoopObserver(int domain_id, const std::string& qos_file)
-      : participant_(dds::Participant::Options{domain_id, qos_file, "skyshield.test_observer"}),
+      : participant_(dds::Participant::Options{domain_id, qos_file, "skyshield.test_observer", {}, {}}),
         states_(participant_, dds::kStateTopic, [this](msg::State&& m) { Add(state_samples, dds::Decode(m)); },
                 dds::kRecordReaderProfile),
         commands_(participant_, dds::kCommandTopic, [this](msg::Command&& m) { Add(command_samples, dds::Decode(m)); },

@@ -57,8 +57,8 @@ TEST(RogueParticipant, MalformedNonFiniteWrongDroneAndReplayedSamplesAreRejected
 
   // The rogue: a separate participant with typed writers (valid CDR, bad content) and raw writers (bad CDR).
   // Raw garbage needs its own participant, since a participant registers one type per name.
-  dds::Participant typed(dds::Participant::Options{domain.id(), dds::QosFilePath(dds::QosFile::kDefault), "rogue.typed"});
-  dds::Participant raw(dds::Participant::Options{domain.id(), dds::QosFilePath(dds::QosFile::kDefault), "rogue.raw"});
+  dds::Participant typed(dds::Participant::Options{domain.id(), dds::QosFilePath(dds::QosFile::kDefault), "rogue.typed", {}, {}});
+  dds::Participant raw(dds::Participant::Options{domain.id(), dds::QosFilePath(dds::QosFile::kDefault), "rogue.raw", {}, {}});
   dds::TypedWriter<msg::StatePubSubType> state_writer(typed, dds::kStateTopic);
   dds::TypedWriter<msg::GoalPubSubType> goal_writer(typed, dds::kGoalTopic);
   dds::TypedWriter<msg::ActionProposalPubSubType> proposal_writer(typed, dds::kProposalTopic);

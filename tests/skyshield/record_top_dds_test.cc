@@ -30,7 +30,7 @@ using namespace std::chrono_literals;
 int TestDomain(int offset) { return 120 + (static_cast<int>(getpid()) * 2 + offset) % 100; }
 
 dds::Participant::Options ParticipantOptions(int domain) {
-  return dds::Participant::Options{domain, dds::QosFilePath(dds::QosFile::kDefault), "skyshield.test.publisher"};
+  return dds::Participant::Options{domain, dds::QosFilePath(dds::QosFile::kDefault), "skyshield.test.publisher", {}, {}};
 }
 
 // A writer reports the match before the reader side has matched the writer: a VOLATILE sample written in
