@@ -21,6 +21,7 @@ PACKAGES=(
   libcairo2-dev                             # figures (PNG and SVG)
   libxml2-dev                               # tests parse the generated SVG and HTML
   iproute2                                  # network namespaces for multi-host tests
+  docker-compose                            # the container files are checked with docker-compose config
 )
 
 missing=()

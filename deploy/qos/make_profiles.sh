@@ -106,13 +106,11 @@ write() {
     echo '<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">'
     echo '  <profiles>'
     echo '    <transport_descriptors>'
-    cat <<XML
-      <transport_descriptor>
-        <transport_id>${udp_id}</transport_id>
-        <type>UDPv4</type>
-        <interfaceWhiteList><address>${interface}</address></interfaceWhiteList>
-      </transport_descriptor>
-XML
+    echo "      <transport_descriptor>"
+    echo "        <transport_id>${udp_id}</transport_id>"
+    echo "        <type>UDPv4</type>"
+    [ -n "$interface" ] && echo "        <interfaceWhiteList><address>${interface}</address></interfaceWhiteList>"
+    echo "      </transport_descriptor>"
     if [ "$transports" = builtin ]; then
       cat <<'XML'
       <transport_descriptor>
@@ -204,3 +202,8 @@ cd "$(dirname "$0")"
 write default.xml builtin simple AUTOMATIC "one machine: shared memory and UDP on loopback, data-sharing automatic, multicast discovery on loopback"
 write udp_only.xml udp simple OFF "one machine: UDP on loopback only, data-sharing off, multicast discovery on loopback"
 write discovery_client.xml builtin client AUTOMATIC "one machine: discovery-server client (server 127.0.0.1:11811), shared memory and UDP on loopback"
+# docker-compose's bridge network (deploy/docker-compose.bridge.yml): each container's only card is that network,
+# so no allow-list; UDP only, discovery through the server container at 172.28.0.2.
+interface="" server=172.28.0.2:11811 udp_id=skyshield_udp
+write compose_bridge.xml udp client OFF "docker-compose bridge network: UDP on the container's card, data-sharing off, discovery through the server 172.28.0.2:11811"
+bash "$(basename "$0")" server --interface 172.28.0.2 --port 11811 > compose_server.xml

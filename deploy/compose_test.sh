@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# docker-compose, run for real (README "Containers"; not part of ctest: it needs a running Docker engine, root,
+# and about a quarter of an hour for the image). Makes the base image if missing (deploy/docker/base.sh), builds the
+# image, and in both network modes (host networking with shared memory; a bridge network with every service its
+# own host, UDP only, discovery through the server) flies the small canyon with `docker-compose up`, checks the
+# flight from the gateway's log (the plan completed, its own-clock loop latency) and the recording with
+# `docker-compose run cli replay` (every recorded decision reproduced), then tears everything down.
+# Usage: deploy/compose_test.sh [host|bridge ...]   (default: both)
+set -euo pipefail
+deploy="$(cd "$(dirname "$0")" && pwd)"
+cd "$deploy"
+modes=("$@")
+[ ${#modes[@]} -eq 0 ] && modes=(host bridge)
+docker info > /dev/null 2>&1 || { echo "compose_test: no Docker engine (start it, e.g. dockerd --iptables=false --bridge=none)" >&2; exit 2; }
+bash docker/base.sh
+started=$(date +%s)
+docker build --network host -q -f docker/Dockerfile -t skyshield .. > /dev/null
+echo "compose_test: image built in $(( $(date +%s) - started )) s, $(docker image inspect skyshield --format '{{.Size}}' | awk '{printf "%.0f MB", $1/1e6}')"
+for mode in "${modes[@]}"; do
+  data="$(mktemp -d)"
+  chmod 777 "$data"
+  export SKYSHIELD_DATA="$data" SKYSHIELD_DOMAIN=73
+  services=(record drone_gateway mission disturbance_predictor policy safety_verifier)
+  if [ "$mode" = bridge ]; then
+    export SKYSHIELD_QOS=/etc/skyshield/qos/compose_bridge.xml
+    services+=(discovery_server)
+  else
+    unset SKYSHIELD_QOS
+  fi
+  compose=(docker-compose -f docker-compose.yml -f "docker-compose.$mode.yml" -p "skyshield-$mode")
+  started=$(date +%s)
+  status=0
+  timeout 900 "${compose[@]}" up --exit-code-from record "${services[@]}" > "$data/up.log" 2>&1 || status=$?
+  wall=$(( $(date +%s) - started ))
+  gateway="$("${compose[@]}" logs --no-color drone_gateway 2>/dev/null | grep 'drone gateway stopped after' | tail -n 1 || true)"
+  replay_status=0
+  "${compose[@]}" run --rm cli replay /data/flight.skyrec > "$data/replay.json" 2> "$data/replay.err" || replay_status=$?
+  "${compose[@]}" down --remove-orphans > /dev/null 2>&1 || true
+  echo "compose_test ($mode): up exit $status in $wall s; ${gateway#*info }"
+  echo "compose_test ($mode): replay exit $replay_status: $(head -c 400 "$data/replay.json")"
+  if [ "$status" -ne 0 ] || ! grep -q '(plan_complete)' <<< "$gateway" || [ "$replay_status" -ne 0 ]; then
+    echo "compose_test ($mode): FAIL (logs in $data)"
+    exit 1
+  fi
+  rm -rf "$data"
+done
+echo "compose_test: PASS"
