@@ -5,17 +5,23 @@
 # own host, UDP only, discovery through the server) flies the small canyon with `docker-compose up`, checks the
 # flight from the gateway's log (the plan completed, its own-clock loop latency) and the recording with
 # `docker-compose run cli replay` (every recorded decision reproduced), then tears everything down.
-# Usage: deploy/compose_test.sh [host|bridge ...]   (default: both)
+# Usage: deploy/compose_test.sh [--no-build] [host|bridge ...]   (default: both; --no-build: the existing image)
 set -euo pipefail
 deploy="$(cd "$(dirname "$0")" && pwd)"
 cd "$deploy"
+build=1
+if [ "${1:-}" = --no-build ]; then build=0; shift; fi
 modes=("$@")
 [ ${#modes[@]} -eq 0 ] && modes=(host bridge)
 docker info > /dev/null 2>&1 || { echo "compose_test: no Docker engine (start it, e.g. dockerd --iptables=false --bridge=none)" >&2; exit 2; }
-bash docker/base.sh
-started=$(date +%s)
-docker build --network host -q -f docker/Dockerfile -t skyshield .. > /dev/null
-echo "compose_test: image built in $(( $(date +%s) - started )) s, $(docker image inspect skyshield --format '{{.Size}}' | awk '{printf "%.0f MB", $1/1e6}')"
+if [ "$build" = 1 ]; then
+  bash docker/base.sh
+  started=$(date +%s)
+  docker build --network host -q -f docker/Dockerfile -t skyshield .. > /dev/null
+  echo "compose_test: image built in $(( $(date +%s) - started )) s"
+fi
+docker image inspect skyshield > /dev/null 2>&1 || { echo "compose_test: no image 'skyshield' (run without --no-build)" >&2; exit 2; }
+echo "compose_test: image skyshield, $(docker image inspect skyshield --format '{{.Size}}' | awk '{printf "%.0f MB", $1/1e6}')"
 for mode in "${modes[@]}"; do
   data="$(mktemp -d)"
   chmod 777 "$data"
@@ -37,7 +43,7 @@ for mode in "${modes[@]}"; do
   "${compose[@]}" run --rm cli replay /data/flight.skyrec > "$data/replay.json" 2> "$data/replay.err" || replay_status=$?
   "${compose[@]}" down --remove-orphans > /dev/null 2>&1 || true
   echo "compose_test ($mode): up exit $status in $wall s; ${gateway#*info }"
-  echo "compose_test ($mode): replay exit $replay_status: $(head -c 400 "$data/replay.json")"
+  echo "compose_test ($mode): replay exit $replay_status: $(python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); print("%d of %d recorded decisions re-made, %d differ" % (d["agree"], d["compared"], d["disagree"]))' "$data/replay.json" 2>/dev/null || head -c 300 "$data/replay.json")"
   if [ "$status" -ne 0 ] || ! grep -q '(plan_complete)' <<< "$gateway" || [ "$replay_status" -ne 0 ]; then
     echo "compose_test ($mode): FAIL (logs in $data)"
     exit 1
