@@ -159,6 +159,15 @@ fly_real_time() {
   ip netns exec "skyshield-gw-$id" "$skyshield" fly --stack dds --real-time --scenario "$scenario" --domain 9 \
     --qos "$work/$name-gw.xml" --services drone_gateway --log-dir "$work/$name-gw" > "$work/$name.json" &
   local fly_pid=$!
+  if [ "$name" = real_time ]; then
+    # An operator's view from the learner's host: `skyshield top` sees the drone's topics from across the bridge.
+    sleep 6
+    ip netns exec "skyshield-rest-$id" "$skyshield" top --domain 9 --qos "$work/$name-rest.xml" --duration-s 3 --plain \
+      > "$work/top.txt" 2>&1 || true
+    grep -q "drones 1" "$work/top.txt" && grep -Eq "^ *state +[1-9]" "$work/top.txt" || {
+      echo "FAIL (top): skyshield top on another host did not see the flight:"; tail -n 12 "$work/top.txt"; exit 1; }
+    echo "top on the learner's host: $(grep -E '^ *state ' "$work/top.txt" | tail -n 1 | tr -s ' ')"
+  fi
   if [ "$cut_s" != 0 ]; then
     sleep "$cut_after_s"
     ip -n "skyshield-verifier-$id" link set eth0 down
