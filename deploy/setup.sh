@@ -20,7 +20,7 @@ PACKAGES=(
   cyclonedds-dev cyclonedds-tools           # the interop test: a Cyclone DDS reader of the topics (idlc)
   libcairo2-dev                             # figures (PNG and SVG)
   libxml2-dev                               # tests parse the generated SVG and HTML
-  iproute2                                  # network namespaces for multi-host tests
+  iproute2 nftables                         # network namespaces and random loss for multi-host tests
   docker-compose                            # the container files are checked with docker-compose config
 )
 

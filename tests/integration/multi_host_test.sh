@@ -9,7 +9,9 @@
 # carried the traffic. Then in real time (50 Hz of wall clock, multicast discovery): the verifier's link cut for
 # 2 s mid-flight (`ip link set eth0 down`) must give fail-safe steps, no collision, and shielded flight again
 # after it (the fail-safe steps about the partition's length, not the rest of the flight). A delayed, lossy link
-# (`tc netem`) is flown too where the kernel has netem; this machine's has not (the test says so and goes on).
+# (`tc netem`) is flown too where the kernel has netem; this machine's has not (the test says so), so there the
+# loss alone is flown (nftables: 5 % of the verifier host's UDP packets dropped each way): no collision, fail-safe
+# steps reported.
 # Needs root and iproute2; otherwise exits 77 (ctest: skipped).
 # Usage: multi_host_test.sh SKYSHIELD_EXECUTABLE SOURCE_DIR
 set -euo pipefail
@@ -146,7 +148,7 @@ server_pid=""
 fly_real_time() {
   local name="$1" cut_after_s="$2" cut_s="$3"; shift 3
   for h in "${hosts[@]}"; do
-    bash "$source_dir/deploy/qos/make_profiles.sh" host --interface "${addr[$h]}" > "$work/$name-$h.xml"
+    bash "$source_dir/deploy/qos/make_profiles.sh" host --interface "${addr[$h]}" "$@" > "$work/$name-$h.xml"
   done
   ip netns exec "skyshield-verifier-$id" "$skyshield" up --real-time --scenario "$scenario" --domain 9 \
     --qos "$work/$name-verifier.xml" --services safety_verifier --log-dir "$work/$name-verifier" --timeout-s 600 \
@@ -206,6 +208,18 @@ if ip netns exec "skyshield-verifier-$id" tc qdisc add dev eth0 root netem delay
   fly_real_time netem 0 0
   ip netns exec "skyshield-verifier-$id" tc qdisc del dev eth0 root
 else
-  echo "netem: not available in this kernel (tc: qdisc kind netem unknown); the delayed, lossy link is not flown here"
+  echo "netem: not available in this kernel (tc: qdisc kind netem unknown); the delayed link is not flown here"
+  # The loss alone, with nftables: 5 % of the verifier host's UDP packets dropped at random, each direction.
+  ns="skyshield-verifier-$id"
+  ip netns exec "$ns" nft add table inet skyshield_loss
+  for hook in input output; do
+    ip netns exec "$ns" nft add chain inet skyshield_loss "$hook" "{ type filter hook $hook priority 0 ; }"
+    ip netns exec "$ns" nft add rule inet skyshield_loss "$hook" meta l4proto udp numgen random mod 100 '<' 5 drop
+  done
+  fly_real_time loss 0 0
+  fly_real_time loss_lossy_link_profile 0 0 --lossy-link
+  ip netns exec "$ns" nft delete table inet skyshield_loss
+  echo "loss: $(json_field "$work/loss.json" failsafe_steps) fail-safe steps with 5 % loss each way on the verifier's link," \
+       "$(json_field "$work/loss_lossy_link_profile.json" failsafe_steps) with the --lossy-link profiles"
 fi
 echo "PASS"
