@@ -207,6 +207,8 @@ fi
 if ip netns exec "skyshield-verifier-$id" tc qdisc add dev eth0 root netem delay 10ms 5ms loss 5% 2>/dev/null; then
   fly_real_time netem 0 0
   ip netns exec "skyshield-verifier-$id" tc qdisc del dev eth0 root
+elif ! command -v nft > /dev/null; then
+  echo "netem: not available in this kernel, and no nft for the loss alone: the lossy link is not flown here"
 else
   echo "netem: not available in this kernel (tc: qdisc kind netem unknown); the delayed link is not flown here"
   # The loss alone, with nftables: 5 % of the verifier host's UDP packets dropped at random, each direction.
