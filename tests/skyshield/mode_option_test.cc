@@ -3,6 +3,9 @@
 #include "skyshield/mode_option.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <gtest/gtest.h>
@@ -54,6 +57,42 @@ TEST(LocalStackServiceArgs, ThePredictorGetsTheModeFlown) {
     }
     EXPECT_EQ(mode_flags, 1) << flag;
   }
+}
+
+
+// `--services`: names of the stack, comma-separated, no repeats; a gateway started on one host waits for every
+// service of the stack, wherever the others run.
+TEST(LocalStackServices, ParsesTheListAndRefusesUnknownOrRepeatedNames) {
+  const LocalStackOptions defaults;
+  EXPECT_EQ(ParseServiceList("safety_verifier", defaults.services), std::vector<std::string>{"safety_verifier"});
+  EXPECT_EQ(ParseServiceList("mission,disturbance_predictor,policy", defaults.services),
+            (std::vector<std::string>{"mission", "disturbance_predictor", "policy"}));
+  EXPECT_THROW(ParseServiceList("verifier", defaults.services), std::invalid_argument);
+  EXPECT_THROW(ParseServiceList("policy,policy", defaults.services), std::invalid_argument);
+  EXPECT_THROW(ParseServiceList("policy,", defaults.services), std::invalid_argument);
+  EXPECT_THROW(ParseServiceList("", defaults.services), std::invalid_argument);
+  try {
+    ParseServiceList("mission,verifier", defaults.services);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'verifier'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(LocalStackServices, TheGatewayWaitsForTheWholeStackWhenOnlyItRunsHere) {
+  LocalStackOptions options;
+  options.scenario_path = "scenario.textproto";
+  options.log_dir = ::testing::TempDir() + "/mode_option_test_logs";
+  options.run_here = {"drone_gateway"};
+  options.record_path = options.log_dir + "/flight.skyrec";
+  const LocalStack stack(options);
+  const std::vector<std::string> args = stack.ServiceArgs("drone_gateway");
+  const auto readers = std::find(args.begin(), args.end(), "--wait-readers");
+  ASSERT_NE(readers, args.end());
+  EXPECT_EQ(*(readers + 1), "5");  // four services and the recorder, none of them on this host
+  const auto wait_for = std::find(args.begin(), args.end(), "--wait-for");
+  ASSERT_NE(wait_for, args.end());
+  EXPECT_EQ(*(wait_for + 1), "record,mission,disturbance_predictor,policy,safety_verifier");
 }
 
 }  // namespace
