@@ -8,6 +8,7 @@
 
 #include "control/linear_quadratic_regulator.h"
 #include "control/matrix_checks.h"
+#include "dynamics/prediction_model.h"
 
 namespace skyshield::control {
 namespace {
@@ -100,7 +101,7 @@ LqrBackupController::LqrBackupController(const dynamics::DiscreteLinearModel& mo
                                          const LqrWeights& weights)
     : params_(params) {
   const Eigen::Index n = model.A_d.rows();
-  if (n != dynamics::kStateSize && n != 8) {
+  if (n != dynamics::kStateSize && n != dynamics::kLagStateSize) {
     throw std::invalid_argument("LqrBackupController: model.A_d must be 6 x 6 (paper) or 8 x 8 (attitude lag), got " +
                                 std::to_string(model.A_d.rows()) + " x " + std::to_string(model.A_d.cols()));
   }

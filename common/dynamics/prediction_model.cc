@@ -38,13 +38,13 @@ ContinuousLinearModel LinearizeAtHoverWithAttitudeLag(const QuadrotorParams& p, 
   const ContinuousLinearModel paper = LinearizeAtHover(p);
   const double rate = 1.0 / attitude_time_constant_s;
   ContinuousLinearModel m;
-  m.A = Eigen::MatrixXd::Zero(8, 8);
+  m.A = Eigen::MatrixXd::Zero(kLagStateSize, kLagStateSize);
   m.A.topLeftCorner<6, 6>() = paper.A;
   m.A(3, kLagPitchStateIndex) = paper.B(3, kPitchIndex);  // v̇_x = g θ (the attitude reached, not the command)
   m.A(4, kLagRollStateIndex) = paper.B(4, kRollIndex);    // v̇_y = −g φ
   m.A(kLagPitchStateIndex, kLagPitchStateIndex) = -rate;
   m.A(kLagRollStateIndex, kLagRollStateIndex) = -rate;
-  m.B = Eigen::MatrixXd::Zero(8, kInputSize);
+  m.B = Eigen::MatrixXd::Zero(kLagStateSize, kInputSize);
   m.B(5, kThrustIndex) = paper.B(5, kThrustIndex);  // thrust acts at once
   m.B(kLagPitchStateIndex, kPitchIndex) = rate;
   m.B(kLagRollStateIndex, kRollIndex) = rate;

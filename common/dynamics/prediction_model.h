@@ -39,7 +39,8 @@ struct PredictionModelConfig {
   void Validate() const;
 };
 
-/// The state index of the pitch (θ) and roll (φ) states of the attitude-lag model.
+/// The state size of the attitude-lag model, and the index of its pitch (θ) and roll (φ) states.
+inline constexpr int kLagStateSize = 8;
 inline constexpr int kLagPitchStateIndex = 6;
 inline constexpr int kLagRollStateIndex = 7;
 
@@ -64,6 +65,10 @@ class PredictionModel {
   /// The model state of a paper state and the drone's attitude [roll, pitch, yaw] (rad): x itself (paper), or
   /// [x; θ; φ] (attitude lag).
   Eigen::VectorXd StateOf(const State& x, const Eigen::Vector3d& attitude_rad) const;
+  /// The same with the attitude as [roll, pitch] (the simulator's and the estimator's pair).
+  Eigen::VectorXd StateOfRollPitch(const State& x, const Eigen::Vector2d& roll_pitch_rad) const {
+    return StateOf(x, Eigen::Vector3d(roll_pitch_rad(0), roll_pitch_rad(1), 0.0));
+  }
   /// Writes StateOf into `out` (resized to state_dim() if needed; no allocation when it has that size).
   void WriteStateOf(const State& x, const Eigen::Vector3d& attitude_rad, Eigen::VectorXd* out) const;
   /// The model state of a goal: the paper goal with a level attitude.

@@ -21,7 +21,7 @@ int DluFeatureCount(int horizon, int state_dim) {
     throw std::invalid_argument("DluFeatureCount: horizon must be >= 1, got " +
                                 std::to_string(horizon));
   }
-  if (state_dim != kStateSize && state_dim != 8) {
+  if (!IsModelStateSize(state_dim)) {
     throw std::invalid_argument("DluFeatureCount: state_dim must be 6 or 8, got " + std::to_string(state_dim));
   }
   return (state_dim + kInputSize) * horizon + state_dim + 2;
@@ -45,7 +45,7 @@ void BuildDluFeatures(const Eigen::Ref<const Eigen::MatrixXd>& states,
   CheckDim("BuildDluFeatures", dim);
   const Eigen::Index N = inputs.cols();
   const Eigen::Index n_x = states.rows();
-  if (N < 1 || (n_x != kStateSize && n_x != 8) || states.cols() != N + 1 ||
+  if (N < 1 || !IsModelStateSize(n_x) || states.cols() != N + 1 ||
       inputs.rows() != kInputSize || disturbances.rows() != kStateSize ||
       disturbances.cols() != N) {
     throw std::invalid_argument(

@@ -24,7 +24,7 @@ ExperienceLog::ExperienceLog(int capacity, const Eigen::Ref<const Eigen::MatrixX
                                 std::to_string(capacity));
   }
   const Eigen::Index n = A_d.rows();
-  if ((n != kStateSize && n != 8) || A_d.cols() != n) {
+  if (!IsModelStateSize(n) || A_d.cols() != n) {
     throw std::invalid_argument("ExperienceLog: A_d must be 6x6 or 8x8, got " + std::to_string(A_d.rows()) +
                                 "x" + std::to_string(A_d.cols()));
   }

@@ -14,6 +14,11 @@ using State = Eigen::Matrix<double, 6, 1>;
 using Input = Eigen::Vector3d;
 
 inline constexpr int kStateSize = 6;
+/// The attitude-lag prediction model's state [p; v; θ; φ] (dynamics::kLagStateSize): what the DLU's log and
+/// features may also hold.
+inline constexpr int kLagModelStateSize = 8;
+/// A model state size the DLU accepts: 6 (paper) or 8 (attitude lag).
+inline constexpr bool IsModelStateSize(long n) { return n == kStateSize || n == kLagModelStateSize; }
 inline constexpr int kInputSize = 3;
 
 /// Short names of the state components, in order, used in reports: x y z vx vy vz.

@@ -91,8 +91,7 @@ void FlightSetup::Validate() const {
 
 Controller MakeLqrController(const control::LqrBackupController& lqr, const dynamics::PredictionModel& model) {
   return [lqr, model](const Measurement& m, const mission::PlanStep& plan) {
-    return lqr.Command(model.StateOf(m.state, Eigen::Vector3d(m.attitude_rad(0), m.attitude_rad(1), 0.0)),
-                       model.GoalOf(plan.goal));
+    return lqr.Command(model.StateOfRollPitch(m.state, m.attitude_rad), model.GoalOf(plan.goal));
   };
 }
 
@@ -116,9 +115,6 @@ FlightSummary FlyClosedLoop(const FlightSetup& setup, std::uint64_t seed,
   const CanyonRegions& regions = sc.world.regions();
   const dynamics::Input hover = sc.quadrotor.HoverInput();
   const dynamics::PredictionModel model(setup.prediction_model, sc.quadrotor, sc.control_period_s);
-  const auto model_state = [&model](const Measurement& m) {
-    return model.StateOf(m.state, Eigen::Vector3d(m.attitude_rad(0), m.attitude_rad(1), 0.0));
-  };
 
   FlightSummary summary;
   summary.plan_length = plan.plan_length();
@@ -160,13 +156,11 @@ FlightSummary FlyClosedLoop(const FlightSetup& setup, std::uint64_t seed,
     record.applied = truth.applied_input;
     record.disturbance_accel_mps2 = truth.disturbance_accel_mps2;
     // On the true states, with the same model (the paper's: Truth::model_disturbance).
-    const auto true_model_state = [&model](const dynamics::State& x, const Eigen::Vector2d& attitude) {
-      return model.StateOf(x, Eigen::Vector3d(attitude(0), attitude(1), 0.0));
-    };
-    record.true_w = model.Disturbance(true_model_state(record.true_state, record.true_attitude_rad),
-                                      record.applied - hover, true_model_state(truth.state, truth.attitude_rad))
+    record.true_w = model.Disturbance(model.StateOfRollPitch(record.true_state, record.true_attitude_rad), record.applied - hover,
+                                      model.StateOfRollPitch(truth.state, truth.attitude_rad))
                         .head<dynamics::kStateSize>();
-    const Eigen::VectorXd w = model.Disturbance(model_state(measurement), record.applied - hover, model_state(next));
+    const Eigen::VectorXd w = model.Disturbance(model.StateOfRollPitch(measurement.state, measurement.attitude_rad),
+                                                record.applied - hover, model.StateOfRollPitch(next.state, next.attitude_rad));
     record.measured_w = w.head<dynamics::kStateSize>();
     if (w.size() > dynamics::kStateSize) record.measured_attitude_w = w.tail<2>();
     record.ground_contact = truth.ground_contact_in_step;

@@ -182,8 +182,7 @@ sim::Controller MakeRampedGoalLqr(const control::LqrBackupController& lqr, const
     g.segment<2>(3) = move / dt_s;
     g(2) = plan.goal(2);
     g(5) = plan.goal(5);
-    return lqr.Command(model.StateOf(m.state, Eigen::Vector3d(m.attitude_rad(0), m.attitude_rad(1), 0.0)),
-                       model.GoalOf(g));
+    return lqr.Command(model.StateOfRollPitch(m.state, m.attitude_rad), model.GoalOf(g));
   };
 }
 

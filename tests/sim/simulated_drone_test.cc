@@ -277,7 +277,7 @@ TEST(SimulatedDroneTest, TheAttitudeLagModelExplainsTheTiltResponse) {
   const dynamics::PredictionModel model(lag, c.quadrotor, c.control_period_s);
   SimulatedDrone drone(c, Eigen::Vector3d(0.0, 0.0, 1.0), 1);
   const auto model_state = [&](const Truth& t) {
-    return model.StateOf(t.state, Eigen::Vector3d(t.attitude_rad(0), t.attitude_rad(1), 0.0));
+    return model.StateOfRollPitch(t.state, t.attitude_rad);
   };
   double paper_max = 0.0, lag_max = 0.0;
   for (int k = 0; k < 100; ++k) {
