@@ -116,7 +116,9 @@ void DroneGatewayCore::Advance(Clock::time_point now) {
       hold.tail<3>().setZero();
       hold_goal_ = hold;
     }
-    u = failsafe_.Command(prediction_.StateOf(now_state.x, now_state.attitude_rad), prediction_.GoalOf(*hold_goal_));
+    prediction_.WriteStateOf(now_state.x, now_state.attitude_rad, &failsafe_x_);
+    prediction_.WriteStateOf(*hold_goal_, Eigen::Vector3d::Zero(), &failsafe_goal_);
+    u = failsafe_.Command(failsafe_x_, failsafe_goal_);
     last_source_ = loop::CommandSource::kFailsafe;
     ++counters_.failsafes;
     ++counters_.failsafe_no_command;

@@ -101,6 +101,7 @@ class DroneGatewayCore {
   std::unique_ptr<DroneBackend> backend_;
   dynamics::PredictionModel prediction_;
   control::LqrBackupController failsafe_;
+  Eigen::VectorXd failsafe_x_, failsafe_goal_;  ///< the fail-safe's state and goal in the model's coordinates (reused)
 
   uint64_t step_ = 0;
   Clock::time_point published_at_{};
