@@ -3,8 +3,10 @@
 # and about a quarter of an hour for the image). Makes the base image if missing (deploy/docker/base.sh), builds the
 # image, and in both network modes (host networking with shared memory; a bridge network with every service its
 # own host, UDP only, discovery through the server) flies the small canyon with `docker-compose up`, checks the
-# flight from the gateway's log (the plan completed, its own-clock loop latency) and the recording with
-# `docker-compose run cli replay` (every recorded decision reproduced), then tears everything down.
+# flight from the gateway's log (the plan completed, its own-clock loop latency), the recording with
+# `docker-compose run cli replay` (every recorded decision reproduced) and the report made from it with
+# `docker-compose run cli report /data --recordings /data/flight.skyrec` (summary.json: one flight, 0 collisions),
+# then tears everything down.
 # Usage: deploy/compose_test.sh [--no-build] [host|bridge ...]   (default: both; --no-build: the existing image)
 set -euo pipefail
 deploy="$(cd "$(dirname "$0")" && pwd)"
@@ -41,10 +43,15 @@ for mode in "${modes[@]}"; do
   gateway="$("${compose[@]}" logs --no-color drone_gateway 2>/dev/null | grep 'drone gateway stopped after' | tail -n 1 || true)"
   replay_status=0
   "${compose[@]}" run --rm cli replay /data/flight.skyrec > "$data/replay.json" 2> "$data/replay.err" || replay_status=$?
+  report_status=0
+  "${compose[@]}" run --rm cli report /data --recordings /data/flight.skyrec > "$data/report.log" 2>&1 || report_status=$?
   "${compose[@]}" down --remove-orphans > /dev/null 2>&1 || true
   echo "compose_test ($mode): up exit $status in $wall s; ${gateway#*info }"
   echo "compose_test ($mode): replay exit $replay_status: $(python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); print("%d of %d recorded decisions re-made, %d differ" % (d["agree"], d["compared"], d["disagree"]))' "$data/replay.json" 2>/dev/null || head -c 300 "$data/replay.json")"
-  if [ "$status" -ne 0 ] || ! grep -q '(plan_complete)' <<< "$gateway" || [ "$replay_status" -ne 0 ]; then
+  report_line="$(python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); m=d["modes"]["learned"]; f=d["flights"][0]; print("report exit %s: %d flight(s), completed %s, %d collision(s), canyon safe ratio %.1f %%, %d fail-safe steps, loop latency p50 %.2f / p99 %.2f ms (recorder clock)" % (sys.argv[2], len(d["flights"]), f["completed"], m["collisions"], 100*m["canyon_safe_ratio"], f["failsafe_steps"], f["loop_latency_ms_p50"], f["loop_latency_ms_p99"]))' "$data/summary.json" "$report_status" 2>/dev/null || echo "report exit $report_status: no summary.json")"
+  echo "compose_test ($mode): $report_line"
+  if [ "$status" -ne 0 ] || ! grep -q '(plan_complete)' <<< "$gateway" || [ "$replay_status" -ne 0 ] ||
+     [ "$report_status" -ne 0 ] || ! grep -q ' 0 collision(s)' <<< "$report_line"; then
     echo "compose_test ($mode): FAIL (logs in $data)"
     exit 1
   fi

@@ -4,6 +4,7 @@
 #
 #   docker-compose -f deploy/docker-compose.yml -f deploy/docker-compose.host.yml up --exit-code-from record
 #   docker-compose -f deploy/docker-compose.yml -f deploy/docker-compose.bridge.yml up --exit-code-from record
+#   docker-compose -f deploy/docker-compose.yml -f deploy/docker-compose.host.yml run --rm cli report /data --recordings /data/flight.skyrec
 #   docker-compose -f deploy/docker-compose.yml -f deploy/docker-compose.host.yml run --rm cli verify deploy/...
 #
 # Host networking (docker-compose.host.yml): every container shares the machine's network and IPC, so the

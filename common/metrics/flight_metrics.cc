@@ -12,15 +12,20 @@ namespace skyshield::metrics {
 
 FlightTimings CollectFlightTimings(const std::vector<loop::TimedSample>& samples) {
   FlightTimings t;
-  std::map<uint64_t, int64_t> state_stamp;
+  std::map<uint64_t, int64_t> state_received;  // the first receipt of each state seq
   for (const loop::TimedSample& timed : samples) {
     if (const auto* s = std::get_if<loop::StateSample>(&timed.sample)) {
-      state_stamp.emplace(s->seq, s->stamp_ns);
+      state_received.emplace(s->seq, timed.receive_time_ns);
     } else if (const auto* c = std::get_if<loop::CommandSample>(&timed.sample)) {
       t.verify_time_us.push_back(c->verify_time_us);
-      const auto it = state_stamp.find(c->state_seq);
-      if (it != state_stamp.end() && c->stamp_ns > 0 && it->second > 0) {
-        t.loop_latency_ms.push_back(static_cast<double>(c->stamp_ns - it->second) / 1e6);
+      const auto it = state_received.find(c->state_seq);
+      if (it != state_received.end() && timed.receive_time_ns > 0 && it->second > 0) {
+        t.loop_latency_ms.push_back(static_cast<double>(timed.receive_time_ns - it->second) / 1e6);
+      }
+    } else if (const auto* h = std::get_if<loop::HealthSample>(&timed.sample)) {
+      if (h->report.service == "drone_gateway") {
+        t.gateway_round_trip_ms_p50 = h->report.latency_us_p50 / 1e3;
+        t.gateway_round_trip_ms_p99 = h->report.latency_us_p99 / 1e3;
       }
     }
   }
@@ -80,6 +85,8 @@ FlightMetrics ComputeFlightMetrics(const std::vector<loop::TimedSample>& samples
   m.verify_time_us_p99 = util::NearestRankPercentile(timings.verify_time_us, 99);
   m.loop_latency_ms_p50 = util::NearestRankPercentile(timings.loop_latency_ms, 50);
   m.loop_latency_ms_p99 = util::NearestRankPercentile(timings.loop_latency_ms, 99);
+  m.gateway_round_trip_ms_p50 = timings.gateway_round_trip_ms_p50;
+  m.gateway_round_trip_ms_p99 = timings.gateway_round_trip_ms_p99;
   if (timings_out != nullptr) *timings_out = std::move(timings);
   return m;
 }

@@ -28,15 +28,25 @@ struct FlightMetrics {
   uint64_t learned_bounds = 0;       ///< commands decided with LEARNED bounds
   double verify_time_us_p50 = 0.0;
   double verify_time_us_p99 = 0.0;
-  double loop_latency_ms_p50 = 0.0;  ///< state(k) stamp → command(k) stamp (gateway → … → verifier)
+  /// The recorder's receive time of state(k) → of command(k): both on the recorder's one clock, so the figure
+  /// holds when the services run on hosts whose clocks differ (the samples' own stamps are each their writer's
+  /// clock and are never subtracted across services).
+  double loop_latency_ms_p50 = 0.0;
   double loop_latency_ms_p99 = 0.0;
+  /// The gateway's own-clock round trip (state(k) published → command(k) taken), from its last health sample
+  /// (HealthReport::latency_us_*); 0 when no gateway health was recorded.
+  double gateway_round_trip_ms_p50 = 0.0;
+  double gateway_round_trip_ms_p99 = 0.0;
 };
 
-/// Per command of a flight: the verifier's compute time and the loop latency state(k) stamp → command(k) stamp
-/// (commands whose state was not seen have no latency).
+/// Per command of a flight: the verifier's compute time and the loop latency, the recorder's receive time of
+/// state(k) → of command(k) (commands whose state was not received have no latency); and the gateway's last
+/// health figures of its own-clock round trip.
 struct FlightTimings {
   std::vector<double> verify_time_us;
   std::vector<double> loop_latency_ms;
+  double gateway_round_trip_ms_p50 = 0.0;
+  double gateway_round_trip_ms_p99 = 0.0;
 };
 FlightTimings CollectFlightTimings(const std::vector<loop::TimedSample>& samples);
 

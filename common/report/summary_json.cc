@@ -23,7 +23,9 @@ nlohmann::json FlightMetricsToJson(const metrics::FlightMetrics& m) {
           {"verify_time_us_p50", m.verify_time_us_p50},
           {"verify_time_us_p99", m.verify_time_us_p99},
           {"loop_latency_ms_p50", m.loop_latency_ms_p50},
-          {"loop_latency_ms_p99", m.loop_latency_ms_p99}};
+          {"loop_latency_ms_p99", m.loop_latency_ms_p99},
+          {"gateway_round_trip_ms_p50", m.gateway_round_trip_ms_p50},
+          {"gateway_round_trip_ms_p99", m.gateway_round_trip_ms_p99}};
 }
 
 nlohmann::json CoverageToJson(const learning::CoverageCounts& c) {
@@ -142,7 +144,8 @@ nlohmann::json FlightAnalysisToJson(const metrics::FlightAnalysis& f) {
 
 const std::vector<std::string>& MachineDependentSummaryKeys() {
   static const std::vector<std::string> keys = {"verify_time_us_p50", "verify_time_us_p99", "loop_latency_ms_p50",
-                                                "loop_latency_ms_p99"};
+                                                "loop_latency_ms_p99", "gateway_round_trip_ms_p50",
+                                                "gateway_round_trip_ms_p99"};
   return keys;
 }
 

@@ -67,8 +67,6 @@ tx() { in_ns "$1" cat /sys/class/net/eth0/statistics/tx_packets; }
 in_ns gw "$skyshield" fly --stack dds --scenario "$scenario" --domain 9 --qos udp_only --log-dir "$work/single" \
   > "$work/single.json" || { echo "FAIL: the one-host flight failed:"; cat "$work/single.json"; exit 1; }
 
-# The gateway's own round trip (state published → command received, its clock alone), from its log.
-gateway_round_trip() { grep -o 'loop latency p50 [0-9]* us p99 [0-9]* us' "$1/drone_gateway.log" | tail -n 1; }
 
 # One three-host flight with the profiles given by make_profiles.sh's extra arguments ($2 ...); $1 names it.
 fly_three_hosts() {
@@ -101,7 +99,6 @@ fly_three_hosts() {
     grep -q '"result":"interrupted"' "$work/$name-$h.json" || { echo "FAIL ($name): the $h host's stack: $(cat "$work/$name-$h.json")"; exit 1; }
   done
   compare "$work/single.json" "$work/$name.json" "$name"
-  echo "$name: gateway's own clock: $(gateway_round_trip "$work/$name-gw"); one host: $(gateway_round_trip "$work/single")"
   echo "$name: the verifier's host sent $((verifier_tx_after - verifier_tx_before)) packets through its card; flight $(python3 -c "print(round($finished - $started, 1))") s"
   if [ $((verifier_tx_after - verifier_tx_before)) -lt 1000 ]; then
     echo "FAIL ($name): the verifier's host carried almost no traffic, so the flight did not cross hosts"
@@ -115,12 +112,13 @@ compare() {
 import json, sys
 a, b = (json.load(open(p)) for p in sys.argv[1:3])
 skip = {"log_dir", "recording", "wall_time_s", "steps_per_s", "loop_latency_ms_p50", "loop_latency_ms_p99",
-        "verify_time_us_p50", "verify_time_us_p99"}
+        "gateway_round_trip_ms_p50", "gateway_round_trip_ms_p99", "verify_time_us_p50", "verify_time_us_p99"}
 diff = {k: (a.get(k), b.get(k)) for k in sorted(set(a) | set(b)) if k not in skip and a.get(k) != b.get(k)}
 for label, s in (("one host", a), (sys.argv[3], b)):
-    print("%s: steps %s, safe %s, replaced %s, completed %s, collided %s, loop latency p50/p99 %.2f/%.2f ms"
+    print("%s: steps %s, safe %s, replaced %s, completed %s, collided %s, loop latency at the recorder p50/p99 "
+          "%.2f/%.2f ms, gateway's own round trip %.2f/%.2f ms"
           % (label, s["steps"], s["safe"], s["replaced"], s["completed"], s["collided"], s["loop_latency_ms_p50"],
-             s["loop_latency_ms_p99"]))
+             s["loop_latency_ms_p99"], s["gateway_round_trip_ms_p50"], s["gateway_round_trip_ms_p99"]))
 if diff:
     print("FAIL: the summaries differ:", diff)
     sys.exit(1)
@@ -177,16 +175,16 @@ fly_real_time() {
     ip -n "skyshield-verifier-$id" link set eth0 up
   fi
   wait "$fly_pid" || true
-  echo "$name: gateway's own clock: $(gateway_round_trip "$work/$name-gw")"
   for pid in "${pids[@]}"; do kill -TERM "$pid"; done
   for pid in "${pids[@]}"; do wait "$pid" || true; done
   pids=()
   python3 - "$work/$name.json" "$name" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
-print("%s: completed %s, collided %s, steps %s, fail-safe steps %s, commands %s, safe %s, loop latency p50/p99 %.2f/%.2f ms"
+print("%s: completed %s, collided %s, steps %s, fail-safe steps %s, commands %s, safe %s, loop latency at the recorder "
+      "p50/p99 %.2f/%.2f ms, gateway's own round trip %.2f/%.2f ms"
       % (sys.argv[2], s["completed"], s["collided"], s["steps"], s["failsafe_steps"], s["commands"], s["safe"],
-         s["loop_latency_ms_p50"], s["loop_latency_ms_p99"]))
+         s["loop_latency_ms_p50"], s["loop_latency_ms_p99"], s["gateway_round_trip_ms_p50"], s["gateway_round_trip_ms_p99"]))
 if not s["completed"] or s["collided"]:
     print("FAIL (%s): the flight did not complete without collision" % sys.argv[2])
     sys.exit(1)

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "dynamics/linear_model.h"
+#include "metrics/flight_metrics.h"
 #include "metrics/mode_summary.h"
 #include "report/summary_json.h"
 #include "synthetic_flight.h"
@@ -116,10 +117,40 @@ TEST_F(ExperimentAnalysisTest, FlightMeasuresByHand) {
   EXPECT_EQ(a.coverage.inside_all, 97);
   EXPECT_EQ(a.coverage.inside[4], 97);
   EXPECT_EQ(a.worst_case_coverage.inside_all, 99);
-  // Latency: every command 0.5 ms after its state.
+  // Latency at the recorder: command(0) received 0.5 ms after state(0) (goal, truth, proposal, bounds between),
+  // the others 0.4 ms (no goal between).
   ASSERT_EQ(a.loop_latency_ms.size(), 100u);
   EXPECT_NEAR(a.loop_latency_ms.front(), 0.5, 1e-9);
+  EXPECT_NEAR(a.loop_latency_ms[1], 0.4, 1e-9);
   EXPECT_DOUBLE_EQ(a.verify_time_us.back(), 109.0);
+}
+
+// Across hosts the samples' stamps are each their writer's clock: the loop latency must not subtract them.
+TEST_F(ExperimentAnalysisTest, LoopLatencyIsOnTheRecordersClockAndTheRoundTripTheGatewaysOwn) {
+  SyntheticFlightSpec spec;
+  spec.steps = 20;
+  std::vector<loop::TimedSample> samples = MakeSyntheticFlight(spec, scenario_);
+  const FlightMetrics same_host = ComputeFlightMetrics(samples, 4);
+  for (loop::TimedSample& t : samples) {
+    if (auto* c = std::get_if<loop::CommandSample>(&t.sample)) c->stamp_ns += 3'600'000'000'000;  // the verifier's clock, 1 h ahead
+  }
+  loop::HealthSample gateway;
+  gateway.report.service = "drone_gateway";
+  gateway.report.drone_id = "cf1";
+  gateway.report.latency_us_p50 = 650.0;
+  gateway.report.latency_us_p99 = 1200.0;
+  loop::HealthSample other = gateway;
+  other.report.service = "safety_verifier";
+  other.report.latency_us_p99 = 99000.0;
+  samples.push_back({gateway, samples.back().receive_time_ns + 1});
+  samples.push_back({other, samples.back().receive_time_ns + 1});
+  const FlightMetrics other_clock = ComputeFlightMetrics(samples, 4);
+  EXPECT_DOUBLE_EQ(other_clock.loop_latency_ms_p50, same_host.loop_latency_ms_p50);
+  EXPECT_DOUBLE_EQ(other_clock.loop_latency_ms_p99, same_host.loop_latency_ms_p99);
+  EXPECT_NEAR(other_clock.loop_latency_ms_p99, 0.5, 1e-9);
+  EXPECT_DOUBLE_EQ(same_host.gateway_round_trip_ms_p99, 0.0);  // no gateway health recorded
+  EXPECT_DOUBLE_EQ(other_clock.gateway_round_trip_ms_p50, 0.65);
+  EXPECT_DOUBLE_EQ(other_clock.gateway_round_trip_ms_p99, 1.2);
 }
 
 TEST_F(ExperimentAnalysisTest, ModeSummaryPoolsTheFlightsInOneGrid) {

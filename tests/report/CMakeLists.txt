@@ -12,7 +12,7 @@ target_link_libraries(report_test_support PUBLIC metrics_test_support skyshield:
 
 skyshield_add_test(report_test
   SOURCES experiment_figures_test.cc experiment_manifest_test.cc experiment_report_test.cc number_format_test.cc
-          summary_json_test.cc
+          recordings_manifest_test.cc summary_json_test.cc
   DEPS report_test_support)
 
 # The `skyshield dlu` replay on the learning tests' synthetic flights.

@@ -134,7 +134,12 @@ void WriteSyntheticRecording(const std::string& path, const std::vector<loop::Ti
   header.set_drone_id("cf1");
   header.set_seed(seed);
   header.set_mode(recording::ShieldModeFromName(config::ShieldModeName(mode)));
-  recording::RecordingWriter writer(path, header);
+  WriteSyntheticRecording(path, samples, std::move(header));
+}
+
+void WriteSyntheticRecording(const std::string& path, const std::vector<loop::TimedSample>& samples,
+                             recording::proto::RecordingHeader header) {
+  recording::RecordingWriter writer(path, std::move(header));
   for (const loop::TimedSample& t : samples) writer.Append(dds::EncodeRecordedSample(t.sample, t.receive_time_ns));
   writer.Close();
 }

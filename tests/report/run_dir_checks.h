@@ -12,6 +12,7 @@
 
 #include "config/scenario.h"
 #include "loop/loop_sample.h"
+#include "recording/proto/recording.pb.h"
 
 namespace skyshield::testing {
 
@@ -28,6 +29,9 @@ nlohmann::json CheckRunDirectory(const std::string& run_dir);
 /// Writes `samples` as a recording of drone cf1 with `mode` and `seed` in its header (the recorder's format).
 void WriteSyntheticRecording(const std::string& path, const std::vector<loop::TimedSample>& samples, config::ShieldMode mode,
                              uint64_t seed = 1);
+/// The same with the header given whole (scenario text, start time, timing: what a recorder writes).
+void WriteSyntheticRecording(const std::string& path, const std::vector<loop::TimedSample>& samples,
+                             recording::proto::RecordingHeader header);
 /// A run directory <TempDir>/<name> with one synthetic flight per mode (seed 1): restrictive never safe, learned
 /// safe every other step. Returns its path.
 std::string MakeSyntheticRunDirectory(const std::string& name);

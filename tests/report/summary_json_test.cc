@@ -144,7 +144,8 @@ TEST(SummaryJsonTest, FlightAnalysisCarriesTheRunAndTheFlightMetrics) {
 
 TEST(SummaryJsonTest, MachineDependentKeysAreTheTimings) {
   EXPECT_EQ(MachineDependentSummaryKeys(),
-            (std::vector<std::string>{"verify_time_us_p50", "verify_time_us_p99", "loop_latency_ms_p50", "loop_latency_ms_p99"}));
+            (std::vector<std::string>{"verify_time_us_p50", "verify_time_us_p99", "loop_latency_ms_p50", "loop_latency_ms_p99",
+                                      "gateway_round_trip_ms_p50", "gateway_round_trip_ms_p99"}));
 }
 
 }  // namespace

@@ -52,5 +52,20 @@ TEST(ReportCommandTest, AnUnusableOrDamagedRecordingIsReportedAndFailsTheCommand
   EXPECT_NE(err.str().find("recordings/learned-1.skyrec: recording truncated"), std::string::npos) << err.str();
 }
 
+TEST(ReportCommandTest, RecordingsAloneBecomeARunDirectory) {
+  // An experiment's run directory without its manifest and scenario copy: what a recorder beside `skyshield up`
+  // or docker-compose leaves. The synthetic recordings carry no scenario text, so one is written into each header.
+  const std::string dir = testing::MakeSyntheticRunDirectory("report_command_adopt");
+  fs::remove(dir + "/manifest.json");
+  fs::remove(dir + "/scenario.textproto");
+  std::ostringstream out, err;
+  EXPECT_EQ(RunReportCommand(dir, {dir + "/recordings/learned-1.skyrec"}, out, err), 2);  // no scenario in its header
+  EXPECT_NE(err.str().find("learned-1.skyrec"), std::string::npos) << err.str();
+  EXPECT_FALSE(fs::exists(dir + "/manifest.json"));
+  err.str("");
+  EXPECT_EQ(RunReportCommand(dir, {"/etc/hostname"}, out, err), 2);  // outside the directory
+  EXPECT_NE(err.str().find("outside the run directory"), std::string::npos) << err.str();
+}
+
 }  // namespace
 }  // namespace skyshield::cli
