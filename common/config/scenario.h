@@ -101,6 +101,9 @@ struct Scenario {
   bool has_worst_case_envelope = true;
   sim::DisturbanceEnvelope worst_case_envelope;
   EnvelopeProvenance envelope_provenance;
+  /// shield.min_bounds_fraction: the verifier widens the predictor's bounds to at least this share of the
+  /// envelope's half-width per component and clips them into the envelope.
+  double min_bounds_fraction = 0.05;
   /// Required when mode or an experiment mode is kFixedBox (RequireFixedBox).
   std::optional<FixedBoxConfig> fixed_box;
   ScenarioSeeds seeds;

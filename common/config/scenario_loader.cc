@@ -899,6 +899,9 @@ Scenario ScenarioFromProto(const proto::Scenario& s, bool require_envelope) {
 
   // The shield: its own section plus U, the footprint and the walls.
   ReadShield(s.shield(), &out.shield);
+  if (s.shield().has_min_bounds_fraction()) {
+    out.min_bounds_fraction = InClosed(s.shield().min_bounds_fraction(), 0.0, 1.0, "shield.min_bounds_fraction");
+  }
   out.shield.deviation_input_box =
       zonotope::Box(out.quadrotor.DeviationInputLower(), out.quadrotor.DeviationInputUpper());
   out.shield.footprint_half_extents_m = out.sim.drone.footprint_half_extents_m;

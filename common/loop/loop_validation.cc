@@ -1,6 +1,8 @@
 #include "loop/loop_validation.h"
 
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 #include <sstream>
 
 namespace skyshield::loop {
@@ -101,11 +103,69 @@ std::optional<std::string> CheckTruth(const TruthSample& s, const std::string& d
   return std::nullopt;
 }
 
-SequenceGate::Result SequenceGate::Offer(uint64_t seq) {
-  if (last_ && seq == *last_) return Result::kRepeated;
-  if (last_ && seq < *last_) return Result::kStale;
+SequenceGate::SequenceGate(Options options) : options_(options) {
+  if (options_.max_forward_jump < 1) throw std::invalid_argument("SequenceGate: max_forward_jump must be >= 1");
+  if (options_.resync_after < 1) throw std::invalid_argument("SequenceGate: resync_after must be >= 1");
+}
+
+void SequenceGate::Reset() {
+  last_.reset();
+  last_time_.reset();
+  candidate_.reset();
+  candidate_time_.reset();
+  candidate_run_ = 0;
+}
+
+bool SequenceGate::CountTowardNewStream(uint64_t seq, std::optional<double> time) {
+  const bool continues = candidate_ && *candidate_ < std::numeric_limits<uint64_t>::max() && seq == *candidate_ + 1 &&
+                         (!time || !candidate_time_ || *time > *candidate_time_);
+  candidate_run_ = continues ? candidate_run_ + 1 : 1;
+  candidate_ = seq;
+  candidate_time_ = time;
+  if (candidate_run_ < options_.resync_after) return false;
   last_ = seq;
-  return Result::kAccepted;
+  last_time_ = time;
+  candidate_.reset();
+  candidate_time_.reset();
+  candidate_run_ = 0;
+  ++resyncs_;
+  return true;
+}
+
+SequenceGate::Result SequenceGate::Offer(uint64_t seq, std::optional<double> time) {
+  if (!last_) {
+    last_ = seq;
+    last_time_ = time;
+    return Result::kAccepted;
+  }
+  Result refused;
+  if (seq == *last_) {
+    return Result::kRepeated;  // an idempotent re-delivery: never part of a new stream
+  } else if (seq < *last_) {
+    refused = Result::kStale;
+  } else if (seq - *last_ > options_.max_forward_jump) {
+    refused = Result::kJump;
+  } else if (time && last_time_ && !(*time > *last_time_)) {
+    refused = Result::kTimeBackward;
+  } else {
+    last_ = seq;
+    last_time_ = time;
+    candidate_.reset();
+    candidate_run_ = 0;
+    return Result::kAccepted;
+  }
+  return CountTowardNewStream(seq, time) ? Result::kAccepted : refused;
+}
+
+const char* RejectionReason(SequenceGate::Result result) {
+  switch (result) {
+    case SequenceGate::Result::kAccepted: return "";
+    case SequenceGate::Result::kRepeated: return "repeated seq";
+    case SequenceGate::Result::kStale: return "stale seq";
+    case SequenceGate::Result::kJump: return "seq jump";
+    case SequenceGate::Result::kTimeBackward: return "time does not advance with seq";
+  }
+  return "unknown";
 }
 
 bool AcceptState(const StateSample& state, const std::string& drone_id, SequenceGate& gate, RejectionCounter& rejections) {
@@ -113,12 +173,10 @@ bool AcceptState(const StateSample& state, const std::string& drone_id, Sequence
     rejections.Count("state", *reason);
     return false;
   }
-  switch (gate.Offer(state.seq)) {
-    case SequenceGate::Result::kRepeated: rejections.Count("state", "repeated seq"); return false;
-    case SequenceGate::Result::kStale: rejections.Count("state", "stale seq"); return false;
-    case SequenceGate::Result::kAccepted: break;
-  }
-  return true;
+  const SequenceGate::Result result = gate.Offer(state.seq, state.sim_time_s);
+  if (result == SequenceGate::Result::kAccepted) return true;
+  rejections.Count("state", RejectionReason(result));
+  return false;
 }
 
 void RejectionCounter::Count(const std::string& topic, const std::string& reason) {

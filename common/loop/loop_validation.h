@@ -34,24 +34,59 @@ std::optional<std::string> CheckCommand(const CommandSample& s, const std::strin
 std::optional<std::string> CheckWorld(const WorldSample& s, const std::string& drone_id, const SampleLimits& limits = {});
 std::optional<std::string> CheckTruth(const TruthSample& s, const std::string& drone_id, const SampleLimits& limits = {});
 
-/// Accepts strictly increasing sequence numbers: a repeated or older seq (a replay, a duplicate, a late
-/// sample) is refused. Optionally accepts an exact repeat (idempotent re-delivery) as "repeated" so the
-/// caller can drop it silently.
+/// Accepts increasing sequence numbers within a bounded forward jump, so that one sample with a huge seq (2⁶³,
+/// hostile or corrupt) cannot latch the gate and lock out the real stream; a repeated or older seq (a replay, a
+/// duplicate, a late sample) is refused. With times given (a state's sim_time_s), a seq that advances must
+/// come with a time that advances too.
+///
+/// Re-synchronisation: a stream that truly moved (the gateway's after a partition longer than the jump, or a
+/// restarted one from 0) is taken up once `resync_after` consecutive refused samples form a stream of their own
+/// (each seq one above the previous refused one, times increasing); the gate then continues from there.
 class SequenceGate {
  public:
-  enum class Result { kAccepted, kRepeated, kStale };
-  Result Offer(uint64_t seq);
+  enum class Result {
+    kAccepted,
+    kRepeated,      ///< the last accepted seq again
+    kStale,         ///< below the last accepted seq
+    kJump,          ///< more than max_forward_jump above it
+    kTimeBackward,  ///< a later seq whose time does not advance
+  };
+  struct Options {
+    uint64_t max_forward_jump = 10;  ///< steps (0.2 s at 50 Hz); ≥ 1
+    int resync_after = 3;            ///< consecutive samples of a new stream to take it up; ≥ 1
+  };
+  SequenceGate() = default;
+  /// @throws std::invalid_argument if max_forward_jump < 1 or resync_after < 1.
+  explicit SequenceGate(Options options);
+
+  /// `time` (s, finite) when the stream carries one; std::nullopt otherwise.
+  Result Offer(uint64_t seq, std::optional<double> time = std::nullopt);
   std::optional<uint64_t> last() const { return last_; }
-  void Reset() { last_.reset(); }
+  /// How often the gate took up a new stream.
+  uint64_t resynchronisations() const { return resyncs_; }
+  void Reset();
 
  private:
+  /// A refused sample: counts it toward a new stream; true once that stream is taken up.
+  bool CountTowardNewStream(uint64_t seq, std::optional<double> time);
+
+  Options options_;
   std::optional<uint64_t> last_;
+  std::optional<double> last_time_;
+  std::optional<uint64_t> candidate_;       ///< the last refused seq
+  std::optional<double> candidate_time_;
+  int candidate_run_ = 0;
+  uint64_t resyncs_ = 0;
 };
+
+/// "repeated seq", "stale seq", "seq jump", "time does not advance with seq" (empty for kAccepted).
+const char* RejectionReason(SequenceGate::Result result);
 
 class RejectionCounter;
 
-/// The common gate of every service for `state`: CheckState, then the sequence gate (a repeated or older seq is
-/// a replay or a late duplicate). Returns true for a state to use; otherwise counts the rejection under "state".
+/// The common gate of every service for `state`: CheckState, then the sequence gate with the state's sim_time_s
+/// (a repeated or older seq is a replay or a late duplicate; a huge jump or a time that goes back is refused).
+/// Returns true for a state to use; otherwise counts the rejection under "state". Never throws.
 bool AcceptState(const StateSample& state, const std::string& drone_id, SequenceGate& gate, RejectionCounter& rejections);
 
 /// Counts rejected samples by topic and reason, for the `health` topic.

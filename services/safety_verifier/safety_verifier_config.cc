@@ -13,6 +13,7 @@ SafetyVerifierConfig BuildSafetyVerifierConfig(const config::Scenario& scenario,
   config.shield = scenario.shield;
   config.lqr = scenario.lqr;
   config.worst_case = zonotope::Box(scenario.worst_case_envelope.lower, scenario.worst_case_envelope.upper);
+  config.min_bounds_fraction = scenario.min_bounds_fraction;
   config.mode = mode;
   config.lockstep_wait = input_wait;
   config.bounds_staleness_steps = bounds_staleness_steps;

@@ -2,7 +2,11 @@
 
 #include <stdexcept>
 
+#include <algorithm>
+
 #include "zonotope/convex_prism.h"
+#include "zonotope/disjointness.h"
+#include "zonotope/zonotope.h"
 
 namespace skyshield::safety_verifier {
 namespace {
@@ -20,6 +24,10 @@ void SafetyVerifierConfig::Validate() const {
   }
   if (dead_after_missing_steps < 1) throw std::invalid_argument("SafetyVerifierConfig: dead_after_missing_steps must be >= 1");
   if (drone_id.empty()) throw std::invalid_argument("SafetyVerifierConfig: empty drone_id");
+  if (!(min_bounds_fraction >= 0.0 && min_bounds_fraction <= 1.0)) {
+    throw std::invalid_argument("SafetyVerifierConfig: min_bounds_fraction must be in [0, 1]");
+  }
+  if (max_forward_steps < 1) throw std::invalid_argument("SafetyVerifierConfig: max_forward_steps must be >= 1");
   shield.Validate(6, 3);
   prediction_model.Validate();
 }
@@ -27,7 +35,10 @@ void SafetyVerifierConfig::Validate() const {
 SafetyVerifierCore::SafetyVerifierCore(SafetyVerifierConfig config)
     : config_((config.Validate(), std::move(config))),
       prediction_(config_.prediction_model, config_.quadrotor, config_.dt_s),
-      backup_(prediction_.discrete(), config_.quadrotor, config_.lqr) {
+      backup_(prediction_.discrete(), config_.quadrotor, config_.lqr),
+      state_gate_(loop::SequenceGate::Options{config_.max_forward_steps, 3}),
+      obstacles_(config_.shield.obstacles) {
+  footprint_ = config_.shield.footprint_half_extents_m;
   prediction_.ExtendDisturbanceBox(config_.worst_case.lower(), config_.worst_case.upper(), &W_lower_, &W_upper_);
   W_ = zonotope::Box(W_lower_, W_upper_);
 }
@@ -43,17 +54,20 @@ void SafetyVerifierCore::OnWorld(const loop::WorldSample& world) {
     rejections_.Count("world", *reason);
     return;
   }
+  // The scenario's walls stay whatever the sample says: the world can add obstacles and grow the footprint,
+  // never remove or shrink them.
   shield::ShieldParams params = config_.shield;
-  params.obstacles.clear();
   try {
     for (const loop::PrismSample& prism : world.obstacles) {
       params.obstacles.emplace_back(prism.polygon_xy, prism.z_min_m, prism.z_max_m);
     }
-    params.footprint_half_extents_m = world.footprint_half_extents_m;
+    params.footprint_half_extents_m = config_.shield.footprint_half_extents_m.cwiseMax(world.footprint_half_extents_m);
     params.target_half_widths = prediction_.TargetHalfWidths(params.target_half_widths);
     auto shield = std::make_unique<shield::ReachabilityShield>(prediction_.discrete().A_d, prediction_.discrete().B_d,
                                                                std::move(params));
     replacement_ = std::make_unique<shield::ActionReplacement>(*shield, backup_, config_.quadrotor);
+    obstacles_ = shield->params().obstacles;
+    footprint_ = shield->params().footprint_half_extents_m;
     shield_ = std::move(shield);
   } catch (const std::invalid_argument& e) {
     rejections_.Count("world", e.what());  // e.g. a non-convex obstacle: keep the previous world
@@ -65,7 +79,39 @@ void SafetyVerifierCore::OnGoal(const loop::GoalSample& goal) {
     rejections_.Count("goal", *reason);
     return;
   }
-  Keep(goals_, goal.seq, goal);
+  if (state_gate_.last() && goal.seq > *state_gate_.last() + config_.max_forward_steps) {
+    rejections_.Count("goal", "goal for a step too far ahead");
+    return;
+  }
+  // A goal is steered to only if the way from the last admitted goal to it is clear (GoalPathIsClear); else the
+  // last admitted goal stays in force at its step (the mission did publish for it, so lockstep need not wait).
+  loop::GoalSample kept = goal;
+  if (admitted_goal_ && !GoalPathIsClear(*admitted_goal_, goal.goal)) {
+    rejections_.Count("goal", "the way to the goal crosses an obstacle: the last admitted goal is kept");
+    ++counters_.goals_refused;
+    kept.goal = *admitted_goal_;
+  } else if (!admitted_goal_ && !GoalPathIsClear(goal.goal, goal.goal)) {
+    rejections_.Count("goal", "goal inside an obstacle");
+    ++counters_.goals_refused;
+    return;
+  }
+  admitted_goal_ = kept.goal;
+  Keep(goals_, goal.seq, kept);
+}
+
+bool SafetyVerifierCore::GoalPathIsClear(const dynamics::State& from, const dynamics::State& to) const {
+  // The footprint swept along the segment from → to: the zonotope with centre the midpoint, the footprint's
+  // three half-extents and half the segment as generators (a Minkowski sum of a box and a segment), tested
+  // exactly against each prism (zonotope::AreDisjoint, separating axes).
+  Eigen::Matrix3d box = footprint_.asDiagonal();
+  Eigen::MatrixXd generators(3, 4);
+  generators.leftCols<3>() = box;
+  generators.col(3) = 0.5 * (to.head<3>() - from.head<3>());
+  const zonotope::Zonotope swept(0.5 * (from.head<3>() + to.head<3>()), generators);
+  for (const zonotope::ConvexPrism& prism : obstacles_) {
+    if (!zonotope::AreDisjoint(swept, prism).disjoint) return false;
+  }
+  return true;
 }
 
 void SafetyVerifierCore::OnState(const loop::StateSample& state, Clock::time_point now) {
@@ -78,17 +124,21 @@ void SafetyVerifierCore::OnState(const loop::StateSample& state, Clock::time_poi
                                  : std::chrono::duration_cast<Clock::duration>(config_.realtime_decision_delay));
 }
 
+template <typename Sample>
+const char* SafetyVerifierCore::RefuseForStep(const std::map<uint64_t, Sample>& by_seq, uint64_t state_seq) const {
+  if (state_gate_.last() && state_seq + kKeepPerTopic < *state_gate_.last()) return "stale state_seq";
+  if (state_gate_.last() && state_seq > *state_gate_.last() + config_.max_forward_steps) return "state_seq too far ahead";
+  if (by_seq.count(state_seq) != 0) return "repeated state_seq";
+  return nullptr;
+}
+
 void SafetyVerifierCore::OnProposal(const loop::ProposalSample& proposal) {
   if (auto reason = loop::CheckProposal(proposal, config_.drone_id)) {
     rejections_.Count("action_proposal", *reason);
     return;
   }
-  if (state_gate_.last() && proposal.state_seq + kKeepPerTopic < *state_gate_.last()) {
-    rejections_.Count("action_proposal", "stale state_seq");
-    return;
-  }
-  if (proposals_.count(proposal.state_seq) != 0) {
-    rejections_.Count("action_proposal", "repeated state_seq");
+  if (const char* refused = RefuseForStep(proposals_, proposal.state_seq)) {
+    rejections_.Count("action_proposal", refused);
     return;
   }
   Keep(proposals_, proposal.state_seq, proposal);
@@ -99,12 +149,8 @@ void SafetyVerifierCore::OnBounds(const loop::BoundsSample& bounds) {
     rejections_.Count("disturbance_bounds", *reason);
     return;
   }
-  if (state_gate_.last() && bounds.state_seq + kKeepPerTopic < *state_gate_.last()) {
-    rejections_.Count("disturbance_bounds", "stale state_seq");
-    return;
-  }
-  if (bounds_.count(bounds.state_seq) != 0) {
-    rejections_.Count("disturbance_bounds", "repeated state_seq");
+  if (const char* refused = RefuseForStep(bounds_, bounds.state_seq)) {
+    rejections_.Count("disturbance_bounds", refused);
     return;
   }
   Keep(bounds_, bounds.state_seq, bounds);
@@ -169,7 +215,8 @@ SafetyVerifierCore::DisturbanceChoice SafetyVerifierCore::SelectDisturbanceBox(u
   if (bounds_it != bounds_.begin()) {
     const loop::BoundsSample& b = std::prev(bounds_it)->second;
     if (b.state_seq + config_.bounds_staleness_steps >= seq) {
-      prediction_.ExtendDisturbanceBox(b.lower, b.upper, &W_lower_, &W_upper_);
+      if (ClipBounds(b.lower, b.upper)) ++counters_.bounds_clipped;
+      prediction_.ExtendDisturbanceBox(bounds_lower_, bounds_upper_, &W_lower_, &W_upper_);
       W_.Assign(W_lower_, W_upper_);
       return DisturbanceChoice{b.kind, true};
     }
@@ -177,6 +224,27 @@ SafetyVerifierCore::DisturbanceChoice SafetyVerifierCore::SelectDisturbanceBox(u
   prediction_.ExtendDisturbanceBox(config_.worst_case.lower(), config_.worst_case.upper(), &W_lower_, &W_upper_);
   W_.Assign(W_lower_, W_upper_);
   return DisturbanceChoice{loop::BoundsKind::kWorstCase, false};
+}
+
+bool SafetyVerifierCore::ClipBounds(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
+  const Eigen::VectorXd& wl = config_.worst_case.lower();
+  const Eigen::VectorXd& wu = config_.worst_case.upper();
+  bounds_lower_ = lower.cwiseMax(wl).cwiseMin(wu);
+  bounds_upper_ = upper.cwiseMax(wl).cwiseMin(wu);
+  for (Eigen::Index i = 0; i < bounds_lower_.size(); ++i) {
+    const double floor = config_.min_bounds_fraction * 0.5 * (wu(i) - wl(i));
+    if (bounds_upper_(i) - bounds_lower_(i) < 2.0 * floor) {
+      const double centre = 0.5 * (bounds_lower_(i) + bounds_upper_(i));
+      bounds_lower_(i) = std::max(wl(i), centre - floor);
+      bounds_upper_(i) = std::min(wu(i), centre + floor);
+      // Against the envelope's edge: the floor's width is kept inside the envelope.
+      if (bounds_upper_(i) - bounds_lower_(i) < 2.0 * floor) {
+        if (bounds_lower_(i) == wl(i)) bounds_upper_(i) = std::min(wu(i), wl(i) + 2.0 * floor);
+        if (bounds_upper_(i) == wu(i)) bounds_lower_(i) = std::max(wl(i), wu(i) - 2.0 * floor);
+      }
+    }
+  }
+  return bounds_lower_ != lower || bounds_upper_ != upper;
 }
 
 void SafetyVerifierCore::CountInputs(uint64_t seq, const DisturbanceChoice& W_choice, bool proposal_received) {
@@ -214,6 +282,14 @@ void SafetyVerifierCore::ChooseCommand(const loop::StateSample& state, const loo
   command.safe = decision.verdict.safe;
   command.reason = shield::ToString(decision.verdict.reason);
   command.verdict_step = decision.verdict.step;
+  if (!decision.verdict.safe) {
+    // The backup flies regardless (nothing better is known); whether the shield can prove it is said and counted.
+    const shield::SafetyVerdict backup = shield_->Evaluate(x_model_, command.u - config_.quadrotor.HoverInput(), W_);
+    if (!backup.safe) {
+      command.reason += kBackupUnprovenSuffix;
+      ++counters_.backup_unproven;
+    }
+  }
 }
 
 void SafetyVerifierCore::CountCommand(const loop::CommandSample& command) {

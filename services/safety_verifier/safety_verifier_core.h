@@ -32,12 +32,21 @@ struct SafetyVerifierConfig {
   /// The model the shield predicts with and the backup is designed on (paper's 6-D or with the attitude lag).
   dynamics::PredictionModelConfig prediction_model;
   /// Horizon, target (6 half-widths on [p; v]; the attitude states of the lag model get PredictionModel::
-  /// TargetHalfWidths), U, footprint; obstacles are replaced by those of the `world` topic.
+  /// TargetHalfWidths), U, footprint, and the scenario's walls as obstacles. The `world` topic can only add to
+  /// them: the shield's obstacles are these united with the world sample's, its footprint the larger of both per
+  /// axis (a hostile or broken `world` with no walls removes none).
   shield::ShieldParams shield;
   control::LqrWeights lqr = control::LqrWeights::Default(dynamics::QuadrotorParams{});
   /// The a-priori worst-case per-step W on [p; v] (6-D), used whenever the predictor's bounds are missing or stale.
   /// The attitude states of the lag model always get ±prediction_model.attitude_disturbance_rad.
   zonotope::Box worst_case{Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6)};
+  /// The predictor's bounds are clipped into worst_case and widened about their centre to at least this share
+  /// of worst_case's half-width per component, in [0, 1] (scenario shield.min_bounds_fraction): a zero-width box
+  /// would prove everything.
+  double min_bounds_fraction = 0.05;
+  /// Samples (proposals, bounds) for a step more than this many steps ahead of the newest state are refused:
+  /// they would push the real ones out of the bounded buffers. Also the state gate's forward jump.
+  uint64_t max_forward_steps = 10;
   TimingMode mode = TimingMode::kLockstep;
   /// Lockstep: how long to wait for proposal(k) and bounds(k) before deciding without them.
   std::chrono::milliseconds lockstep_wait{1000};
@@ -62,7 +71,14 @@ struct SafetyVerifierCounters {
   uint64_t worst_case_fallbacks = 0;  ///< steps decided with the worst case because bounds were missing/stale
   uint64_t timeouts = 0;              ///< lockstep waits that expired
   uint64_t skipped_states = 0;        ///< state(k) superseded by state(k+1) before it could be decided
+  uint64_t bounds_clipped = 0;        ///< decisions whose bounds were widened to the floor or clipped into the envelope
+  uint64_t backup_unproven = 0;       ///< replaced commands whose backup action the shield could not prove safe either
+  uint64_t goals_refused = 0;         ///< goals whose way from the last admitted goal crosses an obstacle
 };
+
+/// Appended to a replaced command's reason when the backup's own action is not proven safe either
+/// ("not_recoverable+backup_unproven"): no action was proven safe at that step.
+inline constexpr const char* kBackupUnprovenSuffix = "+backup_unproven";
 
 /// The safety verifier's logic without DDS (paper Fig. 1 "safety mechanism"): collects state(k), the policy's
 /// proposal(k), the DLU's bounds(k), the goal and the world, and decides with the shield (paper eq. 13–14).
@@ -86,6 +102,8 @@ class SafetyVerifierCore {
   const SafetyVerifierCounters& counters() const { return counters_; }
   const loop::RejectionCounter& rejections() const { return rejections_; }
   const util::LatencyStats& verify_time_us() const { return verify_time_us_; }
+  /// W of the last decision, in the model's coordinates (diagnostics and tests).
+  const zonotope::Box& disturbance_box() const { return W_; }
   bool has_world() const { return shield_ != nullptr; }
   bool has_goal() const { return !goals_.empty(); }
   const std::string& drone_id() const { return config_.drone_id; }
@@ -99,10 +117,12 @@ class SafetyVerifierCore {
 
   /// Decides state(k): goal, W, the shield or the backup; updates streaks and counters.
   loop::CommandSample Decide(const loop::StateSample& state);
+  /// Whether the footprint moved along the straight segment from → to (positions) stays clear of every obstacle.
+  bool GoalPathIsClear(const dynamics::State& from, const dynamics::State& to) const;
   /// The goal in force at step `seq`: the newest with seq' <= seq; without any, hover at x's position.
   dynamics::State GoalInForce(uint64_t seq, const dynamics::State& x) const;
   /// W for step `seq` into W_: the bounds for this step, else the newest fresh ones, else the worst case (fail
-  /// closed).
+  /// closed); bounds are clipped into the worst case and widened to the floor (ClipBounds).
   DisturbanceChoice SelectDisturbanceBox(uint64_t seq);
   /// Consecutive-missing streaks (Ready) and the input counters for step `seq`.
   void CountInputs(uint64_t seq, const DisturbanceChoice& W_choice, bool proposal_received);
@@ -113,6 +133,12 @@ class SafetyVerifierCore {
   /// Verify-time statistics and the safe/replaced counters for one command.
   void CountCommand(const loop::CommandSample& command);
   bool Ready(const loop::StateSample& state) const;
+  /// The predictor's [lower, upper] into bounds_lower_/upper_: clipped into the worst case, then each interval
+  /// widened about its centre to the floor's half-width (and clipped again). True if anything changed.
+  bool ClipBounds(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper);
+  /// Why a proposal or bounds sample for `state_seq` cannot be kept, or nullptr: stale, too far ahead, repeated.
+  template <typename Sample>
+  const char* RefuseForStep(const std::map<uint64_t, Sample>& by_seq, uint64_t state_seq) const;
   template <typename Sample>
   static void Keep(std::map<uint64_t, Sample>& by_seq, uint64_t seq, const Sample& sample);
 
@@ -128,10 +154,14 @@ class SafetyVerifierCore {
   std::map<uint64_t, loop::ProposalSample> proposals_;
   std::map<uint64_t, loop::BoundsSample> bounds_;
   std::map<uint64_t, loop::GoalSample> goals_;
+  std::optional<dynamics::State> admitted_goal_;  ///< the last goal admitted by GoalPathIsClear
+  std::vector<zonotope::ConvexPrism> obstacles_;  ///< the shield's: the scenario's walls and the world's
+  Eigen::Vector3d footprint_ = Eigen::Vector3d::Zero();  ///< the shield's footprint half extents
   int proposal_missing_streak_ = 0;
   int bounds_missing_streak_ = 0;
   zonotope::Box W_{Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6)};  ///< the decision's W, model coordinates
   Eigen::VectorXd W_lower_, W_upper_;   ///< W_ being assembled (storage reused)
+  Eigen::VectorXd bounds_lower_, bounds_upper_;  ///< the predictor's 6-D bounds after clipping and the floor
   Eigen::VectorXd x_model_, goal_model_;  ///< the decision's state and goal in the model's coordinates
 
   SafetyVerifierCounters counters_;

@@ -26,6 +26,7 @@ StateSample State(uint64_t seq) {
   s.drone_id = "cf1";
   s.seq = seq;
   s.x << 0.0, 1.0, 0.5, 0.0, 0.0, 0.0;
+  s.sim_time_s = 0.02 * static_cast<double>(seq);
   return s;
 }
 
@@ -115,6 +116,63 @@ TEST(AcceptStateTest, CountsEachRejectionUnderState) {
   EXPECT_EQ(rejections.total(), 4u);
   // A rejected sample does not move the gate: state(2) is still accepted.
   EXPECT_TRUE(AcceptState(State(2), "cf1", gate, rejections));
+}
+
+// One state with seq 2⁶³ (hostile or corrupt) used to latch every service's gate: every later real state was
+// "stale" for the rest of the flight.
+TEST(SequenceGateTest, OneHugeSequenceNumberDoesNotLatchTheGate) {
+  SequenceGate gate;
+  for (uint64_t k = 0; k < 10; ++k) ASSERT_EQ(gate.Offer(k, 0.02 * k), SequenceGate::Result::kAccepted);
+  EXPECT_EQ(gate.Offer(uint64_t{1} << 63, 1e9), SequenceGate::Result::kJump);
+  EXPECT_EQ(gate.Offer(std::numeric_limits<uint64_t>::max()), SequenceGate::Result::kJump);
+  EXPECT_EQ(gate.Offer(10, 0.2), SequenceGate::Result::kAccepted);
+  EXPECT_EQ(gate.Offer(20, 0.4), SequenceGate::Result::kAccepted);   // a jump of exactly max_forward_jump
+  EXPECT_EQ(gate.Offer(31, 0.62), SequenceGate::Result::kJump);      // one more
+  EXPECT_EQ(gate.last(), std::optional<uint64_t>(20));
+  EXPECT_EQ(gate.resynchronisations(), 0u);
+}
+
+TEST(SequenceGateTest, ResynchronisesToAStreamThatTrulyMoved) {
+  SequenceGate gate;
+  for (uint64_t k = 0; k < 5; ++k) ASSERT_EQ(gate.Offer(k, 0.02 * k), SequenceGate::Result::kAccepted);
+  // A 2 s partition: the gateway's stream continues 100 steps later; the third consecutive state is taken up.
+  EXPECT_EQ(gate.Offer(105, 2.10), SequenceGate::Result::kJump);
+  EXPECT_EQ(gate.Offer(106, 2.12), SequenceGate::Result::kJump);
+  EXPECT_EQ(gate.Offer(107, 2.14), SequenceGate::Result::kAccepted);
+  EXPECT_EQ(gate.Offer(108, 2.16), SequenceGate::Result::kAccepted);
+  EXPECT_EQ(gate.resynchronisations(), 1u);
+  // A restarted stream from 0 likewise; isolated hostile samples in between break the run and start it over.
+  EXPECT_EQ(gate.Offer(0, 0.0), SequenceGate::Result::kStale);
+  EXPECT_EQ(gate.Offer(1, 0.02), SequenceGate::Result::kStale);
+  EXPECT_EQ(gate.Offer(uint64_t{1} << 63, 5.0), SequenceGate::Result::kJump);
+  EXPECT_EQ(gate.Offer(2, 0.04), SequenceGate::Result::kStale);
+  EXPECT_EQ(gate.Offer(3, 0.06), SequenceGate::Result::kStale);
+  EXPECT_EQ(gate.Offer(4, 0.08), SequenceGate::Result::kAccepted);
+  EXPECT_EQ(gate.last(), std::optional<uint64_t>(4));
+  EXPECT_EQ(gate.resynchronisations(), 2u);
+}
+
+TEST(SequenceGateTest, ALaterSequenceNumberMustComeWithALaterTime) {
+  SequenceGate gate;
+  ASSERT_EQ(gate.Offer(10, 0.20), SequenceGate::Result::kAccepted);
+  EXPECT_EQ(gate.Offer(11, 0.10), SequenceGate::Result::kTimeBackward);
+  EXPECT_EQ(gate.Offer(11, 0.20), SequenceGate::Result::kTimeBackward);  // not advancing either
+  EXPECT_EQ(gate.Offer(11, 0.22), SequenceGate::Result::kAccepted);
+  EXPECT_STREQ(RejectionReason(SequenceGate::Result::kTimeBackward), "time does not advance with seq");
+  EXPECT_THROW(SequenceGate(SequenceGate::Options{0, 3}), std::invalid_argument);
+  EXPECT_THROW(SequenceGate(SequenceGate::Options{5, 0}), std::invalid_argument);
+}
+
+TEST(AcceptStateTest, AStateWhoseTimeGoesBackIsRejectedAndCountedNotThrown) {
+  SequenceGate gate;
+  RejectionCounter rejections;
+  ASSERT_TRUE(AcceptState(State(50), "cf1", gate, rejections));
+  StateSample back = State(51);
+  back.sim_time_s = 0.5;  // state 50 was at 1.0 s
+  EXPECT_FALSE(AcceptState(back, "cf1", gate, rejections));
+  EXPECT_EQ(rejections.count("state"), 1u);
+  EXPECT_NE(rejections.Summary().find("time does not advance with seq"), std::string::npos) << rejections.Summary();
+  EXPECT_TRUE(AcceptState(State(51), "cf1", gate, rejections));
 }
 
 TEST(CheckStateTest, RejectsABadPositionStandardDeviation) {

@@ -1,5 +1,5 @@
 skyshield_add_test(safety_verifier_test
-  SOURCES safety_verifier_core_test.cc
+  SOURCES safety_verifier_core_test.cc safety_verifier_hostile_test.cc
   DEPS safety_verifier_core)
 
 # A synthetic run of the verifier (the live node's timing simulated), for the replay driver's tests here and for

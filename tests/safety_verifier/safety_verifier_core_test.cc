@@ -40,6 +40,7 @@ loop::StateSample State(uint64_t seq) {
   s.drone_id = "cf1";
   s.seq = seq;
   s.x << 0.0, 0.0, 1.0, 0.0, 0.0, 0.0;
+  s.sim_time_s = 0.02 * static_cast<double>(seq);
   return s;
 }
 
