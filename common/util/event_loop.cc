@@ -1,16 +1,77 @@
 #include "util/event_loop.h"
 
 #include <algorithm>
+#include <exception>
+#include <stdexcept>
 
 namespace skyshield::util {
+
+EventLoop::EventLoop(Options options) : options_(options) {
+  if (options_.max_queued_tasks == 0) throw std::invalid_argument("EventLoop: max_queued_tasks must be >= 1");
+}
 
 void EventLoop::Post(Task task) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (stopped_) return;
+    if (queue_.size() >= options_.max_queued_tasks) {
+      ++dropped_;
+      return;
+    }
     queue_.push_back(std::move(task));
   }
   wake_.notify_one();
+}
+
+void EventLoop::OnFailure(FailureReporter reporter) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  reporter_ = std::move(reporter);
+}
+
+uint64_t EventLoop::failures() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return failures_;
+}
+
+std::map<std::string, uint64_t> EventLoop::failure_kinds() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return failure_kinds_;
+}
+
+uint64_t EventLoop::dropped() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return dropped_;
+}
+
+void EventLoop::CountFailure(const std::string& kind) {
+  bool first = false;
+  uint64_t count = 0;
+  FailureReporter reporter;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const std::string key = failure_kinds_.size() < kMaxFailureKinds || failure_kinds_.count(kind) != 0 ? kind : "other";
+    first = ++failure_kinds_[key] == 1;
+    count = ++failures_;
+    reporter = reporter_;
+  }
+  if (first && reporter) {
+    try {
+      reporter(kind, count);
+    } catch (...) {
+      // A reporter that fails (e.g. a full disk under the log) must not take the loop down either.
+    }
+  }
+}
+
+bool EventLoop::Guarded(const std::function<bool()>& task) {
+  try {
+    return task();
+  } catch (const std::exception& e) {
+    CountFailure(e.what());
+  } catch (...) {
+    CountFailure("unknown exception");
+  }
+  return false;
 }
 
 void EventLoop::Every(std::chrono::nanoseconds period, Task task) {
@@ -36,7 +97,7 @@ size_t EventLoop::Run() { return RunUntil(Clock::time_point::max()); }
 bool EventLoop::RunTask(const std::function<bool()>& task, std::unique_lock<std::mutex>& lock, size_t& executed,
                         bool& done) {
   lock.unlock();
-  done = task();
+  done = Guarded(task);
   ++executed;
   // Whatever the task changed may have made the deadline due (an input completing a step): the deadline task
   // runs after every task, so the core is asked again right away rather than at its next deadline.
@@ -44,7 +105,7 @@ bool EventLoop::RunTask(const std::function<bool()>& task, std::unique_lock<std:
     lock.lock();
     if (stopped_) return false;
     lock.unlock();
-    deadline_task_();
+    Guarded([this] { deadline_task_(); return true; });
     ++executed;
   }
   lock.lock();
@@ -82,12 +143,21 @@ size_t EventLoop::RunUntil(Clock::time_point deadline) {
     // Asked on this thread after every run above, so never stale here; outside the lock, so that the core
     // behind it may post. A task posted meanwhile is seen by the wait's predicate: no wake-up is lost.
     lock.unlock();
-    const Clock::time_point due = next_deadline_ ? next_deadline_() : Clock::time_point::max();
+    Clock::time_point due = Clock::time_point::max();
+    if (next_deadline_) {
+      try {
+        due = next_deadline_();
+      } catch (const std::exception& e) {
+        CountFailure(e.what());
+      } catch (...) {
+        CountFailure("unknown exception");
+      }
+    }
     lock.lock();
     if (stopped_) break;
     if (deadline_task_ && due <= Clock::now()) {
       lock.unlock();
-      deadline_task_();
+      Guarded([this] { deadline_task_(); return true; });
       ++executed;
       lock.lock();
       continue;

@@ -34,7 +34,14 @@ loop::GoalSample MissionCore::InitialGoal() const {
 
 std::optional<loop::GoalSample> MissionCore::OnState(const loop::StateSample& state) {
   if (!loop::AcceptState(state, config_.drone_id, gate_, rejections_)) return std::nullopt;
-  const mission::PlanStep step = plan_.Update(state.sim_time_s, state.x);
+  mission::PlanStep step;
+  try {
+    step = plan_.Update(state.sim_time_s, state.x);
+  } catch (const std::invalid_argument& e) {
+    // AcceptState already refuses what Update would (non-finite values, time going back): a second line.
+    rejections_.Count("state", e.what());
+    return std::nullopt;
+  }
   complete_ = complete_ || plan_.finished() || plan_.timed_out();
   return MakeGoal(state.seq + 1, step);
 }

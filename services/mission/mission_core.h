@@ -28,7 +28,7 @@ class MissionCore {
 
   loop::GoalSample InitialGoal() const;
   const loop::WorldSample& World() const { return config_.world; }
-  /// The goal for step k + 1, or nullopt for a rejected sample.
+  /// The goal for step k + 1, or nullopt for a rejected sample (counted; never throws for any sample).
   std::optional<loop::GoalSample> OnState(const loop::StateSample& state);
 
   bool complete() const { return complete_; }

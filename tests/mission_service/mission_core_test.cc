@@ -54,6 +54,23 @@ TEST(MissionCore, RejectsBadStates) {
   EXPECT_EQ(core.rejections().count("state"), 4u);
 }
 
+// Before: a state whose sim_time_s went back made FlightPlan::Update throw out of the mission's event loop (and
+// `skyshield up` then stopped the gateway too); one state with seq 2⁶³ latched the gate for the rest of the flight.
+TEST(MissionCore, HostileStatesAreRejectedAndCountedNeverThrown) {
+  MissionCore core(Config());
+  for (uint64_t k = 0; k < 10; ++k) ASSERT_TRUE(core.OnState(State(k, 0.03)).has_value());
+  loop::StateSample back = State(10, 0.03);
+  back.sim_time_s = 0.01;
+  std::optional<loop::GoalSample> goal;
+  EXPECT_NO_THROW(goal = core.OnState(back));
+  EXPECT_FALSE(goal.has_value());
+  EXPECT_FALSE(core.OnState(State(uint64_t{1} << 63, 0.03)).has_value());
+  const auto next = core.OnState(State(10, 0.03));
+  ASSERT_TRUE(next.has_value());
+  EXPECT_EQ(next->seq, 11u);
+  EXPECT_EQ(core.rejections().count("state"), 2u);
+}
+
 TEST(MissionConfig, ValidatePreconditionsThrow) {
   MissionConfig config = Config();
   config.drone_id.clear();

@@ -194,3 +194,48 @@ TEST(EventLoopTest, RunUntilReturnsAtItsDeadline) {
 
 }  // namespace
 }  // namespace skyshield::util
+
+namespace skyshield::util {
+namespace {
+
+// Before: an exception out of a handler ended Run() (and the service's process with it).
+TEST(EventLoopFaultTest, AThrowingTaskIsCountedReportedOnceAndTheLoopGoesOn) {
+  EventLoop loop;
+  std::vector<std::string> reported;
+  loop.OnFailure([&](const std::string& kind, uint64_t) { reported.push_back(kind); });
+  int ran = 0;
+  for (int i = 0; i < 3; ++i) loop.Post([] { throw std::runtime_error("bad sample"); });
+  loop.Post([] { throw 42; });
+  int deadline_runs = 0;
+  bool armed = true;
+  loop.SetDeadline([&] { return armed ? EventLoop::Clock::time_point::min() : EventLoop::Clock::time_point::max(); },
+                   [&] {
+                     ++deadline_runs;
+                     if (deadline_runs == 1) throw std::logic_error("deadline failed");
+                     armed = false;
+                   });
+  loop.Post([&] { ++ran; });
+  loop.Post([&] { loop.Stop(); });
+  loop.Run();
+  EXPECT_EQ(ran, 1);
+  EXPECT_EQ(loop.failures(), 5u);
+  const auto kinds = loop.failure_kinds();
+  EXPECT_EQ(kinds.at("bad sample"), 3u);
+  EXPECT_EQ(kinds.at("unknown exception"), 1u);
+  EXPECT_EQ(kinds.at("deadline failed"), 1u);
+  // The deadline task runs after the first posted task already.
+  EXPECT_EQ(reported, (std::vector<std::string>{"bad sample", "deadline failed", "unknown exception"}));
+}
+
+TEST(EventLoopFaultTest, AFullQueueDropsAndCountsNewTasks) {
+  EventLoop loop(EventLoop::Options{4});
+  int ran = 0;
+  for (int i = 0; i < 10; ++i) loop.Post([&] { ++ran; });
+  EXPECT_EQ(loop.dropped(), 6u);
+  loop.RunUntil(EventLoop::Clock::now());
+  EXPECT_EQ(ran, 4);
+  EXPECT_THROW(EventLoop(EventLoop::Options{0}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace skyshield::util
