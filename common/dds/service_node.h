@@ -101,4 +101,25 @@ class PostingReader : public TypedReader<PubSubType> {
   }
 };
 
+/// PostingReader whose handler also gets the sample's writer (e.g. to accept one mission only).
+template <typename PubSubType>
+class SourcedPostingReader : public TypedReader<PubSubType> {
+ public:
+  using Message = typename PubSubType::type;
+  using Sample = decltype(Decode(std::declval<const Message&>()));
+  using Handler = std::function<void(const Sample&, const WriterGuid&)>;
+
+  /// @throws std::runtime_error if the reader cannot be created.
+  SourcedPostingReader(ServiceNode& node, const std::string& topic, Handler handler, const std::string& profile = "")
+      : TypedReader<PubSubType>(node.participant(), topic, Forward(node.loop(), std::make_shared<const Handler>(std::move(handler))),
+                                profile) {}
+
+ private:
+  static typename TypedReader<PubSubType>::SourcedCallback Forward(util::EventLoop& loop, std::shared_ptr<const Handler> handler) {
+    return [&loop, handler = std::move(handler)](Message&& message, const WriterGuid& writer) {
+      loop.Post([handler, sample = Decode(message), writer] { (*handler)(sample, writer); });
+    };
+  }
+};
+
 }  // namespace skyshield::dds

@@ -8,6 +8,8 @@
 #include <string>
 #include <thread>
 
+#include <array>
+
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -73,6 +75,9 @@ class TypedWriter {
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
 };
 
+/// The DDS writer a sample came from: the 16 bytes of its GUID (SampleInfo::publication_handle).
+using WriterGuid = std::array<uint8_t, 16>;
+
 /// A DataReader of one generated type that hands every valid sample to a callback (on a Fast DDS thread:
 /// the callback must be thread-safe, typically by posting to the service's event loop).
 template <typename PubSubType>
@@ -80,9 +85,16 @@ class TypedReader {
  public:
   using Message = typename PubSubType::type;
   using Callback = std::function<void(Message&&)>;
+  /// With the writer of each sample.
+  using SourcedCallback = std::function<void(Message&&, const WriterGuid&)>;
 
   /// @throws std::runtime_error if the reader cannot be created.
   TypedReader(Participant& participant, const std::string& topic, Callback callback, const std::string& profile = "")
+      : TypedReader(participant, topic,
+                    SourcedCallback([callback = std::move(callback)](Message&& m, const WriterGuid&) { callback(std::move(m)); }),
+                    profile) {}
+  /// @throws std::runtime_error if the reader cannot be created.
+  TypedReader(Participant& participant, const std::string& topic, SourcedCallback callback, const std::string& profile = "")
       : participant_(participant), malformed_(participant.MalformedCounter(topic)), listener_(std::move(callback)) {
     auto& t = participant.template TopicOf<PubSubType>(topic);
     const std::string name = profile.empty() ? ReaderProfile(topic) : profile;
@@ -119,18 +131,22 @@ class TypedReader {
  private:
   class Listener : public eprosima::fastdds::dds::DataReaderListener {
    public:
-    explicit Listener(Callback callback) : callback_(std::move(callback)) {}
+    explicit Listener(SourcedCallback callback) : callback_(std::move(callback)) {}
     void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
       Message message;
       eprosima::fastdds::dds::SampleInfo info;
       while (reader->take_next_sample(&message, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-        if (info.valid_data) callback_(std::move(message));
+        if (info.valid_data) {
+          WriterGuid writer;
+          for (size_t i = 0; i < writer.size(); ++i) writer[i] = info.publication_handle.value[i];
+          callback_(std::move(message), writer);
+        }
         message = Message();
       }
     }
 
    private:
-    Callback callback_;
+    SourcedCallback callback_;
   };
 
   Participant& participant_;

@@ -1,5 +1,6 @@
 #include "loop/loop_validation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -166,6 +167,20 @@ const char* RejectionReason(SequenceGate::Result result) {
     case SequenceGate::Result::kTimeBackward: return "time does not advance with seq";
   }
   return "unknown";
+}
+
+SingleWriterGate::SingleWriterGate(uint64_t silence_steps) : silence_steps_(silence_steps) {
+  if (silence_steps_ == 0) throw std::invalid_argument("SingleWriterGate: silence_steps must be >= 1");
+}
+
+bool SingleWriterGate::Offer(const WriterId& writer, uint64_t step) {
+  if (writer_ && writer != *writer_) {
+    // Alive while heard within silence_steps (a step counter that went back, e.g. a reset caller, counts as alive).
+    if (step < heard_at_ || step - heard_at_ < silence_steps_) return false;
+  }
+  writer_ = writer;
+  heard_at_ = std::max(heard_at_, step);
+  return true;
 }
 
 bool AcceptState(const StateSample& state, const std::string& drone_id, SequenceGate& gate, RejectionCounter& rejections) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -81,6 +82,28 @@ class SequenceGate {
 
 /// "repeated seq", "stale seq", "seq jump", "time does not advance with seq" (empty for kAccepted).
 const char* RejectionReason(SequenceGate::Result result);
+
+/// The DDS writer of a sample (the 16 bytes of its GUID), all zero when unknown.
+using WriterId = std::array<uint8_t, 16>;
+
+/// One writer per stream: accepts samples from the first writer heard and refuses every other writer's while
+/// that one is alive, i.e. was heard within `silence_steps` steps of the caller's clock (a step counter). A
+/// writer silent for longer is taken to be gone (a restarted service) and the next writer heard takes over. The
+/// mission's goals use it at the gateway and the verifier: a second participant cannot steer or end the plan
+/// while the mission lives.
+class SingleWriterGate {
+ public:
+  /// @throws std::invalid_argument if silence_steps is 0.
+  explicit SingleWriterGate(uint64_t silence_steps);
+  /// True for a sample of `writer` at `step` (the caller's current step) to use.
+  bool Offer(const WriterId& writer, uint64_t step);
+  std::optional<WriterId> writer() const { return writer_; }
+
+ private:
+  uint64_t silence_steps_;
+  std::optional<WriterId> writer_;
+  uint64_t heard_at_ = 0;
+};
 
 class RejectionCounter;
 

@@ -11,6 +11,8 @@ DroneGatewayConfig BuildDroneGatewayConfig(const config::Scenario& scenario) {
   c.lqr = scenario.lqr;
   c.prediction_model = scenario.prediction_model;
   c.max_steps = static_cast<uint64_t>(std::ceil(scenario.max_duration_s / scenario.control_period_s));
+  c.landing_speed_mps = scenario.flight_plan.vertical_speed_mps;
+  c.landing_altitude_m = scenario.flight_plan.landing_altitude_m;
   return c;
 }
 

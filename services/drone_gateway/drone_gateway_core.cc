@@ -1,6 +1,7 @@
 #include "drone_gateway_core.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace skyshield::drone_gateway {
@@ -10,13 +11,22 @@ void DroneGatewayConfig::Validate() const {
   if (drone_id.empty()) throw std::invalid_argument("DroneGatewayConfig: empty drone_id");
   if (!(dt_s > 0.0 && dt_s < 1.0)) throw std::invalid_argument("DroneGatewayConfig: dt_s must be in (0, 1) s");
   if (lockstep_command_timeout.count() <= 0) throw std::invalid_argument("DroneGatewayConfig: lockstep_command_timeout must be > 0");
+  if (!(landing_speed_mps > 0.0 && landing_speed_mps <= 5.0)) throw std::invalid_argument("DroneGatewayConfig: landing_speed_mps must be in (0, 5]");
+  if (!std::isfinite(landing_altitude_m)) throw std::invalid_argument("DroneGatewayConfig: landing_altitude_m must be finite");
+  if (!(landed_tolerance_m > 0.0)) throw std::invalid_argument("DroneGatewayConfig: landed_tolerance_m must be > 0");
+  if (!(failsafe_land_after_s >= 0.0 && failsafe_land_after_s <= 3600.0)) {
+    throw std::invalid_argument("DroneGatewayConfig: failsafe_land_after_s must be in [0, 3600]");
+  }
+  if (!(max_landing_s > 0.0 && max_landing_s <= 3600.0)) throw std::invalid_argument("DroneGatewayConfig: max_landing_s must be in (0, 3600]");
+  if (goal_writer_silence_steps < 1) throw std::invalid_argument("DroneGatewayConfig: goal_writer_silence_steps must be >= 1");
 }
 
 DroneGatewayCore::DroneGatewayCore(DroneGatewayConfig config, std::unique_ptr<DroneBackend> backend)
     : config_((config.Validate(), std::move(config))),
       backend_(std::move(backend)),
       prediction_(config_.prediction_model, config_.quadrotor, config_.dt_s),
-      failsafe_(prediction_.discrete(), config_.quadrotor, config_.lqr) {
+      failsafe_(prediction_.discrete(), config_.quadrotor, config_.lqr),
+      goal_writer_(config_.goal_writer_silence_steps) {
   if (!backend_) throw std::invalid_argument("DroneGatewayCore: null backend");
 }
 
@@ -66,11 +76,12 @@ void DroneGatewayCore::OnCommand(const loop::CommandSample& command, Clock::time
     rejections_.Count("command", "repeated state_seq");
     return;
   }
+  if (landing_) return;  // landing: no command is applied any more (not a fault of the command)
   if (published_) loop_latency_us_.Add(std::chrono::duration<double, std::micro>(now - published_at_).count());
   command_ = command;
 }
 
-void DroneGatewayCore::OnGoal(const loop::GoalSample& goal) {
+void DroneGatewayCore::OnGoal(const loop::GoalSample& goal, const WriterId& writer) {
   if (auto reason = loop::CheckGoal(goal, config_.drone_id)) {
     rejections_.Count("goal", *reason);
     return;
@@ -81,12 +92,53 @@ void DroneGatewayCore::OnGoal(const loop::GoalSample& goal) {
     rejections_.Count("goal", "goal for a future step " + std::to_string(goal.seq) + " at step " + std::to_string(step_));
     return;
   }
+  // One mission: the first writer of an in-order goal. Another writer's goals (a second mission, a forged plan_complete) are
+  // refused while it is alive; one silent for goal_writer_silence_steps is taken to be gone (a restart).
+  if (!goal_writer_.Offer(writer, step_)) {
+    rejections_.Count("goal", "goal from another writer than the mission's");
+    return;
+  }
   latest_goal_seq_ = std::max(latest_goal_seq_.value_or(0), goal.seq);
   if (goal.plan_complete) plan_complete_seq_ = std::min(plan_complete_seq_.value_or(goal.seq), goal.seq);
 }
 
+void DroneGatewayCore::BeginLanding(const std::string& why) {
+  if (landing_ || finished()) return;
+  const loop::StateSample now_state = backend_->Measure();
+  Landing landing;
+  landing.why = why;
+  landing.goal = now_state.x;
+  landing.goal.tail<3>().setZero();
+  landing.started_step = step_;
+  landing_ = std::move(landing);
+}
+
+dynamics::Input DroneGatewayCore::FailsafeInput(const loop::StateSample& now_state, const dynamics::State& goal) {
+  prediction_.WriteStateOf(now_state.x, now_state.attitude_rad, &failsafe_x_);
+  prediction_.WriteStateOf(goal, Eigen::Vector3d::Zero(), &failsafe_goal_);
+  return failsafe_.Command(failsafe_x_, failsafe_goal_);
+}
+
+dynamics::Input DroneGatewayCore::LandingInput(const loop::StateSample& now_state) {
+  Landing& l = *landing_;
+  const double z = now_state.x(2);
+  const bool down = z <= config_.landing_altitude_m + config_.landed_tolerance_m && std::abs(now_state.x(5)) < 0.05;
+  if (down) {
+    l.outcome = "landed";
+  } else if (static_cast<double>(step_ - l.started_step) * config_.dt_s >= config_.max_landing_s) {
+    l.outcome = "landing_timeout";
+  }
+  // The goal descends at the landing speed (its velocity says so, so the LQR leads rather than lags) to the
+  // landing altitude at the (x, y) where the landing began.
+  const double step_down = config_.landing_speed_mps * config_.dt_s;
+  l.goal(2) = std::max(config_.landing_altitude_m, std::min(l.goal(2), z) - step_down);
+  l.goal(5) = l.goal(2) > config_.landing_altitude_m ? -config_.landing_speed_mps : 0.0;
+  return FailsafeInput(now_state, l.goal);
+}
+
 bool DroneGatewayCore::ReadyToAdvance(Clock::time_point now) const {
   if (config_.mode == TimingMode::kRealTime) return published_ && next_tick_ && now >= *next_tick_;
+  if (landing_) return published_;  // lockstep: a landing waits for no one
   const bool goal_ready = !config_.lockstep_wait_for_goal || (latest_goal_seq_ && *latest_goal_seq_ >= step_ + 1);
   if (command_ && goal_ready) return true;
   return published_ && now - published_at_ >= config_.lockstep_command_timeout;
@@ -95,18 +147,31 @@ bool DroneGatewayCore::ReadyToAdvance(Clock::time_point now) const {
 Clock::time_point DroneGatewayCore::NextDeadline() const {
   if (!published_ || finished()) return Clock::time_point::max();
   if (config_.mode == TimingMode::kRealTime) return *next_tick_;
+  if (landing_) return published_at_;
   return published_at_ + std::chrono::duration_cast<Clock::duration>(config_.lockstep_command_timeout);
 }
 
 void DroneGatewayCore::Advance(Clock::time_point now) {
-  // Real time: the next tick one period after this one was flown, so that step k+1 gets a whole period
-  // whatever this tick's lateness (a late tick delays the schedule rather than shortening the next step).
-  if (config_.mode == TimingMode::kRealTime) next_tick_ = now + Period();
+  // Real time: ticks on absolute deadlines, tick k+1 = tick k + dt, so the rate does not drift with the
+  // loop's own latency (50.00 Hz over a flight). A tick more than a period late skips ahead (counted) rather
+  // than flying a burst of steps to catch up.
+  if (config_.mode == TimingMode::kRealTime) {
+    next_tick_ = *next_tick_ + Period();
+    if (*next_tick_ <= now) {
+      ++counters_.late_ticks;
+      next_tick_ = now + Period();
+    }
+  }
   dynamics::Input u;
-  if (command_) {
+  if (landing_) {
+    u = LandingInput(backend_->Measure());
+    last_source_ = loop::CommandSource::kFailsafe;
+    ++counters_.landing_steps;
+  } else if (command_) {
     u = command_->u;
     last_source_ = command_->source;
     hold_goal_.reset();
+    failsafe_streak_ = 0;
     ++counters_.applied_commands;
   } else {
     // Local fail-safe: LQR hold at the position where the hold began (DESIGN §2).
@@ -116,25 +181,29 @@ void DroneGatewayCore::Advance(Clock::time_point now) {
       hold.tail<3>().setZero();
       hold_goal_ = hold;
     }
-    prediction_.WriteStateOf(now_state.x, now_state.attitude_rad, &failsafe_x_);
-    prediction_.WriteStateOf(*hold_goal_, Eigen::Vector3d::Zero(), &failsafe_goal_);
-    u = failsafe_.Command(failsafe_x_, failsafe_goal_);
+    u = FailsafeInput(now_state, *hold_goal_);
     last_source_ = loop::CommandSource::kFailsafe;
     ++counters_.failsafes;
     ++counters_.failsafe_no_command;
     if (config_.mode == TimingMode::kRealTime) ++counters_.missed_deadlines;
+    ++failsafe_streak_;
   }
   last_applied_ = backend_->Apply(u);
   command_.reset();
   published_ = false;
   ++step_;
   ++counters_.steps;
+  if (!landing_ && config_.failsafe_land_after_s > 0.0 &&
+      static_cast<double>(failsafe_streak_) * config_.dt_s >= config_.failsafe_land_after_s - 1e-9) {
+    BeginLanding(std::to_string(failsafe_streak_) + " fail-safe steps");
+  }
 }
 
 bool DroneGatewayCore::finished() const { return !finish_reason().empty(); }
 
 std::string DroneGatewayCore::finish_reason() const {
   if (backend_->collided()) return "collided";
+  if (landing_ && !landing_->outcome.empty()) return landing_->outcome + " after " + landing_->why;
   if (config_.stop_when_plan_complete && plan_complete_seq_ && step_ >= *plan_complete_seq_) return "plan_complete";
   if (config_.max_steps > 0 && step_ >= config_.max_steps) return "max_steps";
   return "";

@@ -1,5 +1,8 @@
 #pragma once
 
+#include <array>
+#include <cstdint>
+
 #include <chrono>
 #include <memory>
 #include <optional>
@@ -39,6 +42,20 @@ struct DroneGatewayConfig {
   /// makes the last step deterministic: without it, whether the plan_complete goal arrived before the gateway
   /// checked decided whether the flight ended at one step or the next. Off for a stack without a mission.
   bool lockstep_wait_for_goal = false;
+  /// Landing (BeginLanding): the goal descends from the drone's position at this speed to landing_altitude_m at
+  /// the same (x, y), flown by the fail-safe LQR; the drone is disarmed (the flight ends "landed") once within
+  /// landed_tolerance_m of that altitude and slower than 0.05 m/s. From the scenario's flight plan.
+  double landing_speed_mps = 0.25;
+  double landing_altitude_m = 0.03;
+  double landed_tolerance_m = 0.02;
+  /// After this long of consecutive fail-safe steps the gateway lands (the Crazyflie firmware's own cut-off is
+  /// 2 s); 0: never.
+  double failsafe_land_after_s = 2.0;
+  /// A landing lasts at most this long; then the drone is disarmed where it is (finish "landing_timeout").
+  double max_landing_s = 30.0;
+  /// Goals from another DDS writer than the first one heard (the mission's) are refused, until that writer has
+  /// been silent for this many steps (a restarted mission then takes over).
+  uint64_t goal_writer_silence_steps = 50;
 
   /// @throws std::invalid_argument on bad values.
   void Validate() const;
@@ -50,7 +67,11 @@ struct DroneGatewayCounters {
   uint64_t failsafes = 0;           ///< steps flown with the local LQR hold
   uint64_t failsafe_no_command = 0; ///< … because no valid command arrived in time
   uint64_t missed_deadlines = 0;    ///< real time: no valid command(k) by the next tick (a late one is stale)
+  uint64_t landing_steps = 0;       ///< steps flown landing (BeginLanding)
+  uint64_t late_ticks = 0;          ///< real time: ticks that came more than a period late (the schedule skipped ahead)
 };
+
+using loop::WriterId;
 
 /// The gateway's logic without DDS (DESIGN §2 "Fail-safe at the gateway"): it owns the drone, publishes
 /// state(k), applies command(k) when a valid one arrives in time and otherwise its own LQR hold at the position
@@ -69,7 +90,13 @@ class DroneGatewayCore {
   /// Call when state(k) has been published: the wait for command(k) starts.
   void MarkPublished(Clock::time_point now);
   void OnCommand(const loop::CommandSample& command, Clock::time_point now);
-  void OnGoal(const loop::GoalSample& goal);
+  /// A goal from `writer`: only the mission's (the first writer heard, DroneGatewayConfig::
+  /// goal_writer_silence_steps) paces the flight or ends it with plan_complete.
+  void OnGoal(const loop::GoalSample& goal, const WriterId& writer = WriterId{});
+  /// Lands from where the drone is (DroneGatewayConfig::landing_*): commands are no longer applied; `why` is
+  /// kept for finish_reason ("landed after <why>"). Idempotent.
+  void BeginLanding(const std::string& why);
+  bool landing() const { return landing_.has_value(); }
 
   /// Whether step k is to be flown now. Lockstep: state(k) was published and command(k) (and, with
   /// lockstep_wait_for_goal, goal(k+1)) arrived, or the command timeout passed. Real time: the control tick
@@ -84,7 +111,8 @@ class DroneGatewayCore {
   void Advance(Clock::time_point now);
 
   bool finished() const;
-  /// "plan_complete", "collided", "max_steps" or "" while flying.
+  /// "plan_complete", "collided", "max_steps", "landed after <why>", "landing_timeout after <why>" or "" while
+  /// flying.
   std::string finish_reason() const;
 
   const DroneGatewayCounters& counters() const { return counters_; }
@@ -96,6 +124,10 @@ class DroneGatewayCore {
 
  private:
   Clock::duration Period() const;  ///< dt_s
+  /// The input of a landing step: the fail-safe LQR toward the descending goal; ends the landing when down.
+  dynamics::Input LandingInput(const loop::StateSample& now_state);
+  /// The fail-safe LQR toward `goal` from the measured state.
+  dynamics::Input FailsafeInput(const loop::StateSample& now_state, const dynamics::State& goal);
 
   DroneGatewayConfig config_;
   std::unique_ptr<DroneBackend> backend_;
@@ -113,6 +145,15 @@ class DroneGatewayCore {
   loop::CommandSource last_source_ = loop::CommandSource::kNone;
   std::optional<uint64_t> plan_complete_seq_;  ///< seq of the first plan_complete goal
   std::optional<uint64_t> latest_goal_seq_;
+  loop::SingleWriterGate goal_writer_;         ///< the mission's writer
+  uint64_t failsafe_streak_ = 0;               ///< consecutive fail-safe steps
+  struct Landing {
+    std::string why;
+    dynamics::State goal;                      ///< descending
+    uint64_t started_step = 0;
+    std::string outcome;                       ///< "landed" or "landing_timeout" once over
+  };
+  std::optional<Landing> landing_;
 
   DroneGatewayCounters counters_;
   loop::RejectionCounter rejections_;

@@ -17,7 +17,8 @@ DroneGatewayNode::DroneGatewayNode(const dds::Participant::Options& participant,
       lockstep_(config.mode == TimingMode::kLockstep),
       state_writer_(node_.participant(), dds::kStateTopic),
       truth_writer_(node_.participant(), dds::kTruthTopic),
-      goal_reader_(node_, dds::kGoalTopic, [this](const loop::GoalSample& s) { core_.OnGoal(s); }),
+      goal_reader_(node_, dds::kGoalTopic,
+                   [this](const loop::GoalSample& s, const dds::WriterGuid& writer) { core_.OnGoal(s, writer); }),
       command_reader_(node_, dds::kCommandTopic,
                       [this](const loop::CommandSample& s) { core_.OnCommand(s, Clock::now()); }),
       health_reader_(node_.participant(), dds::kHealthTopic, [this](msg::Health&& m) {
@@ -46,6 +47,7 @@ int DroneGatewayNode::Run() {
   std::this_thread::sleep_for(options_.startup_settle);
   node_.health().MarkReady();  // flying: the gateway's health now reports its real status
   PublishState();
+  flying_ = true;
   node_.Run();
   // The last state and truth reach every reader (the recorder included) before the writers go away.
   const bool state_acknowledged = state_writer_.WaitForAcknowledgments(std::chrono::seconds(1));
@@ -59,6 +61,17 @@ int DroneGatewayNode::Run() {
                core_.rejections().total(), core_.loop_latency_us().Percentile(50), core_.loop_latency_us().Percentile(99));
   node_.PublishHealth();
   return 0;
+}
+
+void DroneGatewayNode::LandAndStop() {
+  if (!flying_) {
+    node_.Stop();
+    return;
+  }
+  node_.loop().Post([this] {
+    spdlog::info("stop requested at step {}: landing", core_.step());
+    core_.BeginLanding("stop requested");
+  });
 }
 
 bool DroneGatewayNode::WaitForServices() {
@@ -110,6 +123,8 @@ loop::HealthReport DroneGatewayNode::HealthReport() const {
   report.latency_us_p50 = core_.loop_latency_us().Percentile(50);
   report.latency_us_p99 = core_.loop_latency_us().Percentile(99);
   report.detail = "step=" + std::to_string(core_.step()) + " missed_deadlines=" + std::to_string(c.missed_deadlines) +
+                  " late_ticks=" + std::to_string(c.late_ticks) +
+                  (core_.landing() ? " landing steps=" + std::to_string(c.landing_steps) : "") +
                   (core_.finished() ? " finished=" + core_.finish_reason() : "") +
                   (core_.rejections().total() ? " rejected: " + core_.rejections().Summary() : "");
   return report;

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <atomic>
+
 #include <chrono>
 #include <mutex>
 #include <set>
@@ -41,6 +43,9 @@ class DroneGatewayNode {
   /// Returns 0 when the flight finished or Stop() was called.
   int Run();
   void Stop() { node_.Stop(); }
+  /// Thread-safe (a signal's thread): once flying, lands (DroneGatewayCore::BeginLanding) and stops when down;
+  /// before the first state, stops at once.
+  void LandAndStop();
   const DroneGatewayCore& core() const { return core_; }
 
  private:
@@ -55,8 +60,9 @@ class DroneGatewayNode {
   bool lockstep_;
   dds::TypedWriter<msg::StatePubSubType> state_writer_;
   dds::TypedWriter<msg::TruthPubSubType> truth_writer_;
-  dds::PostingReader<msg::GoalPubSubType> goal_reader_;
+  dds::SourcedPostingReader<msg::GoalPubSubType> goal_reader_;
   dds::PostingReader<msg::CommandPubSubType> command_reader_;
+  std::atomic<bool> flying_{false};
   std::mutex ready_mutex_;
   std::set<std::string> ready_services_;
   dds::TypedReader<msg::HealthPubSubType> health_reader_;

@@ -28,6 +28,7 @@ int Main(int argc, char** argv) {
   int startup_settle_ms = static_cast<int>(node_defaults.startup_settle.count());
   int command_timeout_ms = static_cast<int>(config_defaults.lockstep_command_timeout.count());
   std::vector<std::string> wait_for = node_defaults.wait_for_services;
+  double failsafe_land_after_s = config_defaults.failsafe_land_after_s;
   app.add_option("--backend", backend, "drone backend")->check(CLI::IsMember({"sim"}))->capture_default_str();
   app.add_option("--seed", seed, "simulation seed (default: the scenario's)")->check(CLI::Range(int64_t{0}, INT64_MAX));
   app.add_option("--wait-readers", wait_readers, "state readers to wait for before state(0)")->check(CLI::Range(0, 64))->capture_default_str();
@@ -35,6 +36,9 @@ int Main(int argc, char** argv) {
       ->check(CLI::Range(1, 60000))->capture_default_str();
   app.add_option("--wait-for", wait_for, "services whose readiness (health) state(0) waits for; 'none' for none")
       ->delimiter(',')->capture_default_str();
+  app.add_option("--failsafe-land-after-s", failsafe_land_after_s,
+                 "land after this long of consecutive fail-safe steps (0: never)")
+      ->check(CLI::Range(0.0, 3600.0))->capture_default_str();
   app.add_option("--startup-settle-ms", startup_settle_ms, "after the waits, before state(0): let every writer finish matching")
       ->check(CLI::Range(0, 10000))->capture_default_str();
 
@@ -45,6 +49,7 @@ int Main(int argc, char** argv) {
     config.drone_id = options.drone_id;
     config.mode = options.lockstep ? TimingMode::kLockstep : TimingMode::kRealTime;
     config.lockstep_command_timeout = std::chrono::milliseconds(command_timeout_ms);
+    config.failsafe_land_after_s = failsafe_land_after_s;
     // A stack of this project always has a mission (it publishes a goal every step); a test stack without one
     // passes --wait-for none and flies on the command timeout's terms as before.
     config.lockstep_wait_for_goal = !wait_for_none && std::find(wait_for.begin(), wait_for.end(), "mission") != wait_for.end();
@@ -55,7 +60,8 @@ int Main(int argc, char** argv) {
     auto sim = BuildSimBackend(scenario, seed >= 0 ? std::optional<uint64_t>(static_cast<uint64_t>(seed)) : std::nullopt);
 
     DroneGatewayNode node(dds::ParticipantOptionsFor("drone_gateway", options), std::move(config), std::move(sim), node_options);
-    set_stop([&node] { node.Stop(); });
+    // SIGTERM / SIGINT: land, then exit (a supervisor's SIGKILL after its grace still ends it).
+    set_stop([&node] { node.LandAndStop(); });
     const int code = node.Run();
     set_stop(nullptr);  // the node is about to go
     return code;

@@ -28,6 +28,7 @@ void SafetyVerifierConfig::Validate() const {
     throw std::invalid_argument("SafetyVerifierConfig: min_bounds_fraction must be in [0, 1]");
   }
   if (max_forward_steps < 1) throw std::invalid_argument("SafetyVerifierConfig: max_forward_steps must be >= 1");
+  if (goal_writer_silence_steps < 1) throw std::invalid_argument("SafetyVerifierConfig: goal_writer_silence_steps must be >= 1");
   shield.Validate(6, 3);
   prediction_model.Validate();
 }
@@ -37,6 +38,7 @@ SafetyVerifierCore::SafetyVerifierCore(SafetyVerifierConfig config)
       prediction_(config_.prediction_model, config_.quadrotor, config_.dt_s),
       backup_(prediction_.discrete(), config_.quadrotor, config_.lqr),
       state_gate_(loop::SequenceGate::Options{config_.max_forward_steps, 3}),
+      goal_writer_(config_.goal_writer_silence_steps),
       obstacles_(config_.shield.obstacles) {
   footprint_ = config_.shield.footprint_half_extents_m;
   prediction_.ExtendDisturbanceBox(config_.worst_case.lower(), config_.worst_case.upper(), &W_lower_, &W_upper_);
@@ -74,9 +76,13 @@ void SafetyVerifierCore::OnWorld(const loop::WorldSample& world) {
   }
 }
 
-void SafetyVerifierCore::OnGoal(const loop::GoalSample& goal) {
+void SafetyVerifierCore::OnGoal(const loop::GoalSample& goal, const loop::WriterId& writer) {
   if (auto reason = loop::CheckGoal(goal, config_.drone_id)) {
     rejections_.Count("goal", *reason);
+    return;
+  }
+  if (!goal_writer_.Offer(writer, state_gate_.last().value_or(0))) {
+    rejections_.Count("goal", "goal from another writer than the mission's");
     return;
   }
   if (state_gate_.last() && goal.seq > *state_gate_.last() + config_.max_forward_steps) {

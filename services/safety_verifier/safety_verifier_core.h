@@ -47,6 +47,9 @@ struct SafetyVerifierConfig {
   /// Samples (proposals, bounds) for a step more than this many steps ahead of the newest state are refused:
   /// they would push the real ones out of the bounded buffers. Also the state gate's forward jump.
   uint64_t max_forward_steps = 10;
+  /// Goals from another DDS writer than the first one heard (the mission's) are refused until that writer has
+  /// been silent for this many steps (loop::SingleWriterGate).
+  uint64_t goal_writer_silence_steps = 50;
   TimingMode mode = TimingMode::kLockstep;
   /// Lockstep: how long to wait for proposal(k) and bounds(k) before deciding without them.
   std::chrono::milliseconds lockstep_wait{1000};
@@ -89,7 +92,8 @@ class SafetyVerifierCore {
   explicit SafetyVerifierCore(SafetyVerifierConfig config);
 
   void OnWorld(const loop::WorldSample& world);
-  void OnGoal(const loop::GoalSample& goal);
+  /// A goal from `writer` (its DDS writer; all zero when unknown, e.g. replayed from a recording).
+  void OnGoal(const loop::GoalSample& goal, const loop::WriterId& writer = loop::WriterId{});
   void OnState(const loop::StateSample& state, Clock::time_point now);
   void OnProposal(const loop::ProposalSample& proposal);
   void OnBounds(const loop::BoundsSample& bounds);
@@ -154,6 +158,7 @@ class SafetyVerifierCore {
   std::map<uint64_t, loop::ProposalSample> proposals_;
   std::map<uint64_t, loop::BoundsSample> bounds_;
   std::map<uint64_t, loop::GoalSample> goals_;
+  loop::SingleWriterGate goal_writer_;
   std::optional<dynamics::State> admitted_goal_;  ///< the last goal admitted by GoalPathIsClear
   std::vector<zonotope::ConvexPrism> obstacles_;  ///< the shield's: the scenario's walls and the world's
   Eigen::Vector3d footprint_ = Eigen::Vector3d::Zero();  ///< the shield's footprint half extents

@@ -12,7 +12,8 @@ SafetyVerifierNode::SafetyVerifierNode(const dds::Participant::Options& particip
       core_(std::move(config)),
       command_writer_(node_.participant(), dds::kCommandTopic),
       world_reader_(node_, dds::kWorldTopic, [this](const loop::WorldSample& s) { core_.OnWorld(s); }),
-      goal_reader_(node_, dds::kGoalTopic, [this](const loop::GoalSample& s) { core_.OnGoal(s); }),
+      goal_reader_(node_, dds::kGoalTopic,
+                   [this](const loop::GoalSample& s, const dds::WriterGuid& writer) { core_.OnGoal(s, writer); }),
       proposal_reader_(node_, dds::kProposalTopic, [this](const loop::ProposalSample& s) { core_.OnProposal(s); }),
       bounds_reader_(node_, dds::kBoundsTopic, [this](const loop::BoundsSample& s) { core_.OnBounds(s); }),
       state_reader_(node_, dds::kStateTopic, [this](const loop::StateSample& s) { core_.OnState(s, Clock::now()); }) {

@@ -28,7 +28,7 @@ class SafetyVerifierNode {
   SafetyVerifierCore core_;
   dds::TypedWriter<msg::CommandPubSubType> command_writer_;
   dds::PostingReader<msg::WorldPubSubType> world_reader_;
-  dds::PostingReader<msg::GoalPubSubType> goal_reader_;
+  dds::SourcedPostingReader<msg::GoalPubSubType> goal_reader_;
   dds::PostingReader<msg::ActionProposalPubSubType> proposal_reader_;
   dds::PostingReader<msg::DisturbanceBoundsPubSubType> bounds_reader_;
   dds::PostingReader<msg::StatePubSubType> state_reader_;

@@ -128,7 +128,10 @@ void LocalStack::Start() {
   for (const std::string& name : options_.services) {
     const bool here = options_.run_here.empty() ||
                       std::find(options_.run_here.begin(), options_.run_here.end(), name) != options_.run_here.end();
-    if (here) StartService(name);
+    if (here) {
+      StartService(name);
+      started_.push_back(name);
+    }
   }
 }
 
@@ -159,9 +162,21 @@ std::vector<util::ProcessSupervisor::Exit> LocalStack::WaitForFlight(std::chrono
     auto exit = supervisor_.WaitAny(std::chrono::milliseconds(100));
     if (!exit) continue;
     exits.push_back(*exit);
-    if (exit->name != "record") break;  // the gateway finished, or a service died: the run is over
+    // The gateway ends the flight. A peer that died is reported, and the gateway keeps flying (its fail-safe).
+    if (exit->name == "drone_gateway" || FlightOver()) break;
   }
   return exits;
+}
+
+bool LocalStack::FlightOver() const {
+  for (const std::string& name : supervisor_.running_names()) {
+    if (name == "drone_gateway") return false;
+  }
+  if (std::find(started_.begin(), started_.end(), "drone_gateway") != started_.end()) return true;  // it exited
+  for (const std::string& name : supervisor_.running_names()) {
+    if (name != "record") return false;
+  }
+  return true;
 }
 
 std::vector<util::ProcessSupervisor::Exit> LocalStack::Stop() {
@@ -169,7 +184,9 @@ std::vector<util::ProcessSupervisor::Exit> LocalStack::Stop() {
   // Services first (reverse start order keeps the recorder, started first, for last).
   for (const std::string& name : supervisor_.running_names()) {
     if (name == "record") continue;
-    if (auto exit = supervisor_.Stop(name)) exits.push_back(*exit);
+    // The gateway lands on SIGTERM (DroneGatewayConfig::max_landing_s bounds it): give it the time to.
+    const auto grace = name == "drone_gateway" ? std::chrono::milliseconds(35000) : std::chrono::milliseconds(5000);
+    if (auto exit = supervisor_.Stop(name, grace)) exits.push_back(*exit);
   }
   if (supervisor_.running("record")) {
     // The recorder stops by itself once the plan completed; give it a moment to write the tail.

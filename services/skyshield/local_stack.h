@@ -59,9 +59,13 @@ class LocalStack {
   /// The command line of one service (for logs and docs).
   std::vector<std::string> ServiceArgs(const std::string& name) const;
 
-  /// Waits until the gateway exits (the flight ended), another process exits, or the timeout. Returns the
-  /// exits seen.
+  /// Waits until the gateway exits (the flight ended), or the timeout; returns the exits seen, the other
+  /// processes' too. A service that dies does not end the wait while the gateway runs: the gateway flies its
+  /// fail-safe (and lands after its fail-safe time), it is never stopped because a peer exited. Without a gateway
+  /// on this host (--services), the wait ends once no service but the recorder is left.
   std::vector<util::ProcessSupervisor::Exit> WaitForFlight(std::chrono::milliseconds timeout);
+  /// Whether the flight is over: the gateway exited, or (none here) every service did.
+  bool FlightOver() const;
   /// Stops everything still running (recorder last, so that it sees the final samples).
   std::vector<util::ProcessSupervisor::Exit> Stop();
 
@@ -75,6 +79,7 @@ class LocalStack {
   LocalStackOptions options_;
   std::string log_dir_;
   util::ProcessSupervisor supervisor_;
+  std::vector<std::string> started_;  ///< the services started on this host
 };
 
 }  // namespace skyshield::cli

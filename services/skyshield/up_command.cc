@@ -58,8 +58,13 @@ int RunUp(const UpOptions& options) {
     const auto exits = stack.WaitForFlight(std::chrono::milliseconds(200));
     for (const auto& exit : exits) {
       early.push_back(exit);
-      if (exit.name != "record") flight_over = true;
+      // A peer that died is reported (the run fails) but the gateway keeps flying: its fail-safe, then landing.
+      if (exit.name != "record" && exit.name != "drone_gateway") {
+        std::cerr << "skyshield up: " << exit.name << " exited (status " << exit.status
+                  << "); the gateway flies on (fail-safe, then it lands)\n";
+      }
     }
+    flight_over = stack.FlightOver();
   }
   const bool timed_out = !interrupted && !flight_over;
   const auto stopped = stack.Stop();

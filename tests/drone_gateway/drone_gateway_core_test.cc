@@ -215,7 +215,7 @@ TEST_F(GatewayTest, NoDeadlineOnceFinished) {
   EXPECT_EQ(core_->NextDeadline(), Clock::time_point::max());
 }
 
-TEST(DroneGatewayRealTime, TicksOnePeriodAfterThePreviousStep) {
+TEST(DroneGatewayRealTime, TicksOnAbsoluteDeadlines) {
   DroneGatewayConfig config;
   config.mode = TimingMode::kRealTime;
   config.dt_s = 0.02;
@@ -228,15 +228,133 @@ TEST(DroneGatewayRealTime, TicksOnePeriodAfterThePreviousStep) {
   core.OnCommand(Command(0), t0 + 1ms);
   EXPECT_FALSE(core.ReadyToAdvance(t0 + 19ms));
   EXPECT_TRUE(core.ReadyToAdvance(t0 + 20ms));
-  // Flown 300 µs late: step 1 still gets a whole period.
+  // Flown 300 µs late: the next tick stays on the schedule (before: one period after the late one, a drift).
   core.Advance(t0 + 20300us);
   core.MarkPublished(t0 + 20400us);
-  EXPECT_EQ(core.NextDeadline(), t0 + 40300us);
-  // A tick that overran a whole period delays the schedule; no burst of late steps follows.
+  EXPECT_EQ(core.NextDeadline(), t0 + 40ms);
+  // A tick that overran a whole period skips ahead; no burst of late steps follows.
   core.Advance(t0 + 65ms);
   core.MarkPublished(t0 + 65ms);
   EXPECT_EQ(core.NextDeadline(), t0 + 85ms);
   EXPECT_EQ(core.counters().missed_deadlines, 1u);  // step 1 had no command(1)
+  EXPECT_EQ(core.counters().late_ticks, 1u);
+}
+
+// Before: every tick was scheduled one period after the (late) previous one, so a loop 0.3 ms late per step
+// flew at 49.3 Hz instead of 50.
+TEST(DroneGatewayRealTime, ALoopLateEveryStepStillFliesAtTheControlRate) {
+  DroneGatewayConfig config;
+  config.mode = TimingMode::kRealTime;
+  config.dt_s = 0.02;
+  config.failsafe_land_after_s = 0.0;
+  DroneGatewayCore core(config, std::make_unique<LinearBackend>());
+  const Clock::time_point t0 = Clock::now();
+  core.MarkPublished(t0);
+  for (int k = 0; k < 3000; ++k) {  // a minute of flight
+    const Clock::time_point tick = core.NextDeadline();
+    core.Advance(tick + 300us);
+    core.MarkPublished(tick + 400us);
+  }
+  EXPECT_EQ(core.NextDeadline(), t0 + 3001 * 20ms);
+  EXPECT_EQ(core.counters().late_ticks, 0u);
+}
+
+const WriterId kMission{1, 2, 3};
+const WriterId kIntruder{9, 9, 9};
+
+// Before: any participant could end the flight with a plan_complete goal.
+TEST_F(GatewayTest, OnlyTheMissionsWriterEndsThePlan) {
+  core_->OnGoal(Goal(0, false), kMission);
+  core_->OnGoal(Goal(1, true), kIntruder);
+  EXPECT_FALSE(core_->finished());
+  EXPECT_EQ(core_->rejections().count("goal"), 1u);
+  for (uint64_t k = 0; k < 3; ++k) {
+    core_->OnGoal(Goal(k + 1, false), kMission);
+    core_->MarkPublished(t0_);
+    core_->OnCommand(Command(k), t0_);
+    core_->Advance(t0_);
+  }
+  EXPECT_FALSE(core_->finished());
+  core_->OnGoal(Goal(4, true), kMission);
+  core_->MarkPublished(t0_);
+  core_->OnCommand(Command(3), t0_);
+  core_->Advance(t0_);
+  EXPECT_EQ(core_->finish_reason(), "plan_complete");
+}
+
+TEST(DroneGatewayGoals, ARestartedMissionTakesOverOnceTheOldOneFellSilent) {
+  DroneGatewayConfig config;
+  config.goal_writer_silence_steps = 5;
+  config.lockstep_command_timeout = 500ms;
+  DroneGatewayCore core(config, std::make_unique<LinearBackend>());
+  const Clock::time_point t0 = Clock::now();
+  core.OnGoal(Goal(0, false), kMission);
+  for (uint64_t k = 0; k < 6; ++k) {
+    core.OnGoal(Goal(k + 1, false), kIntruder);  // refused while the mission was heard within 5 steps
+    core.MarkPublished(t0);
+    core.OnCommand(Command(k), t0);
+    core.Advance(t0);
+  }
+  EXPECT_EQ(core.rejections().count("goal"), 5u);
+  core.OnGoal(Goal(7, false), kIntruder);  // silent for 6 steps: the new writer is the mission now
+  EXPECT_EQ(core.rejections().count("goal"), 5u);
+}
+
+// A dead verifier (no command for 2 s) used to leave the drone in its fail-safe hold forever.
+TEST(DroneGatewayLanding, LandsAfterTheFailsafeTimeAndDisarms) {
+  DroneGatewayConfig config;
+  config.failsafe_land_after_s = 0.1;  // 5 steps
+  config.lockstep_command_timeout = 500ms;
+  config.landing_speed_mps = 0.25;
+  config.landing_altitude_m = 0.03;
+  auto backend = std::make_unique<LinearBackend>();
+  LinearBackend* drone = backend.get();
+  DroneGatewayCore core(config, std::move(backend));
+  Clock::time_point t = Clock::now();
+  for (int k = 0; k < 5; ++k) {
+    core.MarkPublished(t);
+    t += 500ms;
+    ASSERT_TRUE(core.ReadyToAdvance(t));
+    core.Advance(t);
+  }
+  ASSERT_TRUE(core.landing());
+  // Landing: lockstep waits for no command, and commands are no longer applied.
+  double previous_z = drone->Measure().x(2);
+  int steps = 0;
+  while (!core.finished() && steps < 2000) {
+    core.MarkPublished(t);
+    core.OnCommand(Command(core.step(), 0.3), t);
+    ASSERT_TRUE(core.ReadyToAdvance(t));
+    core.Advance(t);
+    EXPECT_EQ(core.State().applied_source, loop::CommandSource::kFailsafe);
+    EXPECT_LE(drone->Measure().x(2), previous_z + 0.002);
+    previous_z = drone->Measure().x(2);
+    ++steps;
+  }
+  EXPECT_EQ(core.finish_reason(), "landed after 5 fail-safe steps");
+  EXPECT_LE(drone->Measure().x(2), 0.03 + 0.02);
+  // From 0.5 m at 0.25 m/s: about 1.9 s of descent, and the settling.
+  EXPECT_GT(steps, 80);
+  EXPECT_LT(steps, 400);
+  EXPECT_EQ(core.counters().landing_steps, static_cast<uint64_t>(steps));
+  EXPECT_EQ(core.counters().applied_commands, 0u);
+}
+
+TEST(DroneGatewayLanding, AStopRequestLandsInsteadOfExiting) {
+  DroneGatewayCore core(DroneGatewayConfig{}, std::make_unique<LinearBackend>());
+  const Clock::time_point t0 = Clock::now();
+  core.MarkPublished(t0);
+  core.OnCommand(Command(0), t0);
+  core.Advance(t0);
+  core.BeginLanding("stop requested");
+  core.BeginLanding("again");  // idempotent
+  int steps = 0;
+  while (!core.finished() && steps < 1000) {
+    core.MarkPublished(t0);
+    core.Advance(t0);
+    ++steps;
+  }
+  EXPECT_EQ(core.finish_reason(), "landed after stop requested");
 }
 
 TEST(DroneGatewayConfig, ValidatePreconditionsThrow) {
@@ -248,6 +366,12 @@ TEST(DroneGatewayConfig, ValidatePreconditionsThrow) {
   EXPECT_THROW(DroneGatewayCore(config, std::make_unique<LinearBackend>()), std::invalid_argument);
   config = DroneGatewayConfig{};
   config.lockstep_command_timeout = 0ms;
+  EXPECT_THROW(DroneGatewayCore(config, std::make_unique<LinearBackend>()), std::invalid_argument);
+  config = DroneGatewayConfig{};
+  config.failsafe_land_after_s = -1.0;
+  EXPECT_THROW(DroneGatewayCore(config, std::make_unique<LinearBackend>()), std::invalid_argument);
+  config = DroneGatewayConfig{};
+  config.landing_speed_mps = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(DroneGatewayCore(config, std::make_unique<LinearBackend>()), std::invalid_argument);
   EXPECT_THROW(DroneGatewayCore(DroneGatewayConfig{}, nullptr), std::invalid_argument);
 }

@@ -19,6 +19,16 @@ target_compile_definitions(rogue_participant_integration_test PRIVATE
   SKYSHIELD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKYSHIELD_SERVICES_DIR="${PROJECT_BINARY_DIR}/services")
 add_dependencies(rogue_participant_integration_test drone_gateway safety_verifier policy disturbance_predictor mission skyshield)
 
+skyshield_add_test(hostile_participant_integration_test
+  SOURCES hostile_participant_test.cc
+  DEPS skyshield_cli skyshield::dds
+  LABEL integration
+  TIMEOUT 600)
+target_include_directories(hostile_participant_integration_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(hostile_participant_integration_test PRIVATE
+  SKYSHIELD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKYSHIELD_SERVICES_DIR="${PROJECT_BINARY_DIR}/services")
+add_dependencies(hostile_participant_integration_test drone_gateway safety_verifier policy disturbance_predictor mission skyshield)
+
 skyshield_add_test(mode_flown_integration_test
   SOURCES mode_flown_test.cc
   DEPS skyshield::recording nlohmann_json::nlohmann_json

@@ -175,6 +175,20 @@ TEST(AcceptStateTest, AStateWhoseTimeGoesBackIsRejectedAndCountedNotThrown) {
   EXPECT_TRUE(AcceptState(State(51), "cf1", gate, rejections));
 }
 
+TEST(SingleWriterGateTest, OneWriterAtATimeAndATakeOverAfterSilence) {
+  const WriterId mission{1}, intruder{2}, restarted{3};
+  SingleWriterGate gate(50);
+  EXPECT_TRUE(gate.Offer(mission, 0));
+  EXPECT_FALSE(gate.Offer(intruder, 10));
+  EXPECT_TRUE(gate.Offer(mission, 40));
+  EXPECT_FALSE(gate.Offer(intruder, 89));   // heard 49 steps ago: alive
+  EXPECT_TRUE(gate.Offer(restarted, 90));   // 50 steps of silence: gone
+  EXPECT_FALSE(gate.Offer(mission, 91));    // the old one is now the other writer
+  EXPECT_EQ(gate.writer(), std::optional<WriterId>(restarted));
+  EXPECT_FALSE(gate.Offer(intruder, 5));    // a step counter that went back counts as alive
+  EXPECT_THROW(SingleWriterGate(0), std::invalid_argument);
+}
+
 TEST(CheckStateTest, RejectsABadPositionStandardDeviation) {
   StateSample s = State(3);
   s.position_std_m << 1e-4, 1e-4, 1e-4;

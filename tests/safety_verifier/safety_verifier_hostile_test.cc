@@ -171,6 +171,23 @@ TEST(SafetyVerifierHostile, AGoalBehindAWallIsNotSteeredTo) {
   EXPECT_EQ(core.counters().goals_refused, 1u);
 }
 
+// Before: any participant's goal for step k replaced the mission's (the last one received won).
+TEST(SafetyVerifierHostile, GoalsFromASecondWriterAreRefusedWhileTheMissionLives) {
+  SafetyVerifierCore core(Config());
+  core.OnWorld(World(true));
+  const loop::WriterId mission{7}, intruder{8};
+  const auto t = Clock::now();
+  core.OnGoal(Goal(0), mission);
+  core.OnGoal(Goal(1, 0.5, 0.0), intruder);  // in free space, so only the writer decides
+  core.OnState(State(1), t);
+  core.OnProposal(Proposal(1, 0.0, 0.35));
+  core.OnBounds(Bounds(1, 0.0005, 0.005));
+  const auto command = core.Poll(t + 300ms);
+  ASSERT_TRUE(command.has_value());
+  EXPECT_NEAR(command->u(2), 0.0, 1e-9);  // the backup holds the mission's goal
+  EXPECT_EQ(core.rejections().count("goal"), 1u);
+}
+
 // Before: one state with seq 2⁶³ latched the gate and every real state after it was "stale".
 TEST(SafetyVerifierHostile, AHugeSequenceNumberDoesNotLatchTheStateGate) {
   SafetyVerifierCore core(Config());
