@@ -1,5 +1,7 @@
 #include "report/price_of_honesty.h"
 
+#include "shield/bounds_floor.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -102,7 +104,12 @@ void PriceOfHonesty::AddFlight(const metrics::FlightTrace& flight) {
         step.command.reset();
         continue;
       }
-      const metrics::DisturbanceBox box = HonestyBox(out.rule, step, scenario_.worst_case_envelope, scenario_.dlu.learned_dimensions);
+      metrics::DisturbanceBox box = HonestyBox(out.rule, step, scenario_.worst_case_envelope, scenario_.dlu.learned_dimensions);
+      // As the verifier does with any bounds it is given (its floor and clip).
+      shield::FloorAndClipBounds(box.lower, box.upper, scenario_.worst_case_envelope.lower, scenario_.worst_case_envelope.upper,
+                                 scenario_.min_bounds_fraction, &floored_lower_, &floored_upper_);
+      box.lower = floored_lower_;
+      box.upper = floored_upper_;
       shield_.SetPositionUncertainty(step.position_std_m);
       model_.ExtendDisturbanceBox(box.lower, box.upper, &W_lower_, &W_upper_);
       const zonotope::Box W(W_lower_, W_upper_);

@@ -76,6 +76,7 @@ class PriceOfHonesty {
   dynamics::PredictionModel model_;
   shield::ReachabilityShield shield_;
   Eigen::VectorXd W_lower_, W_upper_;  ///< the rule's box in the model's coordinates (storage reused)
+  Eigen::VectorXd floored_lower_, floored_upper_;  ///< the rule's box after the verifier's floor and clip
   dynamics::Input hover_;
   std::vector<HonestyOutcome> outcomes_;
   int flights_ = 0;

@@ -2,6 +2,7 @@ skyshield_add_library(shield
   SOURCES
     action_replacement.cc
     block_structure.cc
+    bounds_floor.cc
     feedback_recoverable_sets.cc
     reachability_shield.cc
     reachable_sets.cc

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "shield/bounds_floor.h"
 #include "zonotope/convex_prism.h"
 #include "zonotope/disjointness.h"
 #include "zonotope/zonotope.h"
@@ -233,24 +234,8 @@ SafetyVerifierCore::DisturbanceChoice SafetyVerifierCore::SelectDisturbanceBox(u
 }
 
 bool SafetyVerifierCore::ClipBounds(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
-  const Eigen::VectorXd& wl = config_.worst_case.lower();
-  const Eigen::VectorXd& wu = config_.worst_case.upper();
-  bounds_lower_ = lower.cwiseMax(wl).cwiseMin(wu);
-  bounds_upper_ = upper.cwiseMax(wl).cwiseMin(wu);
-  for (Eigen::Index i = 0; i < bounds_lower_.size(); ++i) {
-    const double floor = config_.min_bounds_fraction * 0.5 * (wu(i) - wl(i));
-    if (bounds_upper_(i) - bounds_lower_(i) < 2.0 * floor) {
-      const double centre = 0.5 * (bounds_lower_(i) + bounds_upper_(i));
-      bounds_lower_(i) = std::max(wl(i), centre - floor);
-      bounds_upper_(i) = std::min(wu(i), centre + floor);
-      // Against the envelope's edge: the floor's width is kept inside the envelope.
-      if (bounds_upper_(i) - bounds_lower_(i) < 2.0 * floor) {
-        if (bounds_lower_(i) == wl(i)) bounds_upper_(i) = std::min(wu(i), wl(i) + 2.0 * floor);
-        if (bounds_upper_(i) == wu(i)) bounds_lower_(i) = std::max(wl(i), wu(i) - 2.0 * floor);
-      }
-    }
-  }
-  return bounds_lower_ != lower || bounds_upper_ != upper;
+  return shield::FloorAndClipBounds(lower, upper, config_.worst_case.lower(), config_.worst_case.upper(),
+                                    config_.min_bounds_fraction, &bounds_lower_, &bounds_upper_);
 }
 
 void SafetyVerifierCore::CountInputs(uint64_t seq, const DisturbanceChoice& W_choice, bool proposal_received) {

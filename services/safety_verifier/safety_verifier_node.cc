@@ -27,8 +27,10 @@ SafetyVerifierNode::SafetyVerifierNode(const dds::Participant::Options& particip
 int SafetyVerifierNode::Run() {
   spdlog::info("safety verifier running on domain {}", node_.participant().domain_id());
   node_.Run();
-  spdlog::info("safety verifier stopped: {} commands, {} safe, {} replaced, {} rejected samples", core_.counters().commands,
-               core_.counters().safe, core_.counters().replaced, core_.rejections().total());
+  const auto& c = core_.counters();
+  spdlog::info("safety verifier stopped: {} commands, {} safe, {} replaced ({} with the backup unproven too), {} rejected "
+               "samples, {} decisions with bounds clipped or floored, {} goals refused",
+               c.commands, c.safe, c.replaced, c.backup_unproven, core_.rejections().total(), c.bounds_clipped, c.goals_refused);
   return 0;
 }
 
@@ -52,7 +54,8 @@ loop::HealthReport SafetyVerifierNode::HealthReport() const {
   report.latency_us_p99 = core_.verify_time_us().Percentile(99);
   report.detail = "safe=" + std::to_string(c.safe) + " replaced=" + std::to_string(c.replaced) +
                   " no_proposal=" + std::to_string(c.missing_proposals) + " worst_case=" + std::to_string(c.worst_case_fallbacks) +
-                  " malformed=" + std::to_string(malformed) + (core_.rejections().total() ? " rejected: " + core_.rejections().Summary() : "");
+                  " bounds_clipped=" + std::to_string(c.bounds_clipped) + " backup_unproven=" + std::to_string(c.backup_unproven) +
+                  " goals_refused=" + std::to_string(c.goals_refused) + " malformed=" + std::to_string(malformed) + (core_.rejections().total() ? " rejected: " + core_.rejections().Summary() : "");
   return report;
 }
 

@@ -21,6 +21,7 @@ void Step(benchmark::State& bench, bool restrictive) {
   state.applied_source = loop::CommandSource::kPolicy;
   uint64_t k = 0;
   auto next = [&] {
+    state.sim_time_s = 0.02 * static_cast<double>(k);
     state.seq = k++;
     state.x << noise(rng), noise(rng), 1.0 + noise(rng), noise(rng), noise(rng), noise(rng);
     return core.OnState(state);

@@ -45,6 +45,7 @@ Flight MakeFlight(int steps, uint64_t seed = 7) {
     loop::StateSample s;
     s.drone_id = "cf1";
     s.seq = static_cast<uint64_t>(k);
+    s.sim_time_s = 0.02 * static_cast<double>(k);
     s.x = x;
     if (k == 0) {
       s.applied_source = loop::CommandSource::kNone;

@@ -185,7 +185,7 @@ print("%s: completed %s, collided %s, steps %s, fail-safe steps %s, commands %s,
       "p50/p99 %.2f/%.2f ms, gateway's own round trip %.2f/%.2f ms"
       % (sys.argv[2], s["completed"], s["collided"], s["steps"], s["failsafe_steps"], s["commands"], s["safe"],
          s["loop_latency_ms_p50"], s["loop_latency_ms_p99"], s["gateway_round_trip_ms_p50"], s["gateway_round_trip_ms_p99"]))
-if not s["completed"] or s["collided"]:
+if s["collided"] or (not s["completed"] and sys.argv[2] != "partition_land"):
     print("FAIL (%s): the flight did not complete without collision" % sys.argv[2])
     sys.exit(1)
 PY
@@ -194,12 +194,21 @@ json_field() { python3 -c "import json,sys; print(json.load(open(sys.argv[1]))[s
 
 fly_real_time real_time 0 0
 baseline_failsafes=$(json_field "$work/real_time.json" failsafe_steps)
-fly_real_time partition 8 2
+fly_real_time partition 8 1.5
 partition_failsafes=$(json_field "$work/partition.json" failsafe_steps)
-# 2 s at 50 Hz is 100 steps: at least most of them in fail-safe (the gateway acts once a command is late by its
-# timeout), and shielded flight again afterwards: far fewer than the 700 steps left of the flight.
-if [ "$partition_failsafes" -lt $((baseline_failsafes + 80)) ] || [ "$partition_failsafes" -gt $((baseline_failsafes + 300)) ]; then
+# 1.5 s at 50 Hz is 75 steps: at least most of them in fail-safe (the gateway acts once a command is late by its
+# timeout), and shielded flight again afterwards: far fewer than the 700 steps left of the flight. (A cut of 2 s
+# or more reaches the gateway's fail-safe time, and it lands: the next flight.)
+if [ "$partition_failsafes" -lt $((baseline_failsafes + 60)) ] || [ "$partition_failsafes" -gt $((baseline_failsafes + 300)) ]; then
   echo "FAIL (partition): $partition_failsafes fail-safe steps against $baseline_failsafes without the cut"
+  exit 1
+fi
+# A cut longer than the gateway's fail-safe time (2 s): it lands on its own, across the hosts as on one.
+fly_real_time partition_land 8 4
+landed="$(grep -o 'flight finished at step [0-9]*: .*' "$work/partition_land-gw/drone_gateway.log" | tail -n 1)"
+echo "partition_land: $landed"
+if ! grep -q 'landed after 100 fail-safe steps' <<< "$landed"; then
+  echo "FAIL (partition_land): the gateway did not land after 2 s of fail-safe"
   exit 1
 fi
 if ip netns exec "skyshield-verifier-$id" tc qdisc add dev eth0 root netem delay 10ms 5ms loss 5% 2>/dev/null; then

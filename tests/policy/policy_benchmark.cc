@@ -28,6 +28,7 @@ void Step(benchmark::State& bench, loop::CommandSource source) {
     goal.seq = k;  // the mission publishes a goal every step
     core.OnGoal(goal);
     state.seq = k;
+    state.sim_time_s = 0.02 * static_cast<double>(k);
     core.OnState(state, t);
     const auto proposal = core.Poll(t);
     if (!proposal) {

@@ -33,6 +33,7 @@ loop::StateSample State(uint64_t seq, double y = 0.0) {
   loop::StateSample s;
   s.drone_id = "cf1";
   s.seq = seq;
+  s.sim_time_s = 0.02 * static_cast<double>(seq);
   s.x << 0.01 * static_cast<double>(seq), y, 1.0, 0.02, -0.01, 0.0;
   s.applied_source = seq == 0 ? loop::CommandSource::kNone : loop::CommandSource::kPolicy;
   return s;

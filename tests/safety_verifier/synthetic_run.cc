@@ -170,7 +170,7 @@ SyntheticRun MakeSyntheticRunImpl(const std::string& source_dir, uint64_t steps,
         ++run.replaced_commands;
       }
       if (!command->proposal_received) ++run.no_proposal_commands;
-      ++run.reasons[command->reason];
+      ++run.reasons[command->reason.substr(0, command->reason.find('+'))];  // "obstacle+backup_unproven" is an obstacle
       if (!real_time && decided < steps) schedule_step(command->state_seq + 1, now + 1 * kMs);
     }
   }
