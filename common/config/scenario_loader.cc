@@ -224,6 +224,7 @@ void CheckConvexPolygon(const std::vector<Eigen::Vector2d>& v, const std::string
   const int n = static_cast<int>(v.size());
   if (n < 3)
     throw InputError(path, "a polygon needs at least 3 vertices, got " + std::to_string(n));
+  if (n > 64) throw InputError(path, "a polygon has at most 64 vertices (the `world` topic's bound), got " + std::to_string(n));
   int sign = 0;
   double turning = 0.0;
   for (int i = 0; i < n; ++i) {
@@ -258,6 +259,9 @@ sim::World ReadWorld(const proto::World& w) {
       w.has_floor_z_m() ? Finite(w.floor_z_m(), JoinPath(path, "floor_z_m")) : 0.0;
   std::vector<sim::WallPiece> walls;
   std::set<std::string> names;
+  if (w.walls_size() > 256) {
+    throw InputError(JoinPath(path, "walls"), "at most 256 wall pieces (the `world` topic's bound), got " + std::to_string(w.walls_size()));
+  }
   for (int i = 0; i < w.walls_size(); ++i) {
     const proto::Wall& wall = w.walls(i);
     const std::string wp = IndexPath(JoinPath(path, "walls"), i);

@@ -1,6 +1,7 @@
 #include "dds/codec.h"
 
 #include <chrono>
+#include <stdexcept>
 
 namespace skyshield::dds {
 namespace {
@@ -13,6 +14,26 @@ msg::Vector3 V3(double x, double y, double z) {
   return v;
 }
 msg::Vector3 V3(const Eigen::Vector3d& e) { return V3(e.x(), e.y(), e.z()); }
+
+}  // namespace
+
+std::string BoundedText(const std::string& text, size_t bound) {
+  if (text.size() <= bound) return text;
+  // Cut at a UTF-8 character boundary (never inside a multi-byte sequence), then mark the cut.
+  size_t cut = bound >= 3 ? bound - 3 : 0;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+  return text.substr(0, cut) + std::string("...").substr(0, bound - cut);
+}
+
+const std::string& BoundedKey(const std::string& key, size_t bound, const char* what) {
+  if (key.size() > bound) {
+    throw std::invalid_argument(std::string(what) + " '" + key.substr(0, 16) + "...' is longer than the topic's bound of " +
+                                std::to_string(bound) + " characters");
+  }
+  return key;
+}
+
+namespace {
 Eigen::Vector3d E3(const msg::Vector3& v) { return {v.x(), v.y(), v.z()}; }
 
 // Enum mappings: an out-of-range wire value (a hostile or newer peer) maps to the most conservative value.
@@ -71,7 +92,7 @@ int64_t NowNs() {
 
 msg::State Encode(const loop::StateSample& s) {
   msg::State m;
-  m.drone_id(s.drone_id);
+  m.drone_id(BoundedKey(s.drone_id, kDroneIdBound, "drone_id"));
   m.seq(s.seq);
   m.stamp_ns(s.stamp_ns);
   m.sim_time_s(s.sim_time_s);
@@ -108,7 +129,7 @@ loop::StateSample Decode(const msg::State& m) {
 
 msg::Goal Encode(const loop::GoalSample& s) {
   msg::Goal m;
-  m.drone_id(s.drone_id);
+  m.drone_id(BoundedKey(s.drone_id, kDroneIdBound, "drone_id"));
   m.seq(s.seq);
   m.stamp_ns(s.stamp_ns);
   m.position_m(V3(s.goal(0), s.goal(1), s.goal(2)));
@@ -131,7 +152,7 @@ loop::GoalSample Decode(const msg::Goal& m) {
 
 msg::ActionProposal Encode(const loop::ProposalSample& s) {
   msg::ActionProposal m;
-  m.drone_id(s.drone_id);
+  m.drone_id(BoundedKey(s.drone_id, kDroneIdBound, "drone_id"));
   m.state_seq(s.state_seq);
   m.stamp_ns(s.stamp_ns);
   m.thrust_n(s.u(0));
@@ -157,7 +178,7 @@ loop::ProposalSample Decode(const msg::ActionProposal& m) {
 
 msg::DisturbanceBounds Encode(const loop::BoundsSample& s) {
   msg::DisturbanceBounds m;
-  m.drone_id(s.drone_id);
+  m.drone_id(BoundedKey(s.drone_id, kDroneIdBound, "drone_id"));
   m.state_seq(s.state_seq);
   m.stamp_ns(s.stamp_ns);
   m.lower(A6(s.lower));
@@ -183,7 +204,7 @@ loop::BoundsSample Decode(const msg::DisturbanceBounds& m) {
 
 msg::Command Encode(const loop::CommandSample& s) {
   msg::Command m;
-  m.drone_id(s.drone_id);
+  m.drone_id(BoundedKey(s.drone_id, kDroneIdBound, "drone_id"));
   m.state_seq(s.state_seq);
   m.stamp_ns(s.stamp_ns);
   m.thrust_n(s.u(0));
@@ -191,7 +212,7 @@ msg::Command Encode(const loop::CommandSample& s) {
   m.pitch_rad(s.u(2));
   m.source(EncodeSource(s.source));
   m.safe(s.safe);
-  m.reason(s.reason);
+  m.reason(BoundedText(s.reason, kReasonBound));
   m.verdict_step(s.verdict_step);
   m.verify_time_us(s.verify_time_us);
   m.bounds_kind(EncodeKind(s.bounds_kind));
@@ -217,10 +238,18 @@ loop::CommandSample Decode(const msg::Command& m) {
 
 msg::World Encode(const loop::WorldSample& s) {
   msg::World m;
-  m.drone_id(s.drone_id);
+  m.drone_id(BoundedKey(s.drone_id, kDroneIdBound, "drone_id"));
   m.seq(s.seq);
-  m.scenario_name(s.scenario_name);
+  m.scenario_name(BoundedText(s.scenario_name, kScenarioNameBound));
+  if (s.obstacles.size() > kObstaclesBound) {
+    throw std::invalid_argument("world: " + std::to_string(s.obstacles.size()) + " obstacles, the topic's bound is " +
+                                std::to_string(kObstaclesBound));
+  }
   for (const loop::PrismSample& p : s.obstacles) {
+    if (p.polygon_xy.size() > kPolygonVerticesBound) {
+      throw std::invalid_argument("world: an obstacle of " + std::to_string(p.polygon_xy.size()) +
+                                  " vertices, the topic's bound is " + std::to_string(kPolygonVerticesBound));
+    }
     msg::Prism prism;
     for (const Eigen::Vector2d& v : p.polygon_xy) {
       msg::Vector2 vertex;
@@ -262,7 +291,7 @@ loop::WorldSample Decode(const msg::World& m) {
 
 msg::Truth Encode(const loop::TruthSample& s) {
   msg::Truth m;
-  m.drone_id(s.drone_id);
+  m.drone_id(BoundedKey(s.drone_id, kDroneIdBound, "drone_id"));
   m.state_seq(s.state_seq);
   m.stamp_ns(s.stamp_ns);
   m.true_position_m(V3(s.true_position_m));

@@ -1,5 +1,8 @@
 #pragma once
 
+#include <cstddef>
+#include <string>
+
 #include "dds/msg/skyshield.h"
 #include "loop/loop_messages.h"
 
@@ -7,6 +10,24 @@
 // never validates: pass the result through loop::Check* before use.
 
 namespace skyshield::dds {
+
+/// The bounds of idl/skyshield.idl's strings and sequences (the same as loop::SampleLimits). Encode keeps a
+/// sample inside them: free text (a command's reason, a health detail, a scenario name) is cut at the bound
+/// (BoundedText); a key longer than its bound, or a world with more obstacles or vertices, is refused with
+/// std::invalid_argument (cutting would change what the sample means).
+inline constexpr size_t kDroneIdBound = 64;
+inline constexpr size_t kServiceBound = 64;
+inline constexpr size_t kReasonBound = 64;
+inline constexpr size_t kScenarioNameBound = 128;
+inline constexpr size_t kDetailBound = 1024;
+inline constexpr size_t kObstaclesBound = 256;
+inline constexpr size_t kPolygonVerticesBound = 64;
+
+/// `text` if it fits `bound` bytes, else its first bytes (cut at a UTF-8 character boundary) and "...", within
+/// `bound`.
+std::string BoundedText(const std::string& text, size_t bound);
+/// `key` itself. @throws std::invalid_argument if it is longer than `bound` (`what` names it).
+const std::string& BoundedKey(const std::string& key, size_t bound, const char* what);
 
 msg::State Encode(const loop::StateSample& s);
 loop::StateSample Decode(const msg::State& m);

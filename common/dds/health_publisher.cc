@@ -17,8 +17,8 @@ void HealthPublisher::Publish(loop::HealthReport report) {
 
 msg::Health Encode(const loop::HealthReport& r) {
   msg::Health m;
-  m.service(r.service);
-  m.drone_id(r.drone_id);
+  m.service(BoundedKey(r.service, kServiceBound, "service"));
+  m.drone_id(BoundedKey(r.drone_id, kDroneIdBound, "drone_id"));
   m.seq(r.seq);
   m.stamp_ns(NowNs());
   switch (r.status) {
@@ -33,7 +33,7 @@ msg::Health Encode(const loop::HealthReport& r) {
   m.failsafes(r.failsafes);
   m.latency_us_p50(r.latency_us_p50);
   m.latency_us_p99(r.latency_us_p99);
-  m.detail(r.detail);
+  m.detail(BoundedText(r.detail, kDetailBound));
   return m;
 }
 

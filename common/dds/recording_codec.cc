@@ -147,6 +147,10 @@ metrics::LoadedRecording LoadValidatedRecording(const std::string& path, const c
   loaded.drone_id = contents.header.drone_id();
   loaded.mode = config::ParseShieldMode(recording::ShieldModeName(contents.header.mode()));  // none if unspecified
   loaded.seed = contents.header.seed();
+  // The states pass the services' own sequence gate too: a state with a seq far ahead or behind the gateway's
+  // stream, or whose time does not advance with it (another participant's, a flood), is not this flight's. An
+  // exact repeat (a re-delivery) is kept as before.
+  loop::SequenceGate state_gate;
   for (const auto& recorded : contents.samples) {
     std::string error;
     auto sample = DecodeRecordedSample(recorded, &error);
@@ -158,6 +162,13 @@ metrics::LoadedRecording LoadValidatedRecording(const std::string& path, const c
     if (Check(*sample, loaded.drone_id, scenario)) {
       ++loaded.rejected;
       continue;
+    }
+    if (const auto* state = std::get_if<loop::StateSample>(&*sample)) {
+      const loop::SequenceGate::Result result = state_gate.Offer(state->seq, state->sim_time_s);
+      if (result != loop::SequenceGate::Result::kAccepted && result != loop::SequenceGate::Result::kRepeated) {
+        ++loaded.rejected;
+        continue;
+      }
     }
     loaded.samples.push_back(loop::TimedSample{std::move(*sample), recorded.receive_time_ns()});
   }

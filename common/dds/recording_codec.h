@@ -71,8 +71,8 @@ std::optional<loop::LoopSample> DecodeRecordedSample(const recording::proto::Rec
 
 /// Reads a recording of a flight of `scenario` for the tools that compute measures from it (`skyshield fly
 /// --stack dds`, `report`, `experiment`): every sample decoded (DecodeRecordedSample) and validated as the
-/// services validate it (loop::Check*, the drone the header names, the scenario's input box); what fails is
-/// counted, not used.
+/// services validate it (loop::Check*, the drone the header names, the scenario's input box; states also through
+/// a loop::SequenceGate, exact repeats kept); what fails is counted, not used.
 /// @throws std::runtime_error if the file cannot be read as a recording.
 metrics::LoadedRecording LoadValidatedRecording(const std::string& path, const config::Scenario& scenario);
 

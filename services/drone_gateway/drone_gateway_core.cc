@@ -156,6 +156,9 @@ void DroneGatewayCore::Advance(Clock::time_point now) {
   // loop's own latency (50.00 Hz over a flight). A tick more than a period late skips ahead (counted) rather
   // than flying a burst of steps to catch up.
   if (config_.mode == TimingMode::kRealTime) {
+    tick_lateness_us_.Add(std::chrono::duration<double, std::micro>(now - *next_tick_).count());
+    if (last_flown_) tick_interval_ms_.Add(std::chrono::duration<double, std::milli>(now - *last_flown_).count());
+    last_flown_ = now;
     next_tick_ = *next_tick_ + Period();
     if (*next_tick_ <= now) {
       ++counters_.late_ticks;

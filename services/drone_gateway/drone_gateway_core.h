@@ -119,6 +119,10 @@ class DroneGatewayCore {
   const loop::RejectionCounter& rejections() const { return rejections_; }
   /// state(k) published → command(k) received, µs: the loop latency through the three hops.
   const util::LatencyStats& loop_latency_us() const { return loop_latency_us_; }
+  /// Real time: how late each step was flown after its tick, µs (the last 4096 steps).
+  const util::LatencyStats& tick_lateness_us() const { return tick_lateness_us_; }
+  /// Real time: the interval between consecutive flown steps, ms (the last 4096): 20 ms at 50 Hz.
+  const util::LatencyStats& tick_interval_ms() const { return tick_interval_ms_; }
   const DroneBackend& backend() const { return *backend_; }
   const std::string& drone_id() const { return config_.drone_id; }
 
@@ -158,6 +162,9 @@ class DroneGatewayCore {
   DroneGatewayCounters counters_;
   loop::RejectionCounter rejections_;
   util::LatencyStats loop_latency_us_;
+  util::LatencyStats tick_lateness_us_;
+  util::LatencyStats tick_interval_ms_;
+  std::optional<Clock::time_point> last_flown_;
 };
 
 }  // namespace skyshield::drone_gateway

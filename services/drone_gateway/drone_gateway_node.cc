@@ -59,6 +59,11 @@ int DroneGatewayNode::Run() {
   spdlog::info("drone gateway stopped after {} steps ({}): {} commands applied, {} fail-safe steps, {} rejected; loop latency p50 {:.0f} us p99 {:.0f} us",
                c.steps, core_.finished() ? core_.finish_reason() : "stopped", c.applied_commands, c.failsafes,
                core_.rejections().total(), core_.loop_latency_us().Percentile(50), core_.loop_latency_us().Percentile(99));
+  if (!lockstep_) {
+    spdlog::info("control ticks: interval p50 {:.3f} ms p99 {:.3f} ms max {:.3f} ms, lateness p99 {:.0f} us, {} late ticks",
+                 core_.tick_interval_ms().Percentile(50), core_.tick_interval_ms().Percentile(99), core_.tick_interval_ms().Max(),
+                 core_.tick_lateness_us().Percentile(99), c.late_ticks);
+  }
   node_.PublishHealth();
   return 0;
 }
@@ -124,6 +129,8 @@ loop::HealthReport DroneGatewayNode::HealthReport() const {
   report.latency_us_p99 = core_.loop_latency_us().Percentile(99);
   report.detail = "step=" + std::to_string(core_.step()) + " missed_deadlines=" + std::to_string(c.missed_deadlines) +
                   " late_ticks=" + std::to_string(c.late_ticks) +
+                  (lockstep_ ? "" : " tick_interval_ms_p99=" + std::to_string(core_.tick_interval_ms().Percentile(99)) +
+                                        " tick_lateness_us_p99=" + std::to_string(core_.tick_lateness_us().Percentile(99))) +
                   (core_.landing() ? " landing steps=" + std::to_string(c.landing_steps) : "") +
                   (core_.finished() ? " finished=" + core_.finish_reason() : "") +
                   (core_.rejections().total() ? " rejected: " + core_.rejections().Summary() : "");

@@ -75,6 +75,10 @@ struct TopSnapshot {
   int64_t time_ns = 0;      ///< end of the interval
   double interval_s = 0.0;  ///< its length
   std::vector<TopDroneView> drones;  ///< by drone id
+  /// Samples not shown (since start): invalid ones (loop::Check*, for their own drone), and those of drones
+  /// beyond TopModel::kMaxDrones.
+  uint64_t rejected_samples = 0;
+  uint64_t dropped_drones_samples = 0;
 };
 
 /// Aggregates samples per drone and topic; TakeSnapshot closes an interval. Single-threaded.
@@ -83,7 +87,14 @@ class TopModel {
   /// @param start_ns beginning of the first interval (CLOCK_REALTIME ns).
   explicit TopModel(int64_t start_ns);
 
+  /// Validates the sample first (loop::Check* for the drone it names; a command's input is not checked
+  /// against U, which top does not know): an invalid one is counted, not shown. At most kMaxDrones drones, 16
+  /// services per drone and 32 reasons and sources are kept (a further one counts under "other"), so a flood
+  /// of made-up ids cannot grow the model without bound.
   void Add(const loop::LoopSample& sample, int64_t receive_time_ns);
+  static constexpr size_t kMaxDrones = 16;
+  static constexpr size_t kMaxServices = 16;
+  static constexpr size_t kMaxKinds = 32;
 
   /// The statistics of the interval since the previous snapshot (or start) up to `now_ns`, and the totals;
   /// starts the next interval.
@@ -108,6 +119,8 @@ class TopModel {
 
   int64_t interval_start_ns_;
   std::map<std::string, DroneAccumulator> drones_;
+  uint64_t rejected_ = 0;
+  uint64_t dropped_ = 0;
 };
 
 }  // namespace skyshield::cli

@@ -83,7 +83,12 @@ std::string RenderTopSnapshot(const TopSnapshot& snapshot, const TopViewOptions&
   out << style(kBold, "skyshield top") << "  " << UtcTime(snapshot.time_ns) << "  interval " << Format("%.2f", snapshot.interval_s)
       << " s";
   if (!options.context.empty()) out << "  " << options.context;
-  out << "  drones " << snapshot.drones.size() << '\n';
+  out << "  drones " << snapshot.drones.size();
+  if (snapshot.rejected_samples > 0 || snapshot.dropped_drones_samples > 0) {
+    out << "  (not shown: " << snapshot.rejected_samples << " invalid samples, " << snapshot.dropped_drones_samples
+        << " beyond the drone or service limit)";
+  }
+  out << '\n';
   if (snapshot.drones.empty()) out << "  (no samples yet)\n";
   for (const TopDroneView& drone : snapshot.drones) {
     out << style(kBold, "drone " + (drone.drone_id.empty() ? std::string("(none)") : drone.drone_id));

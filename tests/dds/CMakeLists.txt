@@ -1,6 +1,6 @@
-# common/dds. Unit: the malformed-payload count of CountingPubSubType (no network).
+# common/dds. Unit: the malformed-payload count of CountingPubSubType, the IDL's bounds at the encoder (no network).
 skyshield_add_test(dds_test
-  SOURCES counting_pub_sub_type_test.cc
+  SOURCES codec_bounds_test.cc counting_pub_sub_type_test.cc
   DEPS skyshield::dds)
 
 # The service skeleton on a real DDS domain of its own (loopback, a DomainLease).

@@ -61,3 +61,7 @@ add_dependencies(service_exit_codes_integration_test drone_gateway safety_verifi
 add_test(NAME multi_host_integration_test
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/multi_host_test.sh $<TARGET_FILE:skyshield> ${PROJECT_SOURCE_DIR})
 set_tests_properties(multi_host_integration_test PROPERTIES LABELS integration TIMEOUT 600 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+
+# A load generator (not a test): floods every topic for tests/integration/flood_measure.sh.
+add_executable(flood_publisher flood_publisher.cc)
+target_link_libraries(flood_publisher PRIVATE skyshield::dds CLI11::CLI11)

@@ -2,6 +2,9 @@
 // bounds-kind shares, fail-safe steps, latest health, per-drone separation, interval reset vs totals.
 #include "skyshield/top_model.h"
 
+#include <cmath>
+#include <limits>
+
 #include <gtest/gtest.h>
 
 namespace skyshield::cli {
@@ -219,6 +222,50 @@ TEST(TopModelTest, SnapshotTimeMustAdvance) {
   EXPECT_THROW(model.TakeSnapshot(kT0), std::invalid_argument);
   (void)model.TakeSnapshot(kT0 + kSecond);
   EXPECT_THROW(model.TakeSnapshot(kT0 + kSecond - 1), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace skyshield::cli
+
+namespace skyshield::cli {
+namespace {
+
+// Before: top showed whatever arrived (a NaN state, a made-up drone per sample, a reason per sample) and a
+// stamp of INT64_MIN overflowed the latency's subtraction.
+TEST(TopModelHostileTest, InvalidSamplesAndFloodsOfIdsAreCountedNotShown) {
+  TopModel model(kT0);
+  loop::StateSample nan = State("cf1", 1, kT0, loop::CommandSource::kPolicy);
+  nan.x(0) = std::numeric_limits<double>::quiet_NaN();
+  model.Add(nan, kT0 + kMs);
+  for (int i = 0; i < 40; ++i) model.Add(State("drone" + std::to_string(i), 1, kT0, loop::CommandSource::kPolicy), kT0 + kMs);
+  for (int i = 0; i < 100; ++i) {
+    model.Add(Command(1, false, loop::CommandSource::kBackup, "reason" + std::to_string(i), kT0), kT0 + kMs);
+  }
+  model.Add(State("drone0", 2, std::numeric_limits<int64_t>::min(), loop::CommandSource::kPolicy), kT0 + 2 * kMs);
+  const TopSnapshot s = model.TakeSnapshot(kT0 + kSecond);
+  EXPECT_EQ(s.drones.size(), TopModel::kMaxDrones);
+  EXPECT_EQ(s.rejected_samples, 1u);
+  // 40 drones offered: 16 kept; the commands name "cf1", a 17th drone: dropped too.
+  EXPECT_EQ(s.dropped_drones_samples, 40u - TopModel::kMaxDrones + 100u);
+  for (const TopDroneView& d : s.drones) {
+    for (const auto& t : d.topics) {
+      if (t.latency_ms_p99) {
+        EXPECT_TRUE(std::isfinite(*t.latency_ms_p99)) << d.drone_id << " " << t.topic;
+      }
+    }
+  }
+}
+
+TEST(TopModelHostileTest, ReasonsBeyondTheLimitCountAsOther) {
+  TopModel model(kT0);
+  for (int i = 0; i < 100; ++i) {
+    model.Add(Command(1, false, loop::CommandSource::kBackup, "reason" + std::to_string(i), kT0), kT0 + kMs);
+  }
+  const TopSnapshot s = model.TakeSnapshot(kT0 + kSecond);
+  ASSERT_EQ(s.drones.size(), 1u);
+  const auto& reasons = s.drones[0].commands_total.by_reason;
+  EXPECT_EQ(reasons.size(), TopModel::kMaxKinds + 1);
+  EXPECT_EQ(reasons.at("other"), 100u - TopModel::kMaxKinds);
 }
 
 }  // namespace
