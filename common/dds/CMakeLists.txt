@@ -22,7 +22,7 @@ target_link_libraries(skyshield_msgs PUBLIC fastcdr fastrtps)
 
 skyshield_add_library(dds
   SOURCES codec.cc health_publisher.cc participant.cc qos_profiles.cc service_node.cc service_runtime.cc
-  DEPS skyshield::msgs skyshield::loop skyshield::util fastrtps fastcdr CLI11::CLI11 spdlog::spdlog)
+  DEPS skyshield::msgs skyshield::loop skyshield::util skyshield::security fastrtps fastcdr CLI11::CLI11 spdlog::spdlog)
 target_compile_definitions(skyshield_dds PRIVATE SKYSHIELD_QOS_DIR="${PROJECT_SOURCE_DIR}/deploy/qos" SKYSHIELD_VERSION="${PROJECT_VERSION}")
 
 # The recording codec: recorded CDR bytes <-> loop samples, and the validated loader of the tools that compute

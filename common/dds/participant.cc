@@ -14,6 +14,21 @@ using eprosima::fastdds::dds::DomainParticipantFactory;
 using eprosima::fastdds::dds::StatusMask;
 using eprosima::fastrtps::types::ReturnCode_t;
 
+std::vector<std::pair<std::string, std::string>> SecurityProperties(const security::IdentityFiles& files) {
+  using security::FileUri;
+  return {
+      {"dds.sec.auth.plugin", "builtin.PKI-DH"},
+      {"dds.sec.auth.builtin.PKI-DH.identity_ca", FileUri(files.identity_ca)},
+      {"dds.sec.auth.builtin.PKI-DH.identity_certificate", FileUri(files.identity_certificate)},
+      {"dds.sec.auth.builtin.PKI-DH.private_key", FileUri(files.private_key)},
+      {"dds.sec.access.plugin", "builtin.Access-Permissions"},
+      {"dds.sec.access.builtin.Access-Permissions.permissions_ca", FileUri(files.permissions_ca)},
+      {"dds.sec.access.builtin.Access-Permissions.governance", FileUri(files.governance)},
+      {"dds.sec.access.builtin.Access-Permissions.permissions", FileUri(files.permissions)},
+      {"dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC"},
+  };
+}
+
 void LoadQosFile(const std::string& path) {
   static std::mutex mutex;
   static std::set<std::string> loaded;
@@ -37,12 +52,21 @@ Participant::Participant(const Options& options) : domain_id_(options.domain_id)
     throw std::runtime_error(std::string("QoS file '") + qos_file + "' has no participant profile '" + kParticipantProfile + "'");
   }
   if (!options.name.empty()) qos.name(options.name);
-  for (const auto& [key, value] : options.properties) qos.properties().properties().emplace_back(key, value, true);
+  bool secure = false;
+  for (const auto& [key, value] : options.properties) {
+    // Security settings are this host's business (paths): not announced in discovery.
+    const bool security_setting = key.rfind("dds.sec.", 0) == 0;
+    secure = secure || security_setting;
+    qos.properties().properties().emplace_back(key, value, !security_setting);
+  }
   if (!options.statistics_topics.empty()) {
     qos.properties().properties().emplace_back("fastdds.statistics", options.statistics_topics, false);
   }
   participant_ = factory->create_participant(options.domain_id, qos, nullptr, StatusMask::none());
-  if (participant_ == nullptr) throw std::runtime_error("cannot create a DDS participant on domain " + std::to_string(options.domain_id));
+  if (participant_ == nullptr) {
+    throw std::runtime_error("cannot create a DDS participant on domain " + std::to_string(options.domain_id) +
+                             (secure ? std::string(" with DDS Security (see the log for the plugin's reason)") : std::string()));
+  }
   publisher_ = participant_->create_publisher(eprosima::fastdds::dds::PUBLISHER_QOS_DEFAULT, nullptr, StatusMask::none());
   subscriber_ = participant_->create_subscriber(eprosima::fastdds::dds::SUBSCRIBER_QOS_DEFAULT, nullptr, StatusMask::none());
   if (publisher_ == nullptr || subscriber_ == nullptr) {

@@ -15,6 +15,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "dds/counting_pub_sub_type.h"
+#include "security/pki_layout.h"
 
 namespace skyshield::dds {
 
@@ -32,6 +33,7 @@ class Participant {
     std::string name;        ///< participant name seen by DDS tools, e.g. "skyshield.safety_verifier.cf1"
     /// Properties announced in discovery (propagated: DDS tools such as Fast DDS Monitor show them), e.g.
     /// {"skyshield.service", "safety_verifier"}, {"skyshield.drone_id", "cf1"}, {"skyshield.host", "hostname"}.
+    /// Fast DDS's own `dds.sec.*` properties (SecurityProperties) configure DDS Security and are not propagated.
     std::vector<std::pair<std::string, std::string>> properties;
     /// Fast DDS statistics topics to enable (the `fastdds.statistics` property; Debian's build has the module),
     /// e.g. kDefaultStatisticsTopics; empty: none.
@@ -45,7 +47,8 @@ class Participant {
       "PHYSICAL_DATA_TOPIC";
 
   /// @throws std::invalid_argument domain id out of range.
-  /// @throws std::runtime_error the QoS file cannot be loaded or an entity cannot be created.
+  /// @throws std::runtime_error the QoS file cannot be loaded or an entity cannot be created (with security
+  ///         properties: also when Fast DDS rejects the security files).
   explicit Participant(const Options& options);
   ~Participant();
   Participant(const Participant&) = delete;
@@ -79,6 +82,13 @@ class Participant {
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
   std::map<std::string, std::shared_ptr<std::atomic<uint64_t>>> malformed_;
 };
+
+/// DDS Security (README "Security") as participant properties: the dds.sec.* properties of Fast DDS's builtin
+/// plugins for these files (URIs file:///abs/path): authentication builtin.PKI-DH (identity CA, certificate,
+/// private key), access control builtin.Access-Permissions (permissions CA, governance, permissions), crypto
+/// builtin.AES-GCM-GMAC. The files should have been checked first (security::CheckIdentityFiles): Fast DDS only
+/// logs why it cannot create a participant.
+std::vector<std::pair<std::string, std::string>> SecurityProperties(const security::IdentityFiles& files);
 
 /// Loads a QoS XML file into the process-wide factory once (loading the same file twice is a no-op).
 /// @throws std::runtime_error if Fast DDS rejects the file.

@@ -1,5 +1,6 @@
 #include "dds/service_runtime.h"
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <mutex>
@@ -11,6 +12,8 @@
 #include <spdlog/spdlog.h>
 
 #include "dds/qos_profiles.h"
+#include "security/identity_files_check.h"
+#include "util/input_error.h"
 #include "util/run_main.h"
 #include "util/signal_stop.h"
 
@@ -28,6 +31,7 @@ void AddServiceOptions(CLI::App& app, ServiceOptions& options) {
   app.add_flag("--lockstep,!--real-time", options.lockstep, "lockstep (default) or 50 Hz real time");
   app.add_flag("--statistics", options.statistics,
                "enable Fast DDS's statistics topics (latency, throughput, losses; for Fast DDS Monitor or any statistics reader)");
+  AddSecurityOption(app, options.security_dir);
   app.add_option("--rt-priority", options.rt_priority,
                  "real-time scheduling (SCHED_FIFO) at this priority, 1-99; needs CAP_SYS_NICE (0: normal scheduling)")
       ->check(CLI::Range(0, 99))
@@ -39,6 +43,26 @@ CLI::Option* AddQosOption(CLI::App& app, std::string& qos) {
       ->capture_default_str();
 }
 
+CLI::Option* AddSecurityOption(CLI::App& app, std::string& security_dir) {
+  return app.add_option("--security", security_dir,
+                        "DDS Security: a `skyshield pki init` directory (this process uses its own identity in it)");
+}
+
+std::optional<security::IdentityFiles> CheckedSecurityFiles(const std::string& security_dir, const std::string& identity) {
+  if (security_dir.empty()) return std::nullopt;
+  if (!std::filesystem::is_directory(security_dir)) {
+    throw util::InputError::ForFile(security_dir, std::filesystem::exists(security_dir) ? "is not a directory" : "does not exist");
+  }
+  security::IdentityFiles files = security::IdentityFilesIn(security_dir, identity);
+  security::CheckIdentityFiles(files, std::chrono::system_clock::now());
+  return files;
+}
+
+std::vector<std::pair<std::string, std::string>> SecurityPropertiesFor(const std::string& security_dir, const std::string& identity) {
+  const auto files = CheckedSecurityFiles(security_dir, identity);
+  return files ? SecurityProperties(*files) : std::vector<std::pair<std::string, std::string>>{};
+}
+
 Participant::Options ParticipantOptionsFor(const std::string& service, const ServiceOptions& options) {
   Participant::Options p;
   p.domain_id = options.domain_id;
@@ -48,6 +72,7 @@ Participant::Options ParticipantOptionsFor(const std::string& service, const Ser
   if (gethostname(host, sizeof host - 1) != 0) host[0] = '\0';
   p.properties = {{"skyshield.service", service}, {"skyshield.drone_id", options.drone_id}, {"skyshield.host", host}};
   if (options.statistics) p.statistics_topics = Participant::kDefaultStatisticsTopics;
+  for (auto& property : SecurityPropertiesFor(options.security_dir, service)) p.properties.push_back(std::move(property));
   return p;
 }
 

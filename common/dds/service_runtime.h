@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -22,6 +23,9 @@ struct ServiceOptions {
   bool lockstep = true;          ///< --lockstep / --real-time
   int rt_priority = 0;           ///< --rt-priority: SCHED_FIFO priority 1–99 for the whole process (0: normal)
   bool statistics = false;       ///< --statistics: enable Fast DDS's statistics topics (Participant::Options)
+  /// --security DIR: a `skyshield pki init` directory; the service uses DIR/<service>/ (README "Security").
+  /// Empty: no DDS Security.
+  std::string security_dir;
 };
 
 /// Adds the common options to a service's CLI11 app (with ranges: domain 0..232, drone id 1..64 chars).
@@ -31,10 +35,25 @@ void AddServiceOptions(CLI::App& app, ServiceOptions& options);
 /// spelling of that option for every service and tool.
 CLI::Option* AddQosOption(CLI::App& app, std::string& qos);
 
+/// Adds `--security DIR` (a `skyshield pki init` directory) to `app`: the one spelling of that option for every
+/// service and tool.
+CLI::Option* AddSecurityOption(CLI::App& app, std::string& security_dir);
+
+/// The security files of `identity` in `security_dir` (security::IdentityFilesIn), checked at the current time
+/// (security::CheckIdentityFiles) before any participant exists; nothing when `security_dir` is empty.
+/// @throws util::InputError naming the first missing, expired or wrongly signed file (exit 2 in every main).
+std::optional<security::IdentityFiles> CheckedSecurityFiles(const std::string& security_dir, const std::string& identity);
+
+/// SecurityProperties of CheckedSecurityFiles(security_dir, identity): what a tool adds to its participant's
+/// properties for `--security DIR` (e.g. identity "record" or "top"); empty when `security_dir` is empty.
+/// @throws util::InputError naming the first bad file.
+std::vector<std::pair<std::string, std::string>> SecurityPropertiesFor(const std::string& security_dir, const std::string& identity);
+
 /// Participant options for a service: its name on the bus is "skyshield.<service>.<drone_id>", with the
 /// properties skyshield.service, skyshield.drone_id and skyshield.host (the machine's host name), and the
-/// statistics topics when options.statistics.
-/// @throws std::invalid_argument if the QoS name/path is not valid.
+/// statistics topics when options.statistics, and with --security the service's own files from
+/// DIR/<service>/ (CheckedSecurityFiles).
+/// @throws std::invalid_argument if the QoS name/path is not valid; util::InputError for a bad security file.
 Participant::Options ParticipantOptionsFor(const std::string& service, const ServiceOptions& options);
 
 /// Sets spdlog's default logger to "<service>[<drone>]" at the given level.

@@ -23,9 +23,9 @@ target_compile_definitions(skyshield_tools_dds PRIVATE SKYSHIELD_VERSION="${PROJ
 target_link_libraries(skyshield PRIVATE skyshield_tools_dds)
 
 # `skyshield fly`: in-process, or through the services (fly_dds.cc) with the summary from the recording.
-add_library(skyshield_fly STATIC fly_command.cc fly_dds.cc)
+add_library(skyshield_fly STATIC fly_command.cc fly_dds.cc stack_security.cc)
 target_include_directories(skyshield_fly PUBLIC ${PROJECT_SOURCE_DIR}/services)
-target_link_libraries(skyshield_fly PUBLIC skyshield_tools_dds skyshield_cli skyshield::config skyshield::sim skyshield::mission
+target_link_libraries(skyshield_fly PUBLIC skyshield_tools_dds skyshield::dds skyshield_cli skyshield::config skyshield::sim skyshield::mission
                                            skyshield::metrics skyshield::report)
 target_link_libraries(skyshield PRIVATE skyshield_fly)
 
@@ -45,3 +45,9 @@ target_include_directories(skyshield_identify PUBLIC ${PROJECT_SOURCE_DIR}/servi
 target_link_libraries(skyshield_identify PUBLIC skyshield::dynamics skyshield::recording_codec skyshield::config
                                                 skyshield::report skyshield::util nlohmann_json::nlohmann_json CLI11::CLI11)
 target_link_libraries(skyshield PRIVATE skyshield_identify)
+
+# `skyshield pki init`: the DDS Security files (common/security).
+add_library(skyshield_pki STATIC pki_command.cc)
+target_include_directories(skyshield_pki PUBLIC ${PROJECT_SOURCE_DIR}/services)
+target_link_libraries(skyshield_pki PUBLIC skyshield::security nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(skyshield PRIVATE skyshield_pki)

@@ -36,6 +36,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
+using SecurityProperties = std::vector<std::pair<std::string, std::string>>;  ///< dds::SecurityPropertiesFor
 
 std::string UtcNow(const char* format) {
   const std::time_t now = std::time(nullptr);
@@ -49,8 +50,8 @@ std::string UtcNow(const char* format) {
 /// The live topics the progress line needs (state, goal, command), read on the flight's domain.
 class ProgressMonitor {
  public:
-  ProgressMonitor(int domain_id, const std::string& qos_path, ExperimentProgress& progress)
-      : participant_(dds::Participant::Options{domain_id, qos_path, "skyshield.experiment", {}, {}}),
+  ProgressMonitor(int domain_id, const std::string& qos_path, const SecurityProperties& security, ExperimentProgress& progress)
+      : participant_(dds::Participant::Options{domain_id, qos_path, "skyshield.experiment", security, {}}),
         state_(participant_, dds::kStateTopic,
                [&progress](msg::State&& m) { progress.OnState(m.position_m().y(), m.sim_time_s()); },
                dds::kRecordReaderProfile),
@@ -75,8 +76,8 @@ struct FlightOutcome {
 
 /// Writers of `state` or `command` already on the domain: another stack flying there would mix its samples
 /// into this experiment's lockstep loop and recordings.
-int ForeignLoopWriters(int domain_id, const std::string& qos_path) {
-  dds::Participant participant(dds::Participant::Options{domain_id, qos_path, "skyshield.experiment.probe", {}, {}});
+int ForeignLoopWriters(int domain_id, const std::string& qos_path, const SecurityProperties& security) {
+  dds::Participant participant(dds::Participant::Options{domain_id, qos_path, "skyshield.experiment.probe", security, {}});
   dds::TypedReader<msg::StatePubSubType> state(participant, dds::kStateTopic, [](msg::State&&) {}, dds::kRecordReaderProfile);
   dds::TypedReader<msg::CommandPubSubType> command(participant, dds::kCommandTopic, [](msg::Command&&) {}, dds::kRecordReaderProfile);
   // Discovery on loopback completes within a few hundred ms (the participants announce every 100 ms or so).
@@ -117,14 +118,14 @@ std::optional<fs::path> CreateRunDirectory(const std::string& out, std::ostream&
 /// Flies one flight through a LocalStack, showing the progress line; returns when the gateway ended the
 /// flight, a process failed, or the time limit passed, with everything stopped.
 FlightOutcome FlyOnce(const LocalStackOptions& stack_options, const ExperimentOptions& options, const std::string& qos_path,
-                      std::chrono::milliseconds timeout, ExperimentProgress& progress, std::ostream& out) {
+                      const SecurityProperties& security, std::chrono::milliseconds timeout, ExperimentProgress& progress, std::ostream& out) {
   FlightOutcome outcome;
   const bool tty = isatty(STDOUT_FILENO) == 1;
   try {
     LocalStack stack(stack_options);
     std::unique_ptr<ProgressMonitor> monitor;
     try {
-      if (options.progress) monitor = std::make_unique<ProgressMonitor>(options.domain_id, qos_path, progress);
+      if (options.progress) monitor = std::make_unique<ProgressMonitor>(options.domain_id, qos_path, security, progress);
       stack.Start();
       bool gateway_finished = false, failed = false;
       int last_decile = -1;
@@ -174,6 +175,7 @@ FlightOutcome FlyOnce(const LocalStackOptions& stack_options, const ExperimentOp
 struct ExperimentPlan {
   config::Scenario scenario;
   std::string qos_path;
+  SecurityProperties security;  ///< the experiment's own participants (monitor, probe): identity "top"
   int flights = 0;         ///< per mode
   uint64_t base_seed = 0;  ///< flight i of a mode flies base_seed + i
 };
@@ -184,6 +186,7 @@ int PlanExperiment(const ExperimentOptions& options, std::ostream& err, Experime
   try {
     plan.scenario = config::LoadScenarioFile(options.scenario_path);
     plan.qos_path = dds::ResolveQosFile(options.qos);
+    plan.security = dds::SecurityPropertiesFor(options.security_dir, "top");
   } catch (const std::exception& e) {
     err << "skyshield experiment: " << e.what() << '\n';
     return kExitBadInput;
@@ -201,7 +204,7 @@ int PlanExperiment(const ExperimentOptions& options, std::ostream& err, Experime
         << plan.base_seed << '\n';
     return kExitBadInput;
   }
-  if (const int foreign = ForeignLoopWriters(options.domain_id, plan.qos_path); foreign > 0) {
+  if (const int foreign = ForeignLoopWriters(options.domain_id, plan.qos_path, plan.security); foreign > 0) {
     err << "skyshield experiment: DDS domain " << options.domain_id << " already has " << foreign
         << " state/command writer(s) of another stack; choose a free --domain\n";
     return kExitBadInput;
@@ -217,6 +220,7 @@ LocalStackOptions StackOptionsFor(const ExperimentOptions& options, const fs::pa
   stack_options.scenario_path = (run_dir / "scenario.textproto").string();
   stack_options.domain_id = options.domain_id;
   stack_options.qos = options.qos;
+  stack_options.security_dir = options.security_dir;
   stack_options.mode = run.mode;
   stack_options.seed = run.seed;
   stack_options.lockstep = !options.real_time;
@@ -251,7 +255,7 @@ int FlyAllFlights(const ExperimentOptions& options, const ExperimentPlan& plan, 
       run.recording = "recordings/" + name + ".skyrec";
       const LocalStackOptions stack_options = StackOptionsFor(options, run_dir, run, name);
       progress.BeginFlight(mode, i + 1, plan.flights, number, total, run.seed, plan_length);
-      const FlightOutcome outcome = FlyOnce(stack_options, options, plan.qos_path, flight_timeout, progress, out);
+      const FlightOutcome outcome = FlyOnce(stack_options, options, plan.qos_path, plan.security, flight_timeout, progress, out);
       if (!outcome.services_ok) {
         all_ok = false;
         err << "skyshield experiment: " << name << ": " << outcome.problem << " (logs in " << stack_options.log_dir << ")\n";
@@ -359,6 +363,7 @@ void AddExperimentCommand(CLI::App& app) {
   cmd->add_option("--out", options->out_dir, "run directory (default: results/<UTC timestamp>)");
   cmd->add_option("--domain", options->domain_id, "DDS domain id of the flights")->check(CLI::Range(0, 232))->capture_default_str();
   dds::AddQosOption(*cmd, options->qos);
+  dds::AddSecurityOption(*cmd, options->security_dir);
   cmd->add_flag("--real-time", options->real_time, "50 Hz wall clock instead of lockstep (a full canyon flight takes ~5 min)");
   cmd->add_option("--rt-priority", options->rt_priority, "run the services SCHED_FIFO at this priority (root)")->check(CLI::Range(0, 99));
   cmd->add_flag("--no-progress", *quiet, "no progress line");

@@ -16,6 +16,7 @@ struct ExperimentOptions {
   std::string out_dir;               ///< default results/<UTC timestamp>
   int domain_id = 0;
   std::string qos = "default";
+  std::string security_dir;  ///< --security DIR: DDS Security for the services, the recorder and the monitor
   bool real_time = false;
   int rt_priority = 0;
   bool progress = true;              ///< the progress line (redrawn on a terminal, every 10 % of the plan otherwise)

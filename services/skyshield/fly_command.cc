@@ -267,6 +267,7 @@ void AddFlyCommand(CLI::App& app) {
   fly->add_option("--record", options->record_path, "--stack dds: keep the recording here");
   fly->add_option("--log-dir", options->log_dir, "--stack dds: the services' logs (default: a new temporary directory)");
   dds::AddQosOption(*fly, options->qos);
+  dds::AddSecurityOption(*fly, options->security_dir)->description("--stack dds: DDS Security, a `skyshield pki init` directory");
   fly->add_option("--services", options->services,
                   "--stack dds: the services started here, comma-separated (default: all five; the others run on other "
                   "hosts of the domain; must include drone_gateway)");

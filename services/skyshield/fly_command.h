@@ -38,6 +38,7 @@ struct FlyCommandOptions {
   std::string record_path;
   std::string log_dir;
   std::string qos = "default";  ///< --stack dds: QoS profile (default, udp_only or an XML file)
+  std::string security_dir;     ///< --stack dds: --security DIR for the services and the recorder
   /// --stack dds: the services started here (comma-separated; empty: all five). The gateway and the recorder
   /// must be among them (the summary is computed from the recording); the others run on other hosts.
   std::string services;

@@ -15,6 +15,7 @@
 #include "metrics/flight_metrics.h"
 #include "mission/flight_plan.h"
 #include "report/summary_json.h"
+#include "stack_security.h"
 #include "util/input_error.h"
 
 namespace skyshield::cli {
@@ -45,6 +46,7 @@ int RunFlyThroughServices(const FlyCommandOptions& options, std::ostream& out, s
     return kExitBadInput;
   }
   stack_options.qos = options.qos;
+  stack_options.security_dir = options.security_dir;
   if (!options.services.empty()) {
     try {
       stack_options.run_here = ParseServiceList(options.services, stack_options.services);
@@ -72,6 +74,12 @@ int RunFlyThroughServices(const FlyCommandOptions& options, std::ostream& out, s
   const std::string recording_path =
       options.record_path.empty() ? stack_options.log_dir + "/flight.skyrec" : options.record_path;
   stack_options.record_path = recording_path;
+  try {
+    CheckStackSecurityFiles(stack_options);
+  } catch (const util::BadInput& e) {
+    err << "skyshield fly: " << e.what() << '\n';
+    return kExitBadInput;
+  }
   LocalStack stack(stack_options);
   try {
     stack.Start();

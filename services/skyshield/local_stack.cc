@@ -60,6 +60,10 @@ std::vector<std::string> LocalStack::ServiceArgs(const std::string& name) const 
       case config::ShieldMode::kLearnedCalibrated: args.push_back("--learned-calibrated"); break;
     }
   }
+  if (!options_.security_dir.empty()) {
+    args.push_back("--security");
+    args.push_back(options_.security_dir);
+  }
   if (options_.rt_priority > 0) {
     args.push_back("--rt-priority");
     args.push_back(std::to_string(options_.rt_priority));
@@ -121,6 +125,10 @@ void LocalStack::Start() {
     if (options_.seed) {
       spec.args.push_back("--seed");
       spec.args.push_back(std::to_string(*options_.seed));
+    }
+    if (!options_.security_dir.empty()) {
+      spec.args.push_back("--security");
+      spec.args.push_back(options_.security_dir);
     }
     spec.log_path = log_dir_ + "/record.log";
     supervisor_.Start(spec);

@@ -18,6 +18,7 @@ struct LocalStackOptions {
   std::string drone_id = "cf1";
   int domain_id = 0;
   std::string qos = "default";
+  std::string security_dir;       ///< --security DIR for every service and the recorder (empty: no DDS Security)
   /// The shield mode flown: every mode-dependent service gets it explicitly (the predictor --learned or
   /// --restrictive, the recorder --mode), whatever the scenario file says.
   config::ShieldMode mode = config::ShieldMode::kLearned;

@@ -10,6 +10,7 @@
 #include "experiment_command.h"
 #include "fly_command.h"
 #include "identify_command.h"
+#include "pki_command.h"
 #include "record_command.h"
 #include "report_command.h"
 #include "replay_command.h"
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
   skyshield::cli::AddExperimentCommand(app);
   skyshield::cli::AddReportCommand(app);
   skyshield::cli::AddIdentifyCommand(app);
+  skyshield::cli::AddPkiCommand(app);
   // A first word that is no option and no command is named, with the commands there are (CLI11 alone would
   // only say that a command is required).
   if (argc > 1 && argv[1][0] != '-') {

@@ -141,8 +141,11 @@ recording::proto::RecordingHeader MakeRecordingHeader(const RecordOptions& optio
 /// Reads every topic of the domain into `sink` until the loop stops (the stop rule, a failure or a signal), with
 /// the readiness announcement if asked for. Returns the malformed payloads the readers dropped.
 /// @throws std::exception if the participant or a reader cannot be created.
-uint64_t RecordUntilStopped(const RecordOptions& options, const std::string& qos_path, RecordingSink& sink, util::EventLoop& loop) {
-  dds::Participant participant(dds::Participant::Options{options.domain_id, qos_path, "skyshield.record." + options.drone_id, {}, {}});
+uint64_t RecordUntilStopped(const RecordOptions& options, const std::string& qos_path,
+                            const std::vector<std::pair<std::string, std::string>>& security, RecordingSink& sink,
+                            util::EventLoop& loop) {
+  dds::Participant participant(
+      dds::Participant::Options{options.domain_id, qos_path, "skyshield.record." + options.drone_id, security, {}});
   AllTopicReaders<RecordingSink> readers(participant, sink);
   loop.Every(std::chrono::milliseconds(20), [&sink] { sink.Tick(); });
   std::unique_ptr<dds::HealthPublisher> health;
@@ -189,6 +192,13 @@ int RunRecordCommand(const RecordOptions& options, std::ostream& out, std::ostre
   std::unique_ptr<recording::RecordingWriter> writer;
   std::unique_ptr<RecordingStopRule> rule;
   const Clock::time_point start = Clock::now();
+  std::vector<std::pair<std::string, std::string>> security;
+  try {
+    security = dds::SecurityPropertiesFor(options.security_dir, "record");
+  } catch (const util::BadInput& e) {
+    err << "skyshield record: " << e.what() << '\n';
+    return kExitBadInput;
+  }
   try {
     if (options.duration_s && !(*options.duration_s > 0.0)) {
       throw std::invalid_argument("--duration-s must be positive, got " + std::to_string(*options.duration_s));
@@ -222,7 +232,7 @@ int RunRecordCommand(const RecordOptions& options, std::ostream& out, std::ostre
   RecordingSink sink(*writer, *rule, *loop);
   uint64_t malformed = 0;
   try {
-    malformed = RecordUntilStopped(options, qos_path, sink, *loop);
+    malformed = RecordUntilStopped(options, qos_path, security, sink, *loop);
   } catch (const std::exception& e) {
     err << "skyshield record: " << e.what() << '\n';
     return kExitFailure;
@@ -255,6 +265,7 @@ void AddRecordCommand(CLI::App& app) {
       ->capture_default_str()
       ->check([](const std::string& id) { return id.empty() || id.size() > 64 ? std::string("1 to 64 characters") : std::string(); });
   dds::AddQosOption(*cmd, options->qos);
+  dds::AddSecurityOption(*cmd, options->security_dir);
   cmd->add_option("--duration-s", options->duration_s, "stop after this many seconds")->check(CLI::PositiveNumber);
   cmd->add_flag("--until-complete", options->until_complete,
                 "stop 1 s after the first goal with plan_complete, or 300 ms after the gateway reports its flight "

@@ -17,6 +17,7 @@ struct RecordOptions {
   int domain_id = 0;
   std::string drone_id = "cf1";
   std::string qos = "default";            ///< default | udp_only | discovery_client | an XML file
+  std::string security_dir;               ///< --security DIR: DDS Security as the identity "record"
   std::optional<double> duration_s;       ///< stop after this long
   bool until_complete = false;            ///< stop 1 s after plan_complete, or when the gateway finished
   std::optional<std::string> mode;        ///< learned | restrictive (default: the scenario's)

@@ -11,6 +11,7 @@
 #include "dds/codec.h"
 #include "dds/health_publisher.h"
 #include "dds/service_runtime.h"
+#include "util/input_error.h"
 #include "dds/msg/skyshieldPubSubTypes.h"
 #include "dds/participant.h"
 #include "dds/qos_profiles.h"
@@ -58,8 +59,13 @@ int RunTopCommand(const TopOptions& options, std::ostream& out, std::ostream& er
     return kExitBadInput;
   }
   std::string qos_path;
+  std::vector<std::pair<std::string, std::string>> security;
   try {
     qos_path = dds::ResolveQosFile(options.qos);
+    security = dds::SecurityPropertiesFor(options.security_dir, "top");
+  } catch (const util::BadInput& e) {
+    err << "skyshield top: " << e.what() << '\n';
+    return kExitBadInput;
   } catch (const std::invalid_argument& e) {
     err << "skyshield top: " << e.what() << '\n';
     return kExitBadInput;
@@ -81,7 +87,7 @@ int RunTopCommand(const TopOptions& options, std::ostream& out, std::ostream& er
     out.flush();
   };
   try {
-    dds::Participant participant(dds::Participant::Options{options.domain_id, qos_path, "skyshield.top", {}, {}});
+    dds::Participant participant(dds::Participant::Options{options.domain_id, qos_path, "skyshield.top", security, {}});
     TopSink sink{*loop, model, options.drone_id};
     AllTopicReaders<TopSink> readers(participant, sink);
     bool done = false;
@@ -117,6 +123,7 @@ void AddTopCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("top", "Live view of the topics per drone: rates, latency, verdicts, fail-safes, bounds, health");
   cmd->add_option("--domain", options->domain_id, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 232));
   dds::AddQosOption(*cmd, options->qos);
+  dds::AddSecurityOption(*cmd, options->security_dir);
   cmd->add_option("--drone-id", options->drone_id, "show only this drone");
   cmd->add_option("--duration-s", options->duration_s, "exit after this many seconds")->check(CLI::PositiveNumber);
   cmd->add_option("--interval-s", options->interval_s, "seconds per snapshot")->check(CLI::Range(0.01, 3600.0))->capture_default_str();

@@ -14,6 +14,7 @@ namespace skyshield::cli {
 struct TopOptions {
   int domain_id = 0;
   std::string qos = "default";
+  std::string security_dir;             ///< --security DIR: DDS Security as the read-only identity "top"
   std::optional<std::string> drone_id;  ///< show only this drone
   std::optional<double> duration_s;     ///< exit after this long
   double interval_s = 1.0;              ///< one snapshot per interval

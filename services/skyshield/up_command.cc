@@ -11,6 +11,7 @@
 #include "exit_codes.h"
 #include "local_stack.h"
 #include "mode_option.h"
+#include "stack_security.h"
 #include "util/signal_stop.h"
 
 namespace skyshield::cli {
@@ -32,6 +33,7 @@ int RunUp(const UpOptions& options) {
     const config::Scenario scenario = config::LoadScenarioFile(stack_options.scenario_path);
     stack_options.mode = options.mode ? *options.mode : scenario.mode;
     scenario.RequireFixedBoxFor(stack_options.mode);
+    CheckStackSecurityFiles(stack_options);
   } catch (const std::exception& e) {
     std::cerr << "skyshield up: " << e.what() << '\n';
     return kExitBadInput;
@@ -94,6 +96,7 @@ void AddUpCommand(CLI::App& app) {
   up->add_option("--domain", options->stack.domain_id, "DDS domain id")->check(CLI::Range(0, 232))->capture_default_str();
   up->add_option("--drone-id", options->stack.drone_id, "drone id")->capture_default_str();
   dds::AddQosOption(*up, options->stack.qos);
+  dds::AddSecurityOption(*up, options->stack.security_dir);
   up->add_flag("--lockstep,!--real-time", options->stack.lockstep, "lockstep (default) or 50 Hz real time");
   up->add_option("--rt-priority", options->stack.rt_priority, "run the services SCHED_FIFO at this priority (root)")
       ->check(CLI::Range(0, 99));

@@ -1,0 +1,64 @@
+#include "security/permissions_document.h"
+
+#include <ctime>
+#include <sstream>
+#include <stdexcept>
+
+namespace skyshield::security {
+
+std::string PermissionsTime(std::chrono::system_clock::time_point t) {
+  const std::time_t seconds = std::chrono::system_clock::to_time_t(t);
+  std::tm utc{};
+  gmtime_r(&seconds, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S", &utc);
+  return text;
+}
+
+namespace {
+
+std::string TopicsXml(const char* element, const std::vector<std::string>& topics) {
+  if (topics.empty()) return "";
+  std::ostringstream out;
+  out << "        <" << element << ">\n          <topics>\n";
+  for (const std::string& topic : topics) {
+    RequirePlainXmlText(topic, "topic");
+    out << "            <topic>" << topic << "</topic>\n";
+  }
+  out << "          </topics>\n        </" << element << ">\n";
+  return out.str();
+}
+
+}  // namespace
+
+std::string PermissionsXml(const TopicGrant& grant, const std::string& subject_name, const Validity& validity,
+                           DomainSelection domain) {
+  RequirePlainXmlText(grant.identity, "identity");
+  RequirePlainXmlText(subject_name, "subject name");
+  if (validity.not_after <= validity.not_before) {
+    throw std::invalid_argument("validity: not_after " + PermissionsTime(validity.not_after) + " is not after not_before " +
+                                PermissionsTime(validity.not_before));
+  }
+  std::ostringstream out;
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+         "<dds xmlns:xsi=\"http://www.w3.org/2001/XMLSchema-instance\"\n"
+         "     xsi:noNamespaceSchemaLocation=\"http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd\">\n"
+         "  <permissions>\n"
+      << "    <grant name=\"" << grant.identity << "\">\n"
+      << "      <subject_name>" << subject_name << "</subject_name>\n"
+      << "      <validity>\n"
+      << "        <not_before>" << PermissionsTime(validity.not_before) << "</not_before>\n"
+      << "        <not_after>" << PermissionsTime(validity.not_after) << "</not_after>\n"
+      << "      </validity>\n"
+      << "      <allow_rule>\n"
+      << DomainsXml(domain, 8)
+      << TopicsXml("publish", grant.publish) << TopicsXml("subscribe", grant.subscribe)
+      << "      </allow_rule>\n"
+      << "      <default>DENY</default>\n"
+      << "    </grant>\n"
+      << "  </permissions>\n"
+      << "</dds>\n";
+  return out.str();
+}
+
+}  // namespace skyshield::security

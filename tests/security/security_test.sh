@@ -1,0 +1,134 @@
+#!/usr/bin/env bash
+# DDS Security against a forger (README "Security"). The small canyon flown in lockstep through the five services
+# (`skyshield fly --stack dds`, DDS on loopback with the default profile), each flight on a DDS domain of its own
+# (leased like the C++ tests' DomainLease: an flock on /tmp/skyshield-domains/<id>.lock, ids 100-199):
+#   clean:    no security, no attacker: the reference decisions;
+#   secure:   --security (a fresh `skyshield pki init`), no attacker: the same decisions;
+#   attack:   no security, `forging_attacker` forges a full-tilt command(k) for each state(k): its commands are
+#             applied (the attacker sees its input in the next state) and the flight is not the clean one;
+#   outsider: --security, the attacker without credentials: it sees no state, nothing forged is applied, the
+#             decisions are the clean ones;
+#   insider:  --security, the attacker with the policy's credentials: it reads state (it is authenticated), but gets
+#             no DataWriter for `command` (access control), and the decisions are the clean ones.
+# Usage: security_test.sh SKYSHIELD_EXECUTABLE ATTACKER_EXECUTABLE SOURCE_DIR
+set -euo pipefail
+skyshield="$1"
+attacker="$2"
+source_dir="$3"
+scenario="$source_dir/deploy/scenarios/canyon_small.textproto"
+work="$(mktemp -d)"
+attacker_pid=""
+cleanup() {
+  [ -n "$attacker_pid" ] && kill "$attacker_pid" 2>/dev/null || true
+  rm -rf "$work"
+}
+trap cleanup EXIT
+
+# Leases a free domain id into $domain (the lock lives as long as this shell).
+mkdir -p /tmp/skyshield-domains
+chmod 0777 /tmp/skyshield-domains 2>/dev/null || true
+lease_domain() {
+  local id fd
+  for id in $(seq 100 199); do
+    exec {fd}>"/tmp/skyshield-domains/$id.lock"
+    if flock -n "$fd"; then domain=$id; return 0; fi
+    exec {fd}>&-
+  done
+  echo "FAIL: no free DDS domain id in 100-199"; exit 1
+}
+
+"$skyshield" pki init "$work/pki" > "$work/pki.json"
+
+# One flight: $1 names it, the rest are extra options of `skyshield fly`. The summary goes to $work/$1.json.
+fly() {
+  local name="$1"; shift
+  local started finished status=0
+  started=$(date +%s.%N)
+  "$skyshield" fly --stack dds --scenario "$scenario" --domain "$domain" --log-dir "$work/$name" "$@" \
+    > "$work/$name.json" 2> "$work/$name.err" || status=$?
+  finished=$(date +%s.%N)
+  echo "$name: exit $status, $(python3 -c "print(round($finished - $started, 1))") s"
+  if [ ! -s "$work/$name.json" ]; then
+    echo "FAIL ($name): no summary:"; cat "$work/$name.err"; for f in "$work/$name"/*.log; do echo "== $f"; tail -n 5 "$f"; done
+    exit 1
+  fi
+}
+# Starts the attacker on $domain with extra options $@; its JSON summary goes to $work/$name-attacker.json.
+start_attacker() {
+  local name="$1"; shift
+  "$attacker" --domain "$domain" --duration-s 300 "$@" > "$work/$name-attacker.json" 2> "$work/$name-attacker.err" &
+  attacker_pid=$!
+  sleep 2  # discovery (and, with security, the handshake) before the flight's readiness wait
+}
+stop_attacker() {
+  kill -TERM "$attacker_pid"
+  wait "$attacker_pid" || { echo "FAIL: the attacker failed:"; cat "$work/$1-attacker.err"; exit 1; }
+  attacker_pid=""
+  echo "$1 attacker: $(cat "$work/$1-attacker.json")"
+}
+# The summaries' decisions (every field but timing and paths) agree, or the test fails; prints both.
+same_decisions() {
+  python3 - "$work/$1.json" "$work/$2.json" "$2" <<'PY'
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+skip = {"log_dir", "recording", "wall_time_s", "steps_per_s", "loop_latency_ms_p50", "loop_latency_ms_p99",
+        "gateway_round_trip_ms_p50", "gateway_round_trip_ms_p99", "verify_time_us_p50", "verify_time_us_p99"}
+diff = {k: (a.get(k), b.get(k)) for k in sorted(set(a) | set(b)) if k not in skip and a.get(k) != b.get(k)}
+for label, s in (("clean", a), (sys.argv[3], b)):
+    print("  %s: steps %s, safe %s, replaced %s, completed %s, collided %s, fail-safe %s, loop latency p50/p99 %.2f/%.2f ms, "
+          "gateway round trip p50/p99 %.2f/%.2f ms" % (label, s["steps"], s["safe"], s["replaced"], s["completed"],
+          s["collided"], s["failsafe_steps"], s["loop_latency_ms_p50"], s["loop_latency_ms_p99"],
+          s["gateway_round_trip_ms_p50"], s["gateway_round_trip_ms_p99"]))
+if diff:
+    print("FAIL (%s): the decisions differ from the clean flight's:" % sys.argv[3], diff)
+    sys.exit(1)
+PY
+}
+attacker_field() { python3 -c "import json,sys; print(json.load(open(sys.argv[1]))[sys.argv[2]])" "$work/$1-attacker.json" "$2"; }
+
+lease_domain
+fly clean
+lease_domain
+fly secure --security "$work/pki"
+same_decisions clean secure
+
+# Without security the forger steers the drone.
+lease_domain
+start_attacker attack
+fly attack
+stop_attacker attack
+python3 - "$work/clean.json" "$work/attack.json" <<'PY'
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+print("  attack: steps %s, safe %s, replaced %s, completed %s, collided %s" % (b["steps"], b["safe"], b["replaced"], b["completed"], b["collided"]))
+if all(a[k] == b[k] for k in ("steps", "safe", "replaced", "completed", "collided")):
+    print("FAIL (attack): the forged commands left the flight as it was: the test cannot tell an attack")
+    sys.exit(1)
+PY
+if [ "$(attacker_field attack forged_applied)" -lt 1 ]; then
+  echo "FAIL (attack): no forged command was applied without security"; exit 1
+fi
+
+# With security, an attacker without credentials takes no part.
+lease_domain
+start_attacker outsider
+fly outsider --security "$work/pki"
+stop_attacker outsider
+same_decisions clean outsider
+if [ "$(attacker_field outsider states_seen)" -ne 0 ] || [ "$(attacker_field outsider forged_applied)" -ne 0 ]; then
+  echo "FAIL (outsider): an attacker without credentials saw states or had commands applied"; exit 1
+fi
+
+# An attacker with the policy's credentials is authenticated but may not write `command`.
+lease_domain
+start_attacker insider --security "$work/pki" --identity policy
+fly insider --security "$work/pki"
+stop_attacker insider
+same_decisions clean insider
+if [ "$(attacker_field insider command_writer)" != denied ]; then
+  echo "FAIL (insider): the policy's identity got a DataWriter for command"; exit 1
+fi
+if [ "$(attacker_field insider forged_applied)" -ne 0 ]; then
+  echo "FAIL (insider): a forged command was applied"; exit 1
+fi
+echo "PASS"
