@@ -26,6 +26,8 @@ const std::vector<TopicGrant>& LeastPrivilegeGrants() {
       {"mission", {"goal", "world", "health"}, {"state"}},
       {"record", {"health"}, AllTopics()},
       {"top", {}, AllTopics()},
+      // A Fast DDS discovery server relays discovery only: it must authenticate, and needs no topic.
+      {"discovery_server", {}, {}},
   };
   return grants;
 }

@@ -19,7 +19,7 @@ const std::vector<std::string>& AllTopics();
 const std::vector<std::string>& LoopTopics();
 
 /// The least-privilege table: one row per identity, the five services in the order of README's table, then the
-/// monitoring tools `record` and `top`. Each topic of the loop has exactly one writer identity; every service
+/// monitoring tools `record` and `top`, and `discovery_server` (a Fast DDS discovery server, no topic). Each topic of the loop has exactly one writer identity; every service
 /// and `record` (its readiness announcement) may publish `health`, since access control cannot restrict the
 /// key (drone id, service) a writer uses; `top` publishes nothing.
 const std::vector<TopicGrant>& LeastPrivilegeGrants();

@@ -213,7 +213,7 @@ SignedDocument VerifySmime(const std::string& smime, const std::string& ca_pem, 
     Owned<BIO> out(BIO_new(BIO_s_mem()));
     if (!out) Fail("BIO_new");
     if (PKCS7_verify(p7.get(), nullptr, store.get(), content.get(), out.get(), PKCS7_TEXT) != 1) {
-      Fail("signature does not verify against the permissions CA");
+      Fail("signature does not verify");
     }
     // S/MIME signs canonical text (CRLF line ends): give it back as it was written.
     for (const char c : TextOf(out.get())) {

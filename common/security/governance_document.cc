@@ -47,10 +47,9 @@ GovernanceRules SkyshieldGovernance(DomainSelection domain) {
   for (const std::string& topic : AllTopics()) {
     TopicRule rule;
     rule.topic_expression = topic;
-    if (topic == "health") {
-      rule.metadata_protection = ProtectionKind::kSign;
-      rule.data_protection = ProtectionKind::kSign;
-    }
+    // health: submessages signed, payload encrypted. A SIGN payload never decoded at the readers in Fast DDS
+    // 2.9.1 ("Error decoding encoded payload" for every sample: measured), so readiness never came.
+    if (topic == "health") rule.metadata_protection = ProtectionKind::kSign;
     rules.topic_rules.push_back(rule);
   }
   return rules;

@@ -37,8 +37,9 @@ struct GovernanceRules {
 };
 
 /// Skyshield's governance (README "Security"): no unauthenticated participant, join access control, discovery
-/// and liveliness encrypted, every RTPS message signed; every topic read- and write-access controlled, the loop
-/// topics (`LoopTopics()`) with data and metadata encrypted, `health` signed.
+/// and liveliness encrypted, every RTPS message signed; every topic read- and write-access controlled and its
+/// payload encrypted; the loop topics' (`LoopTopics()`) submessages encrypted, `health`'s signed. (A signed-only
+/// payload does not decode in Fast DDS 2.9.1, so health's payload is encrypted too.)
 GovernanceRules SkyshieldGovernance(DomainSelection domain);
 
 /// The governance XML (DDS Security 1.1 §9.4.1.2, schema omg_shared_ca_governance.xsd, its elements in the

@@ -15,9 +15,10 @@
 # it or, with --discovery-server, discovery through that server (`fastdds discovery -i 0 -l IP -p PORT`).
 # --lossy-link: the profile for a lossy wireless link (heartbeats every 20 ms instead of 100 ms, so that a lost
 # sample of a reliable topic is repaired within the next control period; README "Across machines").
-#   make_profiles.sh server --interface IP [--port PORT]
+#   make_profiles.sh server --interface IP [--port PORT] [--security PKI_DIR]
 # prints the discovery server's own profile (`fast-discovery-server -x FILE`): server id 0, UDP only on that
-# interface. Measured here: the server started with only `-l IP` (its built-in transports, shared memory among
+# interface; with --security, DDS Security with the identity discovery_server of that `skyshield pki init`
+# directory. Measured here: the server started with only `-l IP` (its built-in transports, shared memory among
 # them) was never found by UDP-only clients on other network namespaces of the same machine.
 # Profile names are the constants of common/dds/qos_profiles.h.
 set -euo pipefail
@@ -135,9 +136,31 @@ if [ "${1:-}" = server ]; then
     case "$1" in
       --interface) interface="${2:?--interface needs an IPv4 address}"; shift 2 ;;
       --port) port="${2:?--port needs a number}"; shift 2 ;;
+      --security) security="${2:?--security needs a skyshield pki init directory}"; shift 2 ;;
       *) echo "make_profiles.sh server: unknown argument '$1'" >&2; exit 2 ;;
     esac
   done
+  # DDS Security (README "Security"): the server is a participant like the others, with the identity
+  # discovery_server of the pki directory (which may publish and subscribe nothing).
+  security_xml=""
+  if [ -n "${security:-}" ]; then
+    sec="$(realpath -m "$security")"  # may be a path of another machine or container (compose_server.xml)
+    prop() { printf '            <property><name>%s</name><value>%s</value></property>\n' "$1" "$2"; }
+    security_xml="
+        <propertiesPolicy>
+          <properties>
+$(prop dds.sec.auth.plugin builtin.PKI-DH
+  prop dds.sec.auth.builtin.PKI-DH.identity_ca "file://$sec/ca/cert.pem"
+  prop dds.sec.auth.builtin.PKI-DH.identity_certificate "file://$sec/discovery_server/cert.pem"
+  prop dds.sec.auth.builtin.PKI-DH.private_key "file://$sec/discovery_server/key.pem"
+  prop dds.sec.access.plugin builtin.Access-Permissions
+  prop dds.sec.access.builtin.Access-Permissions.permissions_ca "file://$sec/ca/cert.pem"
+  prop dds.sec.access.builtin.Access-Permissions.governance "file://$sec/governance.p7s"
+  prop dds.sec.access.builtin.Access-Permissions.permissions "file://$sec/discovery_server/permissions.p7s"
+  prop dds.sec.crypto.plugin builtin.AES-GCM-GMAC)
+          </properties>
+        </propertiesPolicy>"
+  fi
   if ! [[ "$interface" =~ ^([0-9]{1,3}\.){3}[0-9]{1,3}$ && "$port" =~ ^[0-9]{1,5}$ ]]; then
     echo "make_profiles.sh server: want --interface IPv4 and --port number, got '$interface' and '$port'" >&2; exit 2
   fi
@@ -164,7 +187,7 @@ if [ "${1:-}" = server ]; then
           </metatrafficUnicastLocatorList>
         </builtin>
         <userTransports><transport_id>skyshield_udp</transport_id></userTransports>
-        <useBuiltinTransports>false</useBuiltinTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>${security_xml}
       </rtps>
     </participant>
   </profiles>
@@ -206,4 +229,5 @@ write discovery_client.xml builtin client AUTOMATIC "one machine: discovery-serv
 # so no allow-list; UDP only, discovery through the server container at 172.28.0.2.
 interface="" server=172.28.0.2:11811 udp_id=skyshield_udp
 write compose_bridge.xml udp client OFF "docker-compose bridge network: UDP on the container's card, data-sharing off, discovery through the server 172.28.0.2:11811"
-bash "$(basename "$0")" server --interface 172.28.0.2 --port 11811 > compose_server.xml
+# The compose files run with DDS Security (the pki directory mounted at /etc/skyshield/pki).
+bash "$(basename "$0")" server --interface 172.28.0.2 --port 11811 --security /etc/skyshield/pki > compose_server.xml

@@ -62,7 +62,9 @@ TEST(AccessTable, UnknownIdentityThrowsNamingTheKnownOnes) {
     EXPECT_NE(std::string(e.what()).find("attacker"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("safety_verifier"), std::string::npos);
   }
-  EXPECT_EQ(IdentityNames().size(), 7u);
+  EXPECT_EQ(IdentityNames().size(), 8u);
+  EXPECT_TRUE(GrantFor("discovery_server").publish.empty());
+  EXPECT_TRUE(GrantFor("discovery_server").subscribe.empty());
 }
 
 }  // namespace

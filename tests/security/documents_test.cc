@@ -37,7 +37,8 @@ TEST(Governance, ProtectsDiscoveryAndLivelinessAndControlsEveryTopic) {
     EXPECT_NE(rule.find("<data_protection_kind>ENCRYPT</data_protection_kind>"), std::string::npos) << topic;
     EXPECT_NE(rule.find("<metadata_protection_kind>ENCRYPT</metadata_protection_kind>"), std::string::npos) << topic;
   }
-  EXPECT_NE(RuleOf(xml, "health").find("<data_protection_kind>SIGN</data_protection_kind>"), std::string::npos);
+  EXPECT_NE(RuleOf(xml, "health").find("<metadata_protection_kind>SIGN</metadata_protection_kind>"), std::string::npos);
+  EXPECT_NE(RuleOf(xml, "health").find("<data_protection_kind>ENCRYPT</data_protection_kind>"), std::string::npos);
 }
 
 TEST(Governance, OneDomainAndBadInput) {

@@ -3,13 +3,15 @@
 // full thrust at the maximum tilt, claimed to be the policy's safe proposal. Lockstep gateways apply the first
 // valid command of a step, so a forger faster than the verifier steers the drone.
 //
-// Prints one JSON line when it stops (SIGTERM/SIGINT or --duration-s): states seen, commands forged, forged
+// Writes one JSON line when it stops (stdout or --summary FILE) (SIGTERM/SIGINT or --duration-s): states seen, commands forged, forged
 // commands the gateway applied (seen in the next state's applied input), and whether the `command` writer could
 // be created ("created", or "denied" when access control refused it).
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <mutex>
@@ -40,6 +42,8 @@ struct Options {
   std::string security_dir;
   std::string identity = "policy";
   double duration_s = 120.0;
+  uint64_t forge_steps = UINT64_MAX;  ///< forge only for states with seq below this
+  std::string summary_path;           ///< where the JSON summary goes (default: stdout)
   double thrust_n = 0.5567;
   double roll_rad = 0.35;
   double pitch_rad = 0.35;
@@ -62,7 +66,7 @@ class Forger {
         std::abs(state.applied_roll_rad() - options_.roll_rad) < 1e-9 && std::abs(state.applied_pitch_rad() - options_.pitch_rad) < 1e-9) {
       ++applied_;
     }
-    if (writer_ == nullptr) return;
+    if (writer_ == nullptr || state.seq() >= options_.forge_steps) return;
     msg::Command command;
     command.drone_id(options_.drone_id);
     command.state_seq(state.seq());
@@ -110,6 +114,8 @@ int main(int argc, char** argv) {
   skyshield::dds::AddSecurityOption(app, options.security_dir);
   app.add_option("--identity", options.identity, "whose files of the --security directory to use");
   app.add_option("--duration-s", options.duration_s);
+  app.add_option("--forge-steps", options.forge_steps, "forge commands only for the states with seq below this");
+  app.add_option("--summary", options.summary_path, "write the JSON summary to this file (default: stdout)");
   app.add_option("--thrust-n", options.thrust_n);
   app.add_option("--roll-rad", options.roll_rad);
   app.add_option("--pitch-rad", options.pitch_rad);
@@ -134,7 +140,11 @@ int main(int argc, char** argv) {
     const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(options.duration_s);
     while (!stop && std::chrono::steady_clock::now() < end) std::this_thread::sleep_for(std::chrono::milliseconds(20));
     forger.SetWriter(nullptr);
-    std::cout << forger.Summary(writer_status) << std::endl;
+    if (options.summary_path.empty()) {
+      std::cout << forger.Summary(writer_status) << std::endl;
+    } else {
+      std::ofstream(options.summary_path) << forger.Summary(writer_status) << '\n';
+    }
     return 0;
   });
 }

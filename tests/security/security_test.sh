@@ -4,8 +4,8 @@
 # (leased like the C++ tests' DomainLease: an flock on /tmp/skyshield-domains/<id>.lock, ids 100-199):
 #   clean:    no security, no attacker: the reference decisions;
 #   secure:   --security (a fresh `skyshield pki init`), no attacker: the same decisions;
-#   attack:   no security, `forging_attacker` forges a full-tilt command(k) for each state(k): its commands are
-#             applied (the attacker sees its input in the next state) and the flight is not the clean one;
+#   attack:   no security, `forging_attacker` forges a full-tilt command(k) for each state(k) of the first 200
+#             steps: its commands are applied (the attacker sees its input in the next state) and the drone crashes;
 #   outsider: --security, the attacker without credentials: it sees no state, nothing forged is applied, the
 #             decisions are the clean ones;
 #   insider:  --security, the attacker with the policy's credentials: it reads state (it is authenticated), but gets
@@ -56,7 +56,7 @@ fly() {
 # Starts the attacker on $domain with extra options $@; its JSON summary goes to $work/$name-attacker.json.
 start_attacker() {
   local name="$1"; shift
-  "$attacker" --domain "$domain" --duration-s 300 "$@" > "$work/$name-attacker.json" 2> "$work/$name-attacker.err" &
+  "$attacker" --domain "$domain" --duration-s 300 --summary "$work/$name-attacker.json" "$@" > "$work/$name-attacker.err" 2>&1 &
   attacker_pid=$!
   sleep 2  # discovery (and, with security, the handshake) before the flight's readiness wait
 }
@@ -94,15 +94,15 @@ same_decisions clean secure
 
 # Without security the forger steers the drone.
 lease_domain
-start_attacker attack
+start_attacker attack --forge-steps 200  # the first 4 s of the flight: enough to crash the drone
 fly attack
 stop_attacker attack
 python3 - "$work/clean.json" "$work/attack.json" <<'PY'
 import json, sys
 a, b = (json.load(open(p)) for p in sys.argv[1:3])
 print("  attack: steps %s, safe %s, replaced %s, completed %s, collided %s" % (b["steps"], b["safe"], b["replaced"], b["completed"], b["collided"]))
-if all(a[k] == b[k] for k in ("steps", "safe", "replaced", "completed", "collided")):
-    print("FAIL (attack): the forged commands left the flight as it was: the test cannot tell an attack")
+if b["completed"] or not b["collided"]:
+    print("FAIL (attack): the forged commands did not crash the drone: the test cannot tell an attack")
     sys.exit(1)
 PY
 if [ "$(attacker_field attack forged_applied)" -lt 1 ]; then
