@@ -6,7 +6,8 @@
 # flight from the gateway's log (the plan completed, its own-clock loop latency), the recording with
 # `docker-compose run cli replay` (every recorded decision reproduced) and the report made from it with
 # `docker-compose run cli report /data --recordings /data/flight.skyrec` (summary.json: one flight, 0 collisions),
-# then tears everything down.
+# then tears everything down. Every service runs with DDS Security: a PKI made first with the image's
+# `skyshield pki init`, mounted as SKYSHIELD_PKI.
 # Usage: deploy/compose_test.sh [--no-build] [host|bridge ...]   (default: both; --no-build: the existing image)
 set -euo pipefail
 deploy="$(cd "$(dirname "$0")" && pwd)"
@@ -24,6 +25,12 @@ if [ "$build" = 1 ]; then
 fi
 docker image inspect skyshield > /dev/null 2>&1 || { echo "compose_test: no image 'skyshield' (run without --no-build)" >&2; exit 2; }
 echo "compose_test: image skyshield, $(docker image inspect skyshield --format '{{.Size}}' | awk '{printf "%.0f MB", $1/1e6}')"
+# DDS Security on every service (README "Security"): a fresh PKI, made by the image's own `skyshield pki init` as
+# the image's user (uid 10001), so that the services can read their private keys (mode 0600).
+pki="$(mktemp -d)"
+chmod 777 "$pki"
+docker run --rm --network none -v "$pki:/pki" skyshield pki init /pki > /dev/null
+export SKYSHIELD_PKI="$pki"
 for mode in "${modes[@]}"; do
   data="$(mktemp -d)"
   chmod 777 "$data"
@@ -57,4 +64,5 @@ for mode in "${modes[@]}"; do
   fi
   rm -rf "$data"
 done
+rm -rf "$pki" 2> /dev/null || true
 echo "compose_test: PASS"

@@ -15,6 +15,8 @@ PACKAGES=(
   nlohmann-json3-dev                        # JSON for the CLI (verify cases, summaries)
   libglpk-dev                               # LP solver for the Sadraddini-Tedrake containment test
   libfastrtps-dev libfastcdr-dev            # Fast DDS 2.9
+  libssl-dev                                # OpenSSL 3: DDS Security's CA, certificates and signed documents
+  openssl                                   # the tests check those files with the openssl tool too
   fastddsgen default-jre-headless           # IDL code generator (Java)
   fastdds-tools                             # fastdds CLI (discovery server, shm tools)
   cyclonedds-dev cyclonedds-tools           # the interop test: a Cyclone DDS reader of the topics (idlc)

@@ -16,15 +16,16 @@ RUN cmake -S /src -B /build -DCMAKE_BUILD_TYPE=Release > /dev/null \
  && strip /opt/skyshield/bin/*
 
 FROM debian:bookworm-slim
-# Only the runtime libraries (Fast DDS 2.9, Protobuf, spdlog, GLPK, cairo) and the discovery server's binary.
+# Only the runtime libraries (Fast DDS 2.9, Protobuf, spdlog, GLPK, cairo, OpenSSL's libcrypto for DDS Security
+# and `skyshield pki init`) and the discovery server's binary.
 RUN apt-get update \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
-      libfastrtps2.9 libfastcdr1 libprotobuf32 libspdlog1.10 libfmt9 libglpk40 libcairo2 \
+      libfastrtps2.9 libfastcdr1 libprotobuf32 libspdlog1.10 libfmt9 libglpk40 libcairo2 libssl3 \
  && rm -rf /var/lib/apt/lists/* /usr/share/doc/* /usr/share/man/*
 COPY --from=build /opt/skyshield/bin/ /opt/skyshield/bin/
 COPY --from=build /usr/bin/fast-discovery-server /usr/local/bin/fast-discovery-server
 RUN useradd --system --create-home --home-dir /home/skyshield --uid 10001 skyshield \
- && mkdir -p /data /etc/skyshield/qos /etc/skyshield/scenarios && chown skyshield /data
+ && mkdir -p /data /etc/skyshield/qos /etc/skyshield/scenarios /etc/skyshield/pki && chown skyshield /data
 ENV PATH=/opt/skyshield/bin:$PATH \
     SKYSHIELD_QOS_DIR=/etc/skyshield/qos
 USER skyshield

@@ -15,7 +15,10 @@ for mode in host bridge; do
   else
     grep -q 'ipv4_address: 172.28.0.2' <<< "$out" || { echo "FAIL (bridge): the discovery server's address"; exit 1; }
   fi
-  echo "docker-compose config ($mode): 8 services"
+  # DDS Security by default: the pki directory mounted read-only, --security on the six flight processes.
+  [ "$(grep -c -- '- --security$' <<< "$out")" -eq 6 ] || { echo "FAIL ($mode): not every service runs with --security"; exit 1; }
+  [ "$(grep -c ':/etc/skyshield/pki:ro$' <<< "$out")" -eq 8 ] || { echo "FAIL ($mode): the pki directory is not mounted read-only everywhere"; exit 1; }
+  echo "docker-compose config ($mode): 8 services, 6 with --security"
 done
 python3 - "$deploy/docker/Dockerfile" <<'PY'
 import re, sys

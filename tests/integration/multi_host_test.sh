@@ -12,6 +12,9 @@
 # (`tc netem`) is flown too where the kernel has netem; this machine's has not (the test says so), so there the
 # loss alone is flown (nftables: 5 % of the verifier host's UDP packets dropped each way): no collision, fail-safe
 # steps reported.
+# Every process of the three-host flights runs with DDS Security (`skyshield pki init` at the start, `--security` on
+# each, the discovery server with the identity discovery_server); the one-host reference flight without, so the
+# equal summaries also show that security changes no decision.
 # Needs root and iproute2; otherwise exits 77 (ctest: skipped).
 # Usage: multi_host_test.sh SKYSHIELD_EXECUTABLE SOURCE_DIR
 set -euo pipefail
@@ -63,6 +66,11 @@ sleep 0.5
 in_ns() { local h="$1"; shift; ip netns exec "skyshield-$h-$id" "$@"; }
 tx() { in_ns "$1" cat /sys/class/net/eth0/statistics/tx_packets; }
 
+# DDS Security on every process of the three-host flights (README "Security"): one PKI for the whole test.
+pki="$work/pki"
+"$skyshield" pki init "$pki" > /dev/null
+sec=(--security "$pki")
+
 # The reference: the same flight on one host (the gateway's namespace, UDP on loopback only).
 in_ns gw "$skyshield" fly --stack dds --scenario "$scenario" --domain 9 --qos udp_only --log-dir "$work/single" \
   > "$work/single.json" || { echo "FAIL: the one-host flight failed:"; cat "$work/single.json"; exit 1; }
@@ -78,14 +86,14 @@ fly_three_hosts() {
   verifier_tx_before=$(tx verifier)
   # Directly (not through a function), so that $! is the stack's own pid (ip netns exec execs it).
   ip netns exec "skyshield-verifier-$id" "$skyshield" up --scenario "$scenario" --domain 9 --qos "$work/$name-verifier.xml" \
-    --services safety_verifier --log-dir "$work/$name-verifier" --timeout-s 600 > "$work/$name-verifier.json" 2>/dev/null &
+    --services safety_verifier --log-dir "$work/$name-verifier" --timeout-s 600 "${sec[@]}" > "$work/$name-verifier.json" 2>/dev/null &
   pids+=($!)
   ip netns exec "skyshield-rest-$id" "$skyshield" up --scenario "$scenario" --domain 9 --qos "$work/$name-rest.xml" \
-    --services mission,disturbance_predictor,policy --log-dir "$work/$name-rest" --timeout-s 600 > "$work/$name-rest.json" 2>/dev/null &
+    --services mission,disturbance_predictor,policy --log-dir "$work/$name-rest" --timeout-s 600 "${sec[@]}" > "$work/$name-rest.json" 2>/dev/null &
   pids+=($!)
   started=$(date +%s.%N)
   in_ns gw "$skyshield" fly --stack dds --scenario "$scenario" --domain 9 --qos "$work/$name-gw.xml" --services drone_gateway \
-    --log-dir "$work/$name-gw" > "$work/$name.json" || {
+    --log-dir "$work/$name-gw" "${sec[@]}" > "$work/$name.json" || {
       echo "FAIL ($name): the three-host flight failed:"; cat "$work/$name.json"; for f in "$work/$name-gw"/*.log; do echo "== $f"; tail -n 5 "$f"; done; exit 1; }
   finished=$(date +%s.%N)
   verifier_tx_after=$(tx verifier)
@@ -134,7 +142,7 @@ if ! command -v fast-discovery-server >/dev/null; then
 fi
 # fast-discovery-server itself (the `fastdds discovery` wrapper would leave it running when stopped), with its
 # own UDP-only profile (make_profiles.sh server).
-bash "$source_dir/deploy/qos/make_profiles.sh" server --interface "${addr[gw]}" --port 11811 > "$work/server.xml"
+bash "$source_dir/deploy/qos/make_profiles.sh" server --interface "${addr[gw]}" --port 11811 --security "$pki" > "$work/server.xml"
 ip netns exec "skyshield-gw-$id" fast-discovery-server -x "$work/server.xml" > "$work/server.log" 2>&1 &
 server_pid=$!
 sleep 1
@@ -149,20 +157,20 @@ fly_real_time() {
     bash "$source_dir/deploy/qos/make_profiles.sh" host --interface "${addr[$h]}" "$@" > "$work/$name-$h.xml"
   done
   ip netns exec "skyshield-verifier-$id" "$skyshield" up --real-time --scenario "$scenario" --domain 9 \
-    --qos "$work/$name-verifier.xml" --services safety_verifier --log-dir "$work/$name-verifier" --timeout-s 600 \
+    --qos "$work/$name-verifier.xml" --services safety_verifier --log-dir "$work/$name-verifier" --timeout-s 600 "${sec[@]}" \
     > "$work/$name-verifier.json" 2>/dev/null &
   pids+=($!)
   ip netns exec "skyshield-rest-$id" "$skyshield" up --real-time --scenario "$scenario" --domain 9 \
     --qos "$work/$name-rest.xml" --services mission,disturbance_predictor,policy --log-dir "$work/$name-rest" \
-    --timeout-s 600 > "$work/$name-rest.json" 2>/dev/null &
+    --timeout-s 600 "${sec[@]}" > "$work/$name-rest.json" 2>/dev/null &
   pids+=($!)
   ip netns exec "skyshield-gw-$id" "$skyshield" fly --stack dds --real-time --scenario "$scenario" --domain 9 \
-    --qos "$work/$name-gw.xml" --services drone_gateway --log-dir "$work/$name-gw" > "$work/$name.json" &
+    --qos "$work/$name-gw.xml" --services drone_gateway --log-dir "$work/$name-gw" "${sec[@]}" > "$work/$name.json" &
   local fly_pid=$!
   if [ "$name" = real_time ]; then
     # An operator's view from the learner's host: `skyshield top` sees the drone's topics from across the bridge.
     sleep 6
-    ip netns exec "skyshield-rest-$id" "$skyshield" top --domain 9 --qos "$work/$name-rest.xml" --duration-s 3 --plain \
+    ip netns exec "skyshield-rest-$id" "$skyshield" top --domain 9 --qos "$work/$name-rest.xml" --duration-s 3 --plain "${sec[@]}" \
       > "$work/top.txt" 2>&1 || true
     grep -q "drones 1" "$work/top.txt" && grep -Eq "^ *state +[1-9]" "$work/top.txt" || {
       echo "FAIL (top): skyshield top on another host did not see the flight:"; tail -n 12 "$work/top.txt"; exit 1; }
