@@ -6,8 +6,9 @@
 # flight from the gateway's log (the plan completed, its own-clock loop latency), the recording with
 # `docker-compose run cli replay` (every recorded decision reproduced) and the report made from it with
 # `docker-compose run cli report /data --recordings /data/flight.skyrec` (summary.json: one flight, 0 collisions),
-# then tears everything down. Every service runs with DDS Security: a PKI made first with the image's
-# `skyshield pki init`, mounted as SKYSHIELD_PKI.
+# then tears everything down. With host networking every service runs with DDS Security: a PKI made first with
+# the image's `skyshield pki init`, mounted as SKYSHIELD_PKI (the bridge network's discovery server cannot be
+# secured with Fast DDS 2.9.1, so that mode flies without).
 # Usage: deploy/compose_test.sh [--no-build] [host|bridge ...]   (default: both; --no-build: the existing image)
 set -euo pipefail
 deploy="$(cd "$(dirname "$0")" && pwd)"
@@ -38,9 +39,11 @@ for mode in "${modes[@]}"; do
   services=(record drone_gateway mission disturbance_predictor policy safety_verifier)
   if [ "$mode" = bridge ]; then
     export SKYSHIELD_QOS=/etc/skyshield/qos/compose_bridge.xml
+    # The discovery server of Fast DDS 2.9.1 cannot be secured (README "Security"): the bridge flies without.
+    export SKYSHIELD_SECURITY=
     services+=(discovery_server)
   else
-    unset SKYSHIELD_QOS
+    unset SKYSHIELD_QOS SKYSHIELD_SECURITY
   fi
   compose=(docker-compose -f docker-compose.yml -f "docker-compose.$mode.yml" -p "skyshield-$mode")
   started=$(date +%s)

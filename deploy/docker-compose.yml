@@ -15,6 +15,8 @@
 # SKYSHIELD_DOMAIN (default 0), SKYSHIELD_DATA (the recording's directory on the host, default ./data),
 # SKYSHIELD_PKI (a `skyshield pki init` directory, default ./pki, mounted read-only at /etc/skyshield/pki: every
 # service and the recorder run with DDS Security, README "Security"; its files readable by uid 10001).
+# SKYSHIELD_SECURITY= (set and empty) turns DDS Security off: the bridge network needs that, since its discovery
+# server cannot be secured with Fast DDS 2.9.1 (measured).
 version: "3.7"
 
 x-service: &service
@@ -36,30 +38,30 @@ services:
     <<: *service
     entrypoint: ["mission"]
     command: ["--scenario", "/etc/skyshield/scenarios/${SKYSHIELD_SCENARIO:-canyon_small.textproto}",
-              "--domain", "${SKYSHIELD_DOMAIN:-0}", "--qos", "${SKYSHIELD_QOS:-default}", "--security", "/etc/skyshield/pki", "--lockstep"]
+              "--domain", "${SKYSHIELD_DOMAIN:-0}", "--qos", "${SKYSHIELD_QOS:-default}", "--security", "${SKYSHIELD_SECURITY-/etc/skyshield/pki}", "--lockstep"]
 
   disturbance_predictor:
     <<: *service
     entrypoint: ["disturbance_predictor"]
     command: ["--scenario", "/etc/skyshield/scenarios/${SKYSHIELD_SCENARIO:-canyon_small.textproto}",
-              "--domain", "${SKYSHIELD_DOMAIN:-0}", "--qos", "${SKYSHIELD_QOS:-default}", "--security", "/etc/skyshield/pki", "--lockstep", "--learned"]
+              "--domain", "${SKYSHIELD_DOMAIN:-0}", "--qos", "${SKYSHIELD_QOS:-default}", "--security", "${SKYSHIELD_SECURITY-/etc/skyshield/pki}", "--lockstep", "--learned"]
 
   policy:
     <<: *service
     entrypoint: ["policy"]
     command: ["--scenario", "/etc/skyshield/scenarios/${SKYSHIELD_SCENARIO:-canyon_small.textproto}",
-              "--domain", "${SKYSHIELD_DOMAIN:-0}", "--qos", "${SKYSHIELD_QOS:-default}", "--security", "/etc/skyshield/pki", "--lockstep"]
+              "--domain", "${SKYSHIELD_DOMAIN:-0}", "--qos", "${SKYSHIELD_QOS:-default}", "--security", "${SKYSHIELD_SECURITY-/etc/skyshield/pki}", "--lockstep"]
 
   safety_verifier:
     <<: *service
     entrypoint: ["safety_verifier"]
     command: ["--scenario", "/etc/skyshield/scenarios/${SKYSHIELD_SCENARIO:-canyon_small.textproto}",
-              "--domain", "${SKYSHIELD_DOMAIN:-0}", "--qos", "${SKYSHIELD_QOS:-default}", "--security", "/etc/skyshield/pki", "--lockstep"]
+              "--domain", "${SKYSHIELD_DOMAIN:-0}", "--qos", "${SKYSHIELD_QOS:-default}", "--security", "${SKYSHIELD_SECURITY-/etc/skyshield/pki}", "--lockstep"]
 
   record:
     <<: *service
     command: ["record", "--scenario", "/etc/skyshield/scenarios/${SKYSHIELD_SCENARIO:-canyon_small.textproto}",
-              "--out", "/data/flight.skyrec", "--domain", "${SKYSHIELD_DOMAIN:-0}", "--qos", "${SKYSHIELD_QOS:-default}", "--security", "/etc/skyshield/pki",
+              "--out", "/data/flight.skyrec", "--domain", "${SKYSHIELD_DOMAIN:-0}", "--qos", "${SKYSHIELD_QOS:-default}", "--security", "${SKYSHIELD_SECURITY-/etc/skyshield/pki}",
               "--mode", "learned", "--until-complete", "--lockstep", "--announce-ready"]
 
   # Waits for the other services and the recorder, flies, and exits at the end of the plan.
@@ -67,7 +69,7 @@ services:
     <<: *service
     entrypoint: ["drone_gateway"]
     command: ["--scenario", "/etc/skyshield/scenarios/${SKYSHIELD_SCENARIO:-canyon_small.textproto}",
-              "--domain", "${SKYSHIELD_DOMAIN:-0}", "--qos", "${SKYSHIELD_QOS:-default}", "--security", "/etc/skyshield/pki", "--lockstep",
+              "--domain", "${SKYSHIELD_DOMAIN:-0}", "--qos", "${SKYSHIELD_QOS:-default}", "--security", "${SKYSHIELD_SECURITY-/etc/skyshield/pki}", "--lockstep",
               "--wait-readers", "5", "--wait-for", "record,mission,disturbance_predictor,policy,safety_verifier",
               "--startup-settle-ms", "200"]
 

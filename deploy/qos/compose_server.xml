@@ -21,19 +21,6 @@
         </builtin>
         <userTransports><transport_id>skyshield_udp</transport_id></userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
-        <propertiesPolicy>
-          <properties>
-            <property><name>dds.sec.auth.plugin</name><value>builtin.PKI-DH</value></property>
-            <property><name>dds.sec.auth.builtin.PKI-DH.identity_ca</name><value>file:///etc/skyshield/pki/ca/cert.pem</value></property>
-            <property><name>dds.sec.auth.builtin.PKI-DH.identity_certificate</name><value>file:///etc/skyshield/pki/discovery_server/cert.pem</value></property>
-            <property><name>dds.sec.auth.builtin.PKI-DH.private_key</name><value>file:///etc/skyshield/pki/discovery_server/key.pem</value></property>
-            <property><name>dds.sec.access.plugin</name><value>builtin.Access-Permissions</value></property>
-            <property><name>dds.sec.access.builtin.Access-Permissions.permissions_ca</name><value>file:///etc/skyshield/pki/ca/cert.pem</value></property>
-            <property><name>dds.sec.access.builtin.Access-Permissions.governance</name><value>file:///etc/skyshield/pki/governance.p7s</value></property>
-            <property><name>dds.sec.access.builtin.Access-Permissions.permissions</name><value>file:///etc/skyshield/pki/discovery_server/permissions.p7s</value></property>
-            <property><name>dds.sec.crypto.plugin</name><value>builtin.AES-GCM-GMAC</value></property>
-          </properties>
-        </propertiesPolicy>
       </rtps>
     </participant>
   </profiles>

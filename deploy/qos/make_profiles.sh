@@ -18,7 +18,7 @@
 #   make_profiles.sh server --interface IP [--port PORT] [--security PKI_DIR]
 # prints the discovery server's own profile (`fast-discovery-server -x FILE`): server id 0, UDP only on that
 # interface; with --security, DDS Security with the identity discovery_server of that `skyshield pki init`
-# directory. Measured here: the server started with only `-l IP` (its built-in transports, shared memory among
+# directory (which Fast DDS 2.9.1 does not get to work: README "Security"). Measured here: the server started with only `-l IP` (its built-in transports, shared memory among
 # them) was never found by UDP-only clients on other network namespaces of the same machine.
 # Profile names are the constants of common/dds/qos_profiles.h.
 set -euo pipefail
@@ -229,5 +229,4 @@ write discovery_client.xml builtin client AUTOMATIC "one machine: discovery-serv
 # so no allow-list; UDP only, discovery through the server container at 172.28.0.2.
 interface="" server=172.28.0.2:11811 udp_id=skyshield_udp
 write compose_bridge.xml udp client OFF "docker-compose bridge network: UDP on the container's card, data-sharing off, discovery through the server 172.28.0.2:11811"
-# The compose files run with DDS Security (the pki directory mounted at /etc/skyshield/pki).
-bash "$(basename "$0")" server --interface 172.28.0.2 --port 11811 --security /etc/skyshield/pki > compose_server.xml
+bash "$(basename "$0")" server --interface 172.28.0.2 --port 11811 > compose_server.xml

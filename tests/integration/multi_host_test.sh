@@ -13,8 +13,8 @@
 # loss alone is flown (nftables: 5 % of the verifier host's UDP packets dropped each way): no collision, fail-safe
 # steps reported.
 # Every process of the three-host flights runs with DDS Security (`skyshield pki init` at the start, `--security` on
-# each, the discovery server with the identity discovery_server); the one-host reference flight without, so the
-# equal summaries also show that security changes no decision.
+# each) but for the discovery-server variant, which Fast DDS 2.9.1 cannot secure (README "Security"); the one-host
+# reference flight without, so the equal summaries also show that security changes no decision.
 # Needs root and iproute2; otherwise exits 77 (ctest: skipped).
 # Usage: multi_host_test.sh SKYSHIELD_EXECUTABLE SOURCE_DIR
 set -euo pipefail
@@ -142,13 +142,16 @@ if ! command -v fast-discovery-server >/dev/null; then
 fi
 # fast-discovery-server itself (the `fastdds discovery` wrapper would leave it running when stopped), with its
 # own UDP-only profile (make_profiles.sh server).
-bash "$source_dir/deploy/qos/make_profiles.sh" server --interface "${addr[gw]}" --port 11811 --security "$pki" > "$work/server.xml"
+# Without DDS Security: Fast DDS 2.9.1's discovery server does not work with it (README "Security").
+sec=()
+bash "$source_dir/deploy/qos/make_profiles.sh" server --interface "${addr[gw]}" --port 11811 > "$work/server.xml"
 ip netns exec "skyshield-gw-$id" fast-discovery-server -x "$work/server.xml" > "$work/server.log" 2>&1 &
 server_pid=$!
 sleep 1
 fly_three_hosts discovery_server --discovery-server "${addr[gw]}:11811"
 kill -TERM "$server_pid"; wait "$server_pid" 2>/dev/null || true
 server_pid=""
+sec=(--security "$pki")
 # Real time: one three-host flight with the verifier's link cut for `cut_s` seconds `cut_after_s` seconds after the
 # gateway's host started (0: no cut); prints the summary's fail-safe steps.
 fly_real_time() {
