@@ -4,6 +4,11 @@ skyshield_add_test(security_test
   SOURCES access_table_test.cc documents_test.cc pki_test.cc
   DEPS skyshield::security skyshield::dds)
 
+# --security through the local stack (every service and the recorder) and the participant's dds.sec.* properties.
+skyshield_add_test(stack_security_test
+  SOURCES stack_security_test.cc
+  DEPS skyshield_fly skyshield::security skyshield::dds)
+
 # The attacker of security_integration_test: joins a domain, forges a command for every state it sees.
 add_executable(forging_attacker forging_attacker.cc)
 target_link_libraries(forging_attacker PRIVATE skyshield::dds CLI11::CLI11)
