@@ -5,7 +5,8 @@
 #   clean:    no security, no attacker: the reference decisions;
 #   secure:   --security (a fresh `skyshield pki init`), no attacker: the same decisions;
 #   attack:   no security, `forging_attacker` forges a full-tilt command(k) for each state(k) of the first 200
-#             steps: its commands are applied (the attacker sees its input in the next state) and the drone crashes;
+#             steps: its commands are applied (the attacker sees its input in the next state) and the flight is not
+#             the clean one (it usually crashes);
 #   outsider: --security, the attacker without credentials: it sees no state, nothing forged is applied, the
 #             decisions are the clean ones;
 #   insider:  --security, the attacker with the policy's credentials: it reads state (it is authenticated), but gets
@@ -84,25 +85,41 @@ if diff:
     sys.exit(1)
 PY
 }
+# A secure flight in which one pair of participants never authenticated: the gateway's readiness wait ran out
+# (Fast DDS 2.9.1, about one secure flight in thirteen here; README "Security"). Such a flight tests nothing of the
+# attack, so the case is flown once more, and the note says so.
+stalled() {
+  if grep -q "not every service reported ready within" "$work/$1/drone_gateway.log"; then
+    echo "note ($1): a participant pair never authenticated (the readiness wait ran out): flying the case once more"
+    rm -rf "${work:?}/$1"
+    return 0
+  fi
+  return 1
+}
 attacker_field() { python3 -c "import json,sys; print(json.load(open(sys.argv[1]))[sys.argv[2]])" "$work/$1-attacker.json" "$2"; }
 
 lease_domain
 fly clean
-lease_domain
-fly secure --security "$work/pki"
+for attempt in 1 2; do
+  lease_domain
+  fly secure --security "$work/pki"
+  stalled secure || break
+done
 same_decisions clean secure
 
 # Without security the forger steers the drone.
 lease_domain
-start_attacker attack --forge-steps 200  # the first 4 s of the flight: enough to crash the drone
+start_attacker attack --forge-steps 200  # the first 4 s of the flight: usually enough to crash the drone
 fly attack
 stop_attacker attack
 python3 - "$work/clean.json" "$work/attack.json" <<'PY'
 import json, sys
 a, b = (json.load(open(p)) for p in sys.argv[1:3])
 print("  attack: steps %s, safe %s, replaced %s, completed %s, collided %s" % (b["steps"], b["safe"], b["replaced"], b["completed"], b["collided"]))
-if b["completed"] or not b["collided"]:
-    print("FAIL (attack): the forged commands did not crash the drone: the test cannot tell an attack")
+# Whether the drone crashes depends on how many forged commands won the race against the verifier's; that the
+# flight is not the clean one does not.
+if all(a[k] == b[k] for k in ("steps", "safe", "replaced", "completed", "collided")):
+    print("FAIL (attack): the forged commands left the flight as it was: the test cannot tell an attack")
     sys.exit(1)
 PY
 if [ "$(attacker_field attack forged_applied)" -lt 1 ]; then
@@ -110,20 +127,26 @@ if [ "$(attacker_field attack forged_applied)" -lt 1 ]; then
 fi
 
 # With security, an attacker without credentials takes no part.
-lease_domain
-start_attacker outsider
-fly outsider --security "$work/pki"
-stop_attacker outsider
+for attempt in 1 2; do
+  lease_domain
+  start_attacker outsider
+  fly outsider --security "$work/pki"
+  stop_attacker outsider
+  stalled outsider || break
+done
 same_decisions clean outsider
 if [ "$(attacker_field outsider states_seen)" -ne 0 ] || [ "$(attacker_field outsider forged_applied)" -ne 0 ]; then
   echo "FAIL (outsider): an attacker without credentials saw states or had commands applied"; exit 1
 fi
 
 # An attacker with the policy's credentials is authenticated but may not write `command`.
-lease_domain
-start_attacker insider --security "$work/pki" --identity policy
-fly insider --security "$work/pki"
-stop_attacker insider
+for attempt in 1 2; do
+  lease_domain
+  start_attacker insider --security "$work/pki" --identity policy
+  fly insider --security "$work/pki"
+  stop_attacker insider
+  stalled insider || break
+done
 same_decisions clean insider
 if [ "$(attacker_field insider command_writer)" != denied ]; then
   echo "FAIL (insider): the policy's identity got a DataWriter for command"; exit 1
