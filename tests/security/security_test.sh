@@ -86,7 +86,7 @@ if diff:
 PY
 }
 # A secure flight in which one pair of participants never authenticated: the gateway's readiness wait ran out
-# (Fast DDS 2.9.1, about one secure flight in thirteen here; README "Security"). Such a flight tests nothing of the
+# (Fast DDS 2.9.1, about one secure flight in nine here, more with the attacker in the domain; README "Security"). Such a flight tests nothing of the
 # attack, so the case is flown once more, and the note says so.
 stalled() {
   if grep -q "not every service reported ready within" "$work/$1/drone_gateway.log"; then
