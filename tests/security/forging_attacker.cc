@@ -42,7 +42,7 @@ struct Options {
   std::string security_dir;
   std::string identity = "policy";
   double duration_s = 120.0;
-  uint64_t forge_steps = UINT64_MAX;  ///< forge only for states with seq below this
+  uint64_t forge_steps = UINT64_MAX;  ///< forge for the first this many states it sees, then only watch
   std::string summary_path;           ///< where the JSON summary goes (default: stdout)
   double thrust_n = 0.5567;
   double roll_rad = 0.35;
@@ -66,7 +66,8 @@ class Forger {
         std::abs(state.applied_roll_rad() - options_.roll_rad) < 1e-9 && std::abs(state.applied_pitch_rad() - options_.pitch_rad) < 1e-9) {
       ++applied_;
     }
-    if (writer_ == nullptr || state.seq() >= options_.forge_steps) return;
+    // Counted from the first state seen, not by seq: a reader that matched late still forges its share.
+    if (writer_ == nullptr || sent_ >= options_.forge_steps) return;
     msg::Command command;
     command.drone_id(options_.drone_id);
     command.state_seq(state.seq());
@@ -114,7 +115,7 @@ int main(int argc, char** argv) {
   skyshield::dds::AddSecurityOption(app, options.security_dir);
   app.add_option("--identity", options.identity, "whose files of the --security directory to use");
   app.add_option("--duration-s", options.duration_s);
-  app.add_option("--forge-steps", options.forge_steps, "forge commands only for the states with seq below this");
+  app.add_option("--forge-steps", options.forge_steps, "forge commands for the first N states seen, then only watch");
   app.add_option("--summary", options.summary_path, "write the JSON summary to this file (default: stdout)");
   app.add_option("--thrust-n", options.thrust_n);
   app.add_option("--roll-rad", options.roll_rad);

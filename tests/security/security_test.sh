@@ -4,8 +4,8 @@
 # (leased like the C++ tests' DomainLease: an flock on /tmp/skyshield-domains/<id>.lock, ids 100-199):
 #   clean:    no security, no attacker: the reference decisions;
 #   secure:   --security (a fresh `skyshield pki init`), no attacker: the same decisions;
-#   attack:   no security, `forging_attacker` forges a full-tilt command(k) for each state(k) of the first 200
-#             steps: its commands are applied (the attacker sees its input in the next state) and the flight is not
+#   attack:   no security, `forging_attacker` forges a full-tilt command(k) for each of the first 200 states it
+#             sees: its commands are applied (the attacker sees its input in the next state) and the flight is not
 #             the clean one (it usually crashes);
 #   outsider: --security, the attacker without credentials: it sees no state, nothing forged is applied, the
 #             decisions are the clean ones;
@@ -109,7 +109,7 @@ same_decisions clean secure
 
 # Without security the forger steers the drone.
 lease_domain
-start_attacker attack --forge-steps 200  # the first 4 s of the flight: usually enough to crash the drone
+start_attacker attack --forge-steps 200  # 4 s of flight: usually enough to crash the drone
 fly attack
 stop_attacker attack
 python3 - "$work/clean.json" "$work/attack.json" <<'PY'
