@@ -6,7 +6,9 @@
 # flight from the gateway's log (the plan completed, its own-clock loop latency), the recording with
 # `docker-compose run cli replay` (every recorded decision reproduced) and the report made from it with
 # `docker-compose run cli report /data --recordings /data/flight.skyrec` (summary.json: one flight, 0 collisions),
-# then tears everything down.
+# then tears everything down. With host networking every service runs with DDS Security: a PKI made first with
+# the image's `skyshield pki init`, mounted as SKYSHIELD_PKI (the bridge network's discovery server cannot be
+# secured with Fast DDS 2.9.1, so that mode flies without).
 # Usage: deploy/compose_test.sh [--no-build] [host|bridge ...]   (default: both; --no-build: the existing image)
 set -euo pipefail
 deploy="$(cd "$(dirname "$0")" && pwd)"
@@ -24,6 +26,12 @@ if [ "$build" = 1 ]; then
 fi
 docker image inspect skyshield > /dev/null 2>&1 || { echo "compose_test: no image 'skyshield' (run without --no-build)" >&2; exit 2; }
 echo "compose_test: image skyshield, $(docker image inspect skyshield --format '{{.Size}}' | awk '{printf "%.0f MB", $1/1e6}')"
+# DDS Security on every service (README "Security"): a fresh PKI, made by the image's own `skyshield pki init` as
+# the image's user (uid 10001), so that the services can read their private keys (mode 0600).
+pki="$(mktemp -d)"
+chmod 777 "$pki"
+docker run --rm --network none -v "$pki:/pki" skyshield pki init /pki > /dev/null
+export SKYSHIELD_PKI="$pki"
 for mode in "${modes[@]}"; do
   data="$(mktemp -d)"
   chmod 777 "$data"
@@ -31,9 +39,11 @@ for mode in "${modes[@]}"; do
   services=(record drone_gateway mission disturbance_predictor policy safety_verifier)
   if [ "$mode" = bridge ]; then
     export SKYSHIELD_QOS=/etc/skyshield/qos/compose_bridge.xml
+    # The discovery server of Fast DDS 2.9.1 cannot be secured (README "Security"): the bridge flies without.
+    export SKYSHIELD_SECURITY=
     services+=(discovery_server)
   else
-    unset SKYSHIELD_QOS
+    unset SKYSHIELD_QOS SKYSHIELD_SECURITY
   fi
   compose=(docker-compose -f docker-compose.yml -f "docker-compose.$mode.yml" -p "skyshield-$mode")
   started=$(date +%s)
@@ -57,4 +67,5 @@ for mode in "${modes[@]}"; do
   fi
   rm -rf "$data"
 done
+rm -rf "$pki" 2> /dev/null || true
 echo "compose_test: PASS"
