@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <sstream>
 
 #include "learning/disturbance_learning_unit.h"
@@ -77,7 +78,15 @@ int GetInt(const nlohmann::json& j, const std::string& key) {
   if (!j.at(key).is_number_integer()) {
     throw std::invalid_argument("DLU config: key '" + key + "' must be an integer");
   }
-  return j.at(key).get<int>();
+  // Read wide, then range-checked: get<int>() of 10¹² or of an unsigned 2⁶⁴ − 1 would narrow silently.
+  if (j.at(key).is_number_unsigned() && j.at(key).get<uint64_t>() > static_cast<uint64_t>(std::numeric_limits<int>::max())) {
+    throw std::invalid_argument("DLU config: key '" + key + "' is out of range");
+  }
+  const int64_t value = j.at(key).get<int64_t>();
+  if (value < std::numeric_limits<int>::min() || value > std::numeric_limits<int>::max()) {
+    throw std::invalid_argument("DLU config: key '" + key + "' is out of range");
+  }
+  return static_cast<int>(value);
 }
 
 nlohmann::json Share(double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); }
@@ -176,11 +185,13 @@ DluReplayConfig ParseDluReplayConfigJson(const nlohmann::json& j, DluReplayConfi
     }
     c.dlu.learned_dimensions.clear();
     for (const nlohmann::json& d : dims) {
-      if (!d.is_number_integer()) {
+      // An index beyond int (2³², or an unsigned 2⁶⁴ − 1) would narrow to a valid-looking one: refused here,
+      // the range 0 … 5 is DluConfig::Validate's.
+      if (!d.is_number_integer() || (d.is_number_unsigned() ? d.get<uint64_t>() > 1000u : d.get<int64_t>() < -1000 || d.get<int64_t>() > 1000)) {
         throw std::invalid_argument(
-            "DLU config: key 'learned_dimensions' must be an array of integers");
+            "DLU config: key 'learned_dimensions' must be an array of small integers");
       }
-      c.dlu.learned_dimensions.push_back(d.get<int>());
+      c.dlu.learned_dimensions.push_back(static_cast<int>(d.get<int64_t>()));
     }
   }
   if (j.contains("worst_case_lower")) c.dlu.worst_case_lower = GetState(j, "worst_case_lower");

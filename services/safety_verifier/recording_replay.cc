@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <stdexcept>
 
@@ -101,9 +102,13 @@ ReplayResult ReplaySafetyVerifier(const SafetyVerifierConfig& config, const std:
   for (const auto& [k, timed_state] : states) {
     const auto& state = std::get<loop::StateSample>(timed_state->sample);
     const int64_t t_state = timed_state->receive_time_ns;
-    const int64_t cutoff = t_state + wait_ns;
-    // Each step on its own stretch of the core's clock: deadlines of one step never reach the next.
-    const Clock::time_point now = Clock::time_point(std::chrono::hours(2) * static_cast<int64_t>(step_index++));
+    // A receive time near INT64_MAX (a damaged or crafted recording) saturates instead of overflowing.
+    const int64_t cutoff = t_state > std::numeric_limits<int64_t>::max() - wait_ns ? std::numeric_limits<int64_t>::max()
+                                                                                   : t_state + wait_ns;
+    // Each step on its own stretch of the core's clock, longer than any wait (a minute at most) plus its
+    // deadlines: those of one step never reach the next. Two minutes a step lasts 4·10⁷ steps (a year at
+    // 50 Hz) before the clock's int64 ns would overflow; 2 h a step did after 1.3·10⁶ steps (7 h of flight).
+    const Clock::time_point now = Clock::time_point(std::chrono::minutes(2) * static_cast<int64_t>(step_index++));
     std::optional<loop::CommandSample> decided;
     bool state_fed = false;
     // Feeds every input received up to `until` (inclusive or not) whose step has come, polling after each once

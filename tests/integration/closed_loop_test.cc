@@ -145,8 +145,12 @@ TEST(ClosedLoop, KillingTheVerifierTriggersTheGatewayFailsafeAndARestartResumesS
 
 TEST(ClosedLoop, KillingThePredictorSwitchesTheVerifierToWorstCaseBounds) {
   DomainLease domain;
-  LoopObserver observer(domain.id(), dds::QosFilePath(dds::QosFile::kDefault));
+  LoopObserver observer(domain.id(), dds::QosFilePath(dds::QosFile::kUdpOnly));
   cli::LocalStackOptions options = StackOptions(domain.id(), "kill_predictor");
+  // UDP only, as for the killed verifier below: a process killed with SIGKILL leaves its shared-memory ports
+  // behind (Fast DDS 2.9.1, README "Fast DDS notes"), and the next stack on this domain id (the next test to
+  // lease it) measured deaf with the default profile: its gateway stalled, its recorder stopped at once.
+  options.qos = "udp_only";
   options.extra_args["drone_gateway"] = {"--wait-readers", "5"};
   cli::LocalStack stack(options);
   stack.Start();

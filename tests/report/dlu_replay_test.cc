@@ -172,6 +172,10 @@ TEST(DluReplayTest, ConfigJsonOverridesAndRejectsUnknownOrMistypedKeys) {
   bad(R"({"horizn": 5})");
   bad(R"({"horizon": "5"})");
   bad(R"({"horizon": 5.5})");
+  // Integers beyond int: before, get<int>() narrowed them (4294967301 became horizon 5).
+  bad(R"({"horizon": 4294967301})");
+  bad(R"({"log_capacity": 18446744073709551615})");
+  bad(R"({"learned_dimensions": [4294967300]})");
   bad(R"({"worst_case_lower": [1, 2, 3]})");
   bad(R"({"worst_case_upper": [1, 2, 3, 4, 5, "6"]})");
   bad(R"({"sgd": {"eta": 1}})");
