@@ -1,8 +1,10 @@
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -12,6 +14,7 @@
 #include "dds/participant.h"
 #include "dds/typed_endpoints.h"
 #include "loop/loop_messages.h"
+#include "loop/loop_validation.h"
 #include "util/event_loop.h"
 
 namespace skyshield::dds {
@@ -120,6 +123,52 @@ class SourcedPostingReader : public TypedReader<PubSubType> {
       loop.Post([handler, sample = Decode(message), writer] { (*handler)(sample, writer); });
     };
   }
+};
+
+/// A SourcedPostingReader for a topic with exactly one legitimate writer per drone (`state`: the gateway): samples
+/// of the first writer heard reach `handler`; every other writer's are refused and counted while that one is
+/// alive, i.e. was heard within `silence` (loop::SingleWriterGate on the steady clock); a writer silent longer is
+/// taken to be gone (a restart) and the next one heard takes over. Without it, a forged but plausible stream (seq
+/// steps within the sequence gates' jump, times advancing) captures every service's sequence gate once it passes
+/// the real step (README "Hostile samples and faults").
+template <typename PubSubType>
+class OneWriterReader : public SourcedPostingReader<PubSubType> {
+ public:
+  using Sample = typename SourcedPostingReader<PubSubType>::Sample;
+  using Handler = std::function<void(const Sample&)>;
+
+  /// @throws std::runtime_error if the reader cannot be created; std::invalid_argument if silence is not positive.
+  OneWriterReader(ServiceNode& node, const std::string& topic, Handler handler,
+                  std::chrono::milliseconds silence = std::chrono::seconds(1))
+      : OneWriterReader(node, topic, std::move(handler), std::make_shared<Refusals>(silence)) {}
+
+  /// Samples refused because another writer held the topic.
+  uint64_t refused() const { return refusals_->count.load(std::memory_order_relaxed); }
+
+ private:
+  struct Refusals {
+    explicit Refusals(std::chrono::milliseconds silence)
+        : gate(silence.count() > 0 ? static_cast<uint64_t>(silence.count())
+                                   : throw std::invalid_argument("OneWriterReader: silence must be positive")) {}
+    loop::SingleWriterGate gate;  ///< used on the loop's thread only
+    std::atomic<uint64_t> count{0};
+  };
+  static uint64_t SteadyMs() {
+    return static_cast<uint64_t>(
+        std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now().time_since_epoch()).count());
+  }
+  OneWriterReader(ServiceNode& node, const std::string& topic, Handler handler, std::shared_ptr<Refusals> refusals)
+      : SourcedPostingReader<PubSubType>(node, topic,
+                                         [refusals, handler = std::move(handler)](const Sample& sample, const WriterGuid& writer) {
+                                           if (!refusals->gate.Offer(writer, SteadyMs())) {
+                                             refusals->count.fetch_add(1, std::memory_order_relaxed);
+                                             return;
+                                           }
+                                           handler(sample);
+                                         }),
+        refusals_(std::move(refusals)) {}
+
+  std::shared_ptr<Refusals> refusals_;
 };
 
 }  // namespace skyshield::dds

@@ -66,7 +66,7 @@ loop::HealthReport DisturbancePredictorNode::HealthReport() const {
   report.status = envelope_held && core_.dlu().statistics().model_failures == 0 ? loop::HealthStatus::kOk
                                                                                  : loop::HealthStatus::kDegraded;
   report.processed = c.bounds;
-  report.rejected_samples = core_.rejections().total() + malformed;
+  report.rejected_samples = core_.rejections().total() + malformed + state_reader_.refused();
   report.latency_us_p50 = core_.predict_time_us().Percentile(50);
   report.latency_us_p99 = core_.predict_time_us().Percentile(99);
   report.detail = "coverage=" + Share(coverage.in_force.Share()) + " coverage_learned=" + Share(coverage.learned.Share()) +
@@ -74,7 +74,7 @@ loop::HealthReport DisturbancePredictorNode::HealthReport() const {
                   " worst_case=" + std::to_string(c.worst_case) + " warmup=" + std::to_string(c.warmup) + " fixed_box=" + std::to_string(c.fixed_box) +
                   " gaps=" + std::to_string(c.gaps) + " restarts=" + std::to_string(c.restarts) +
                   " model_failures=" + std::to_string(core_.dlu().statistics().model_failures) +
-                  " malformed=" + std::to_string(malformed) +
+                  " foreign_states=" + std::to_string(state_reader_.refused()) + " malformed=" + std::to_string(malformed) +
                   (core_.rejections().total() ? " rejected: " + core_.rejections().Summary() : "");
   return report;
 }

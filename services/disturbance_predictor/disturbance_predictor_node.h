@@ -27,7 +27,7 @@ class DisturbancePredictorNode {
   dds::ServiceNode node_;  // first: the endpoints below use its participant
   DisturbancePredictorCore core_;
   dds::TypedWriter<msg::DisturbanceBoundsPubSubType> bounds_writer_;
-  dds::PostingReader<msg::StatePubSubType> state_reader_;
+  dds::OneWriterReader<msg::StatePubSubType> state_reader_;
 };
 
 }  // namespace skyshield::disturbance_predictor

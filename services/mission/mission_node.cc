@@ -42,9 +42,9 @@ loop::HealthReport MissionNode::HealthReport() const {
   loop::HealthReport report;
   report.status = loop::HealthStatus::kOk;
   report.processed = goals_;
-  report.rejected_samples = core_.rejections().total() + state_reader_.malformed();
+  report.rejected_samples = core_.rejections().total() + state_reader_.malformed() + state_reader_.refused();
   report.detail = "plan_index=" + std::to_string(core_.plan().current().plan_index) +
-                  (core_.complete() ? " complete" : "") +
+                  (core_.complete() ? " complete" : "") + " foreign_states=" + std::to_string(state_reader_.refused()) +
                   (core_.rejections().total() ? " rejected: " + core_.rejections().Summary() : "");
   return report;
 }

@@ -25,7 +25,7 @@ class MissionNode {
   uint64_t goals_ = 0;
   dds::TypedWriter<msg::WorldPubSubType> world_writer_;
   dds::TypedWriter<msg::GoalPubSubType> goal_writer_;
-  dds::PostingReader<msg::StatePubSubType> state_reader_;
+  dds::OneWriterReader<msg::StatePubSubType> state_reader_;
 };
 
 }  // namespace skyshield::mission_service

@@ -62,7 +62,7 @@ loop::HealthReport PolicyNode::HealthReport() const {
   const uint64_t malformed = state_reader_.malformed() + goal_reader_.malformed() + command_reader_.malformed();
   report.status = core_.has_goal() && c.checkpoint_failures == 0 ? loop::HealthStatus::kOk : loop::HealthStatus::kDegraded;
   report.processed = c.proposals;
-  report.rejected_samples = core_.rejections().total() + malformed;
+  report.rejected_samples = core_.rejections().total() + malformed + state_reader_.refused();
   report.timeouts = c.goal_timeouts;
   report.latency_us_p50 = core_.propose_time_us().Percentile(50);
   report.latency_us_p99 = core_.propose_time_us().Percentile(99);
@@ -70,7 +70,7 @@ loop::HealthReport PolicyNode::HealthReport() const {
                   " skipped=" + std::to_string(core_.learner().skipped_steps()) + " proposals=" + std::to_string(c.proposals) +
                   " unanswered=" + std::to_string(c.unanswered_proposals) + " without_goal=" + std::to_string(c.without_goal) +
                   " checkpoints=" + std::to_string(c.checkpoints_written) + " checkpoint_failures=" +
-                  std::to_string(c.checkpoint_failures) + " malformed=" + std::to_string(malformed) +
+                  std::to_string(c.checkpoint_failures) + " foreign_states=" + std::to_string(state_reader_.refused()) + " malformed=" + std::to_string(malformed) +
                   (core_.rejections().total() ? " rejected: " + core_.rejections().Summary() : "");
   return report;
 }

@@ -33,7 +33,7 @@ class PolicyNode {
   dds::TypedWriter<msg::ActionProposalPubSubType> proposal_writer_;
   dds::PostingReader<msg::GoalPubSubType> goal_reader_;
   dds::PostingReader<msg::CommandPubSubType> command_reader_;
-  dds::PostingReader<msg::StatePubSubType> state_reader_;
+  dds::OneWriterReader<msg::StatePubSubType> state_reader_;
 };
 
 }  // namespace skyshield::policy

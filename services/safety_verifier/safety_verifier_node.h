@@ -31,7 +31,7 @@ class SafetyVerifierNode {
   dds::SourcedPostingReader<msg::GoalPubSubType> goal_reader_;
   dds::PostingReader<msg::ActionProposalPubSubType> proposal_reader_;
   dds::PostingReader<msg::DisturbanceBoundsPubSubType> bounds_reader_;
-  dds::PostingReader<msg::StatePubSubType> state_reader_;
+  dds::OneWriterReader<msg::StatePubSubType> state_reader_;
 };
 
 }  // namespace skyshield::safety_verifier
