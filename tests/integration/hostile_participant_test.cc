@@ -2,7 +2,8 @@
 // "Security and faults"): a state with seq 2⁶³, a state whose time goes back, a `world` without walls, zero-width
 // bounds, a goal behind a wall and a plan_complete goal. Before the services defended against them, the seq
 // latched every service's gate (the verifier answered nothing more, the drone flew its fail-safe), the time
-// going back crashed the mission, and the forged plan_complete ended the flight at once. Now the flight goes on,
+// going back crashed the mission, the forged plan_complete ended the flight at once, and a plausible forged state
+// stream (seqs two apart, times consistent) took every service's sequence gate over. Now the flight goes on,
 // shielded, and every service counts what it refused.
 #include <algorithm>
 #include <chrono>
@@ -96,6 +97,15 @@ TEST(HostileParticipant, WellFormedHostileSamplesNeitherStopNorSteerTheFlight) {
   state_writer.Write(dds::Encode(back));
   // The flight goes on: states 150 steps after the attack, the gateway still flying, commands from the verifier
   // for them (its gate is not latched), goals from the mission for them (nor is its).
+  // A plausible forged stream: seqs two apart from the real step, times consistent (before the one-writer rule,
+  // every sequence gate followed it and refused the gateway's own states).
+  for (int i = 0; i < 100; ++i) {
+    loop::StateSample forged = latest;
+    forged.seq = attack_seq + 2 * static_cast<uint64_t>(i + 1);
+    forged.sim_time_s = latest.sim_time_s + 0.04 * (i + 1);
+    state_writer.Write(dds::Encode(forged));
+    std::this_thread::sleep_for(5ms);
+  }
   // (The observer sees the rogue's states too: the real stream is every state below 2⁶².)
   const auto real_last = [&] {
     uint64_t last = 0;
@@ -140,6 +150,12 @@ TEST(HostileParticipant, WellFormedHostileSamplesNeitherStopNorSteerTheFlight) {
     EXPECT_GT(health.at(service).rejected_samples, 0u) << service << " refused nothing: " << health.at(service).detail;
   }
   EXPECT_GT(health.at("drone_gateway").rejected_samples, 0u) << "the forged goals were not refused";
+  for (const std::string service : {"safety_verifier", "policy", "disturbance_predictor", "mission"}) {
+    const std::string& detail = health.at(service).detail;
+    const size_t at = detail.find("foreign_states=");
+    ASSERT_NE(at, std::string::npos) << service << ": " << detail;
+    EXPECT_GE(std::stoul(detail.substr(at + 15)), 100u) << service << ": the rogue's states were not refused as another writer's";
+  }
   for (const auto& truth : observer.Snapshot(observer.truth_samples)) ASSERT_FALSE(truth.collided);
   stack.Stop();
 }
