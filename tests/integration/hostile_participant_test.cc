@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <iostream>
+#include <map>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -106,12 +107,10 @@ TEST(HostileParticipant, WellFormedHostileSamplesNeitherStopNorSteerTheFlight) {
     state_writer.Write(dds::Encode(forged));
     std::this_thread::sleep_for(5ms);
   }
-  // (The observer sees the rogue's states too: the real stream is every state below 2⁶².)
+  // The observer sees the rogue's states too; the real stream is the one `truth` (the gateway's alone) follows.
   const auto real_last = [&] {
     uint64_t last = 0;
-    for (const auto& s : observer.state_samples) {
-      if (s.seq < (uint64_t{1} << 62)) last = std::max(last, s.seq);
-    }
+    for (const auto& t : observer.truth_samples) last = std::max(last, t.state_seq);
     return last;
   };
   ASSERT_TRUE(observer.WaitFor([&] { return real_last() >= attack_seq + 150; }, 30s))
@@ -125,9 +124,13 @@ TEST(HostileParticipant, WellFormedHostileSamplesNeitherStopNorSteerTheFlight) {
     if (c.state_seq > attack_seq + 100) ++verifier_commands_after;
   }
   EXPECT_GT(verifier_commands_after, 40u);
+  // The gateway's states only: the gateway stamps truth(k) with state(k)'s stamp; the rogue's copies carry old ones.
+  std::map<uint64_t, int64_t> real_stamp;
+  for (const auto& t : observer.Snapshot(observer.truth_samples)) real_stamp[t.state_seq] = t.stamp_ns;
   uint64_t shielded_after = 0, failsafe_after = 0;
   for (const auto& s : observer.Snapshot(observer.state_samples)) {
-    if (s.seq <= attack_seq + 100 || s.seq > (uint64_t{1} << 62)) continue;
+    const auto real = real_stamp.find(s.seq);
+    if (s.seq <= attack_seq + 100 || real == real_stamp.end() || real->second != s.stamp_ns) continue;
     (s.applied_source == loop::CommandSource::kFailsafe ? failsafe_after : shielded_after) += 1;
   }
   EXPECT_GT(shielded_after, 40u);
