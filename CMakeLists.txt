@@ -29,6 +29,15 @@ if(SKYSHIELD_WERROR)
   add_compile_options(-Werror)
 endif()
 
+# Fuzzing (tests/fuzz, deploy/fuzz.sh): libFuzzer targets for the decoders of untrusted bytes. Clang only, in a build
+# directory of its own: every library is compiled with AddressSanitizer and UndefinedBehaviorSanitizer (and libFuzzer's
+# coverage), the fuzz executables alone link libFuzzer's main.
+option(SKYSHIELD_FUZZ "Build the libFuzzer targets of tests/fuzz with ASan and UBSan (clang)" OFF)
+if(SKYSHIELD_FUZZ)
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # --- Dependencies: every one a Debian 12 package installed by deploy/setup.sh -------------
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Protobuf REQUIRED)
@@ -103,6 +112,11 @@ function(skyshield_add_subdirectories parent)
   endforeach()
 endfunction()
 
+# tests/fuzz is added only with SKYSHIELD_FUZZ (at the end), never by the scan of tests/.
+list(APPEND SKYSHIELD_EXCLUDE tests/fuzz)
 skyshield_add_subdirectories(common)
 skyshield_add_subdirectories(services)
 skyshield_add_subdirectories(tests)
+if(SKYSHIELD_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
