@@ -11,7 +11,7 @@ function(skyshield_add_fuzzer name)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endfunction()
 
-skyshield_add_fuzzer(fuzz_cdr_decode SOURCES cdr_decode_fuzzer.cc cdr_fuzz_topics.cc
+skyshield_add_fuzzer(fuzz_cdr_decode SOURCES cdr_decode_fuzzer.cc cdr_fuzz_topics.cc loop_sample_check.cc
                      DEPS skyshield::recording_codec skyshield::loop)
 skyshield_add_fuzzer(fuzz_recording_reader SOURCES recording_reader_fuzzer.cc DEPS skyshield::recording)
 skyshield_add_fuzzer(fuzz_scenario_loader SOURCES scenario_loader_fuzzer.cc DEPS skyshield::config)
@@ -21,5 +21,5 @@ skyshield_add_fuzzer(fuzz_dlu_config SOURCES dlu_config_fuzzer.cc DEPS skyshield
 
 # The seeds of fuzz_cdr_decode (one valid sample per topic) and fuzz_recording_reader (a small recording):
 #   build-fuzz/tests/fuzz/fuzz_seed_writer tests/fuzz/corpus
-add_executable(fuzz_seed_writer fuzz_seed_writer.cc cdr_fuzz_topics.cc)
+add_executable(fuzz_seed_writer fuzz_seed_writer.cc cdr_fuzz_topics.cc loop_sample_check.cc)
 target_link_libraries(fuzz_seed_writer PRIVATE skyshield::recording_codec skyshield::recording skyshield::loop)

@@ -6,52 +6,13 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
-#include <type_traits>
-#include <variant>
 
 #include "cdr_fuzz_topics.h"
 #include "dds/recording_codec.h"
-#include "loop/loop_validation.h"
-
-namespace {
-
-using namespace skyshield;
-
-/// Runs the Check* of the sample's topic, once for the drone the sample names (so that the checks get past the
-/// drone id) and once for another drone.
-void CheckLoopSample(const loop::LoopSample& sample) {
-  const dynamics::Input u_lower(0.0, -0.5, -0.5);
-  const dynamics::Input u_upper(0.6, 0.5, 0.5);
-  for (const std::string& drone : {loop::DroneOf(sample), std::string("cf1")}) {
-    std::visit(
-        [&](const auto& s) {
-          using T = std::decay_t<decltype(s)>;
-          if constexpr (std::is_same_v<T, loop::StateSample>) {
-            (void)loop::CheckState(s, drone);
-          } else if constexpr (std::is_same_v<T, loop::GoalSample>) {
-            (void)loop::CheckGoal(s, drone);
-          } else if constexpr (std::is_same_v<T, loop::ProposalSample>) {
-            (void)loop::CheckProposal(s, drone);
-          } else if constexpr (std::is_same_v<T, loop::BoundsSample>) {
-            (void)loop::CheckBounds(s, drone);
-          } else if constexpr (std::is_same_v<T, loop::CommandSample>) {
-            (void)loop::CheckCommand(s, drone, u_lower, u_upper);
-          } else if constexpr (std::is_same_v<T, loop::WorldSample>) {
-            (void)loop::CheckWorld(s, drone);
-          } else if constexpr (std::is_same_v<T, loop::TruthSample>) {
-            (void)loop::CheckTruth(s, drone);
-          } else {
-            // health has no Check*: the tools only read its fields.
-            (void)loop::StampOf(sample);
-          }
-        },
-        sample);
-  }
-}
-
-}  // namespace
+#include "loop_sample_check.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  using namespace skyshield;
   if (size < 1) return 0;
   recording::proto::RecordedSample recorded;
   recorded.set_topic(fuzz::CdrFuzzTopic(data[0]));
@@ -59,6 +20,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   recorded.set_cdr(std::string(reinterpret_cast<const char*>(data + 1), size - 1));
   std::string error;
   const std::optional<loop::LoopSample> sample = dds::DecodeRecordedSample(recorded, &error);
-  if (sample) CheckLoopSample(*sample);
+  if (sample) {
+    // Once for the drone the sample names (so that the checks get past the drone id), once for another.
+    (void)fuzz::CheckLoopSample(*sample, loop::DroneOf(*sample));
+    (void)fuzz::CheckLoopSample(*sample, "cf1");
+    (void)loop::StampOf(*sample);
+  }
   return 0;
 }

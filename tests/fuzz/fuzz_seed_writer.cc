@@ -3,11 +3,14 @@
 //                                          bytes as dds::EncodeRecordedSample writes them (dds::Encode, then
 //                                          the generated PubSubType's serialize);
 //   <corpus>/fuzz_recording_reader/eight_topics.rec   a recording (recording::RecordingWriter) of those samples.
+// Every seed is checked on the way: each sample decodes back (dds::DecodeRecordedSample) and is valid for drone
+// "cf1" (loop::Check*), and the recording reads back clean with all eight samples; otherwise exit 1.
 // Usage: fuzz_seed_writer CORPUS_DIR
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -15,6 +18,8 @@
 #include "cdr_fuzz_topics.h"
 #include "dds/recording_codec.h"
 #include "loop/loop_sample.h"
+#include "loop_sample_check.h"
+#include "recording/recording_reader.h"
 #include "recording/recording_writer.h"
 
 namespace {
@@ -132,10 +137,22 @@ void WriteSeeds(const std::filesystem::path& corpus) {
   for (const loop::LoopSample& sample : OneSamplePerTopic()) {
     const recording::proto::RecordedSample recorded = dds::EncodeRecordedSample(sample, receive_time_ns++);
     const std::string topic = loop::TopicOf(sample);
+    std::string error;
+    const std::optional<loop::LoopSample> decoded = dds::DecodeRecordedSample(recorded, &error);
+    if (!decoded) throw std::runtime_error("the " + topic + " seed does not decode: " + error);
+    if (const std::optional<std::string> reason = fuzz::CheckLoopSample(*decoded, "cf1")) {
+      throw std::runtime_error("the " + topic + " seed is not valid: " + *reason);
+    }
     WriteFile(cdr_dir / (topic + ".cdr"), std::string(1, static_cast<char>(fuzz::CdrFuzzSelector(topic))) + recorded.cdr());
     writer.Append(recorded);
   }
   writer.Close();
+
+  const recording::RecordingContents contents = recording::ReadRecording(writer.path());
+  if (contents.end != recording::RecordingEnd::kClean || contents.samples.size() != fuzz::kCdrFuzzTopics.size()) {
+    throw std::runtime_error("the recording seed reads back " + std::string(recording::ToString(contents.end)) +
+                             " with " + std::to_string(contents.samples.size()) + " samples");
+  }
 }
 
 }  // namespace
