@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The fuzzing command (README "Fuzzing"): configures and builds the libFuzzer targets of tests/fuzz with clang,
 # ASan and UBSan in their own build directory, runs each for SECONDS_PER_TARGET seconds (default 60) on a copy of
-# its seed corpus (tests/fuzz/corpus/<target>, which stays as committed), and prints per target the executions
+# its seed corpus (tests/fuzz/corpus/<target>, which stays as committed) with its dictionary, and prints per target the executions
 # reached and whether it crashed. A crash, a sanitizer report, a leak or a timeout keeps the input under
 # BUILD/fuzz-findings/<target>/ and makes the command exit 1. Not part of ctest.
 #   deploy/fuzz.sh [SECONDS_PER_TARGET]
@@ -41,8 +41,11 @@ for target in "${targets[@]}"; do
   cp "$root/tests/fuzz/corpus/$target/"* "$corpus/"
   log="$work/$target/log"
   echo "== $target: ${seconds} s on $(ls "$corpus" | wc -l) seeds"
+  # A dictionary of the format's keywords (tests/fuzz/dict/<target>.dict) where there is one.
+  dict=()
+  [[ -f "$root/tests/fuzz/dict/$target.dict" ]] && dict=(-dict="$root/tests/fuzz/dict/$target.dict")
   rc=0
-  "$build/tests/fuzz/$target" -max_total_time="$seconds" -timeout=25 -print_final_stats=1 \
+  "$build/tests/fuzz/$target" -max_total_time="$seconds" -timeout=25 -print_final_stats=1 "${dict[@]}" \
     -artifact_prefix="$artifacts/" "$corpus" >"$log" 2>&1 || rc=$?
   execs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)"
   if [[ $rc -ne 0 ]] || compgen -G "$artifacts/*" >/dev/null; then
