@@ -31,7 +31,7 @@ endif()
 
 # Fuzzing (tests/fuzz, deploy/fuzz.sh): libFuzzer targets for the decoders of untrusted bytes. Clang only, in a build
 # directory of its own: every library is compiled with AddressSanitizer and UndefinedBehaviorSanitizer (and libFuzzer's
-# coverage), the fuzz executables alone link libFuzzer's main.
+# coverage; UBSan stops at its first report, as ASan does), the fuzz executables alone link libFuzzer's main.
 option(SKYSHIELD_FUZZ "Build the libFuzzer targets of tests/fuzz with ASan and UBSan (clang)" OFF)
 if(SKYSHIELD_FUZZ)
   add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
