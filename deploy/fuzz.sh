@@ -45,7 +45,8 @@ for target in "${targets[@]}"; do
   dict=()
   [[ -f "$root/tests/fuzz/dict/$target.dict" ]] && dict=(-dict="$root/tests/fuzz/dict/$target.dict")
   rc=0
-  "$build/tests/fuzz/$target" -max_total_time="$seconds" -timeout=25 -print_final_stats=1 "${dict[@]}" \
+  # TMPDIR: fuzz_recording_reader's input file goes with the work directory.
+  TMPDIR="$work/$target" "$build/tests/fuzz/$target" -max_total_time="$seconds" -timeout=25 -print_final_stats=1 "${dict[@]}" \
     -artifact_prefix="$artifacts/" "$corpus" >"$log" 2>&1 || rc=$?
   execs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)"
   if [[ $rc -ne 0 ]] || compgen -G "$artifacts/*" >/dev/null; then

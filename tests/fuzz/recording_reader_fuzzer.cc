@@ -17,7 +17,8 @@
 
 namespace {
 
-/// One file per fuzzing process, rewritten for every input.
+/// One file per fuzzing process, rewritten for every input, in $TMPDIR (deploy/fuzz.sh points it at its work
+/// directory, removed at the end).
 const std::string& InputPath() {
   static const std::string path =
       (std::filesystem::temp_directory_path() / ("skyshield_fuzz_recording_" + std::to_string(getpid()) + ".rec"))
