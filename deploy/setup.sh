@@ -24,6 +24,7 @@ PACKAGES=(
   libxml2-dev                               # tests parse the generated SVG and HTML
   iproute2 nftables                         # network namespaces and random loss for multi-host tests
   docker-compose                            # the container files are checked with docker-compose config
+  clang libclang-rt-14-dev                  # deploy/fuzz.sh: libFuzzer targets with ASan and UBSan
 )
 
 missing=()
