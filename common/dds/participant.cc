@@ -62,7 +62,8 @@ Participant::Participant(const Options& options) : domain_id_(options.domain_id)
   if (!options.statistics_topics.empty()) {
     qos.properties().properties().emplace_back("fastdds.statistics", options.statistics_topics, false);
   }
-  participant_ = factory->create_participant(options.domain_id, qos, nullptr, StatusMask::none());
+  peer_log_ = std::make_unique<PeerLog>(options.name.empty() ? std::string("participant") : options.name);
+  participant_ = factory->create_participant(options.domain_id, qos, peer_log_.get(), StatusMask::none());
   if (participant_ == nullptr) {
     throw std::runtime_error("cannot create a DDS participant on domain " + std::to_string(options.domain_id) +
                              (secure ? std::string(" with DDS Security (see the log for the plugin's reason)") : std::string()));

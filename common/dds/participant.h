@@ -15,6 +15,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "dds/counting_pub_sub_type.h"
+#include "dds/peer_log.h"
 #include "security/pki_layout.h"
 
 namespace skyshield::dds {
@@ -58,6 +59,8 @@ class Participant {
   eprosima::fastdds::dds::Publisher& publisher() { return *publisher_; }
   eprosima::fastdds::dds::Subscriber& subscriber() { return *subscriber_; }
   int domain_id() const { return domain_id_; }
+  /// What this participant learnt of its peers (discovered, authenticated, refused): also in the log.
+  const PeerLog& peer_log() const { return *peer_log_; }
 
   /// The topic of that name, created (and its type registered) on first use.
   /// @throws std::runtime_error if the topic cannot be created or exists with another type.
@@ -75,6 +78,7 @@ class Participant {
 
  private:
   int domain_id_;
+  std::unique_ptr<PeerLog> peer_log_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

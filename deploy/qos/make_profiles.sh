@@ -5,14 +5,25 @@
 #   udp_only.xml           UDP only, data-sharing off (for tests that must use UDP)
 #   discovery_client.xml   default transports, discovery through a server at 127.0.0.1:11811 (edit or
 #                          set ROS_DISCOVERY_SERVER) instead of multicast
-# All three are for one machine: UDP is bound to loopback (interface allow-list 127.0.0.1, so discovery's
-# multicast goes over loopback too) and nothing leaves the machine. Fast DDS's built-in transports would
-# announce on every interface.
+# All three are for one machine: UDP is bound to loopback (interface allow-list 127.0.0.1) and nothing leaves
+# the machine. Fast DDS's built-in transports would announce on every interface.
+#
+# default.xml and udp_only.xml discover by unicast on loopback, not multicast: every participant announces itself
+# to the metatraffic ports of participant ids 0 ... 31 of its domain on 127.0.0.1 (initial peers, the UDP
+# descriptor's maxInitialPeersRange) and listens for metatraffic on its own unicast port only. One metatraffic
+# port means one receive thread per participant, and that is what keeps DDS Security's handshakes whole: Fast DDS
+# 2.9.1 (Debian 12) fills shared temporaries in its SecurityManager when a participant is discovered (Fast DDS
+# pull request 3362, fixed after 2.9.1), so two discoveries processed at once, one from the multicast port's
+# thread and one from the unicast port's, can leave a pair of participants that never authenticates
+# (README "Security", measured there). Up to 32 participants of one domain on one machine discover each other
+# directly; a participant beyond that is still found by the first 32 (they answer it), not by others beyond.
 #
 # For a host of a deployment across machines (README "Across machines"), print a profile to stdout instead:
-#   make_profiles.sh host --interface IP [--discovery-server IP:PORT] [--lossy-link]
+#   make_profiles.sh host --interface IP [--peers IP[,IP...] | --discovery-server IP:PORT] [--lossy-link]
 # UDP only on the named interface (the allow-list; no shared memory, no data-sharing), multicast discovery on
-# it or, with --discovery-server, discovery through that server (`fastdds discovery -i 0 -l IP -p PORT`).
+# it; with --peers, unicast discovery instead (announcements to participant ids 0 ... 31 on this interface and on
+# each peer host, metatraffic on this interface's unicast port only: the profile for DDS Security across hosts,
+# for the reason above); with --discovery-server, discovery through that server (`fastdds discovery -i 0 -l IP -p PORT`).
 # --lossy-link: the profile for a lossy wireless link (heartbeats every 20 ms instead of 100 ms, so that a lost
 # sample of a reliable topic is repaired within the next control period; README "Across machines").
 #   make_profiles.sh server --interface IP [--port PORT] [--security PKI_DIR]
@@ -25,6 +36,8 @@ set -euo pipefail
 
 interface=127.0.0.1
 server=127.0.0.1:11811
+peers=""          # unicast discovery: the other hosts' addresses, comma-separated (this interface is always one)
+peer_ids=32       # unicast discovery: participant ids 0 ... peer_ids-1 are announced to on each peer
 heartbeat_ns=100000000
 udp_id=skyshield_udp_loopback
 
@@ -89,6 +102,19 @@ participant() {
         </builtin>
 XML
   fi
+  if [ "$discovery" = unicast ]; then
+    # Metatraffic on this participant's unicast port only (no multicast locator), announcements to every
+    # participant id's unicast port on each listed address (initial peers without a port).
+    echo "        <builtin>"
+    echo "          <metatrafficUnicastLocatorList><locator><udpv4><address>${interface}</address></udpv4></locator></metatrafficUnicastLocatorList>"
+    echo "          <initialPeersList>"
+    local peer
+    for peer in "$interface" ${peers//,/ }; do
+      echo "            <locator><udpv4><address>${peer}</address></udpv4></locator>"
+    done
+    echo "          </initialPeersList>"
+    echo "        </builtin>"
+  fi
   # Shared memory first, as in Fast DDS's built-in set.
   echo "        <userTransports>"
   [ "$transports" = builtin ] && echo "          <transport_id>skyshield_shm</transport_id>"
@@ -111,6 +137,7 @@ write() {
     echo "        <transport_id>${udp_id}</transport_id>"
     echo "        <type>UDPv4</type>"
     [ -n "$interface" ] && echo "        <interfaceWhiteList><address>${interface}</address></interfaceWhiteList>"
+    [ "$discovery" = unicast ] && echo "        <maxInitialPeersRange>${peer_ids}</maxInitialPeersRange>"
     echo "      </transport_descriptor>"
     if [ "$transports" = builtin ]; then
       cat <<'XML'
@@ -200,10 +227,12 @@ if [ "${1:-}" = host ]; then
   shift
   discovery=simple
   lossy=""
+  server_given=0
   while [ $# -gt 0 ]; do
     case "$1" in
       --interface) interface="${2:?--interface needs an IPv4 address}"; shift 2 ;;
-      --discovery-server) server="${2:?--discovery-server needs IP:PORT}"; discovery=client; shift 2 ;;
+      --discovery-server) server="${2:?--discovery-server needs IP:PORT}"; discovery=client; server_given=1; shift 2 ;;
+      --peers) peers="${2:?--peers needs IPv4 addresses, comma-separated}"; discovery=unicast; shift 2 ;;
       --lossy-link) heartbeat_ns=20000000; lossy=", lossy-link heartbeats (20 ms)"; shift ;;
       *) echo "make_profiles.sh host: unknown argument '$1'" >&2; exit 2 ;;
     esac
@@ -213,17 +242,27 @@ if [ "${1:-}" = host ]; then
   if [ "$discovery" = client ] && ! [[ "${server%:*}" =~ $ipv4 && "${server##*:}" =~ ^[0-9]{1,5}$ ]]; then
     echo "make_profiles.sh host: --discovery-server '$server' is not IP:PORT" >&2; exit 2
   fi
+  if [ -n "$peers" ] && [ "$server_given" = 1 ]; then
+    echo "make_profiles.sh host: --peers and --discovery-server exclude each other" >&2; exit 2
+  fi
+  for peer in ${peers//,/ }; do
+    if ! [[ "$peer" =~ $ipv4 ]]; then echo "make_profiles.sh host: --peers: '$peer' is not an IPv4 address" >&2; exit 2; fi
+  done
   udp_id=skyshield_udp
   what="a host of a deployment across machines: UDP on ${interface} only, data-sharing off, "
-  [ "$discovery" = client ] && what+="discovery through the server ${server}" || what+="multicast discovery on ${interface}"
+  case "$discovery" in
+    client) what+="discovery through the server ${server}" ;;
+    unicast) what+="unicast discovery with the peers ${peers} (participant ids 0-$((peer_ids - 1)))" ;;
+    *) what+="multicast discovery on ${interface}" ;;
+  esac
   write /dev/stdout udp "$discovery" OFF "${what}${lossy}"
   exit 0
 fi
 
 cd "$(dirname "$0")"
 
-write default.xml builtin simple AUTOMATIC "one machine: shared memory and UDP on loopback, data-sharing automatic, multicast discovery on loopback"
-write udp_only.xml udp simple OFF "one machine: UDP on loopback only, data-sharing off, multicast discovery on loopback"
+write default.xml builtin unicast AUTOMATIC "one machine: shared memory and UDP on loopback, data-sharing automatic, unicast discovery on loopback (participant ids 0-$((peer_ids - 1)))"
+write udp_only.xml udp unicast OFF "one machine: UDP on loopback only, data-sharing off, unicast discovery on loopback (participant ids 0-$((peer_ids - 1)))"
 write discovery_client.xml builtin client AUTOMATIC "one machine: discovery-server client (server 127.0.0.1:11811), shared memory and UDP on loopback"
 # docker-compose's bridge network (deploy/docker-compose.bridge.yml): each container's only card is that network,
 # so no allow-list; UDP only, discovery through the server container at 172.28.0.2.

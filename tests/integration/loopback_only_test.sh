@@ -3,7 +3,8 @@
 # with an address and a default route) besides loopback, this test flies the small canyon through the five
 # services (`skyshield up`, lockstep) with the default QoS profile and checks that the card's transmit
 # counter did not move. Then, so that the test can fail, it runs a participant (`skyshield top`) with the same
-# profile minus the loopback allow-list, which must send discovery traffic through the card.
+# profile minus the loopback allow-list and the unicast discovery on loopback (so Fast DDS's default multicast
+# discovery on every interface), which must send discovery traffic through the card.
 # Needs root and iproute2; otherwise exits 77 (ctest: skipped).
 # Usage: loopback_only_test.sh SKYSHIELD_EXECUTABLE SOURCE_DIR
 set -euo pipefail
@@ -50,8 +51,8 @@ if [ "$after" -ne "$before" ]; then
   exit 1
 fi
 
-# The control: the same profile without the allow-list announces itself on the card.
-sed '/<interfaceWhiteList>/d' "$source_dir/deploy/qos/default.xml" > "$work/no_allow_list.xml"
+# The control: the same profile without the allow-list and the loopback discovery locators announces itself on the card.
+sed -e '/<interfaceWhiteList>/d' -e '/<builtin>/,/<\/builtin>/d' "$source_dir/deploy/qos/default.xml" > "$work/no_allow_list.xml"
 before=$(tx)
 ip netns exec "$ns" "$skyshield" top --domain 7 --qos "$work/no_allow_list.xml" --duration-s 3 --plain > /dev/null
 after=$(tx)

@@ -3,8 +3,9 @@
 # bridge (in a fourth namespace, on a subnet of the test's own): the gateway with the recorder, the safety
 # verifier, and the mission, predictor and policy. Each runs its part with `--services` and a host profile of
 # `deploy/qos/make_profiles.sh host --interface IP` (UDP only on its own address: no shared memory, no
-# data-sharing). Two variants: multicast discovery across the bridge, and discovery through a Fast DDS discovery
-# server on the gateway's host (`fastdds discovery`, profiles with --discovery-server). Each lockstep flight of
+# data-sharing). Three variants: multicast discovery across the bridge, unicast discovery with the other hosts as
+# peers (profiles with --peers) and DDS Security, and discovery through a Fast DDS discovery server on the
+# gateway's host (`fastdds discovery`, profiles with --discovery-server). Each lockstep flight of
 # the small canyon must give the same summary as the same flight on one host, and the verifier's host must have
 # carried the traffic. Then in real time (50 Hz of wall clock, multicast discovery): the verifier's link cut for
 # 2 s mid-flight (`ip link set eth0 down`) must give fail-safe steps, no collision, and shielded flight again
@@ -12,12 +13,13 @@
 # (`tc netem`) is flown too where the kernel has netem; this machine's has not (the test says so), so there the
 # loss alone is flown (nftables: 5 % of the verifier host's UDP packets dropped each way): no collision, fail-safe
 # steps reported.
-# The lockstep three-host flight with multicast discovery runs with DDS Security (`skyshield pki init` at the start,
+# The lockstep three-host flight with unicast discovery runs with DDS Security (`skyshield pki init` at the start,
 # `--security` on every process), the one-host reference flight without, so the equal summaries also show that
-# security changes no decision. About one secure flight in nine here has a pair of participants whose handshake
-# never completes (Fast DDS 2.9.1, cause open; README "Security"): a secure flight whose summary differs is flown
-# once more, with a note. The discovery-server variant cannot be secured on 2.9.1, and the real-time flights
-# (partition, loss, landing) run without security, so that their fail-safe counts measure the network alone.
+# security changes no decision; every participant must have authenticated all five others (the services' logs).
+# Security goes with unicast discovery: with multicast discovery too, Fast DDS 2.9.1 can leave a pair of
+# participants that never authenticates (README "Security"). The discovery-server variant cannot be secured on
+# 2.9.1, and the real-time flights (partition, loss, landing) run without security, so that their fail-safe
+# counts measure the network alone.
 # Needs root and iproute2; otherwise exits 77 (ctest: skipped).
 # Usage: multi_host_test.sh SKYSHIELD_EXECUTABLE SOURCE_DIR
 set -euo pipefail
@@ -79,11 +81,20 @@ in_ns gw "$skyshield" fly --stack dds --scenario "$scenario" --domain 9 --qos ud
   > "$work/single.json" || { echo "FAIL: the one-host flight failed:"; cat "$work/single.json"; exit 1; }
 
 
+# The other hosts' addresses, comma-separated (make_profiles.sh host --peers).
+others_of() {
+  local h="$1" o list=""
+  for o in "${hosts[@]}"; do [ "$o" = "$h" ] || list+="${list:+,}${addr[$o]}"; done
+  echo "$list"
+}
 # One three-host flight with the profiles given by make_profiles.sh's extra arguments ($2 ...); $1 names it.
+# The extra argument --peers-are-the-others stands for --peers with each host's two others.
 fly_three_hosts() {
   local name="$1"; shift
   for h in "${hosts[@]}"; do
-    bash "$source_dir/deploy/qos/make_profiles.sh" host --interface "${addr[$h]}" "$@" > "$work/$name-$h.xml"
+    local args=("$@")
+    [ "${args[0]:-}" = --peers-are-the-others ] && args=(--peers "$(others_of "$h")" "${args[@]:1}")
+    bash "$source_dir/deploy/qos/make_profiles.sh" host --interface "${addr[$h]}" "${args[@]}" > "$work/$name-$h.xml"
   done
   local verifier_tx_before verifier_tx_after started finished
   verifier_tx_before=$(tx verifier)
@@ -109,14 +120,17 @@ fly_three_hosts() {
   for h in verifier rest; do
     grep -q '"result":"interrupted"' "$work/$name-$h.json" || { echo "FAIL ($name): the $h host's stack: $(cat "$work/$name-$h.json")"; exit 1; }
   done
-  if ! compare "$work/single.json" "$work/$name.json" "$name"; then
-    if [ ${#sec[@]} -gt 0 ] && [ -z "${flown_again[$name]:-}" ]; then
-      flown_again[$name]=1
-      echo "note ($name): a secure flight's summary differs; flown once more (the handshake that sometimes never completes, README \"Security\")"
-      fly_three_hosts "$name" "$@"
-      return
-    fi
-    exit 1
+  compare "$work/single.json" "$work/$name.json" "$name" || exit 1
+  if [ ${#sec[@]} -gt 0 ]; then
+    # Six participants (five services and the recorder): each must have authenticated the five others.
+    local log count
+    for log in "$work/$name-gw"/*.log "$work/$name-verifier"/*.log "$work/$name-rest"/*.log; do
+      count=$(grep -c "DDS peer authenticated" "$log" || true)
+      if [ "$count" -lt 5 ]; then
+        echo "FAIL ($name): $(basename "$log" .log) authenticated $count of its 5 peers:"; grep "DDS peer" "$log"; exit 1
+      fi
+    done
+    echo "$name: every participant authenticated its 5 peers"
   fi
   echo "$name: the verifier's host sent $((verifier_tx_after - verifier_tx_before)) packets through its card; flight $(python3 -c "print(round($finished - $started, 1))") s"
   if [ $((verifier_tx_after - verifier_tx_before)) -lt 1000 ]; then
@@ -145,7 +159,8 @@ PY
 }
 
 unset ROS_DISCOVERY_SERVER
-declare -A flown_again
+fly_three_hosts secure_unicast --peers-are-the-others
+sec=()
 fly_three_hosts multicast
 # The discovery server on the gateway's host (server id 0: the prefix make_profiles.sh's clients expect).
 if ! command -v fast-discovery-server >/dev/null; then

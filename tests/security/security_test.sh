@@ -85,26 +85,26 @@ if diff:
     sys.exit(1)
 PY
 }
-# A secure flight in which one pair of participants never authenticated: the gateway's readiness wait ran out
-# (Fast DDS 2.9.1, about one secure flight in nine here, more with the attacker in the domain; README "Security"). Such a flight tests nothing of the
-# attack, so the case is flown once more, and the note says so.
-stalled() {
-  if grep -q "not every service reported ready within" "$work/$1/drone_gateway.log"; then
-    echo "note ($1): a participant pair never authenticated (the readiness wait ran out): flying the case once more"
-    rm -rf "${work:?}/$1"
-    return 0
-  fi
-  return 1
+# Every participant of a secure flight (five services and the recorder) authenticated its five peers, or the test
+# fails naming the one that did not (the services' "DDS peer" log lines). With multicast discovery beside unicast,
+# Fast DDS 2.9.1 left one pair unauthenticated in about one secure flight in five with the attacker in the domain;
+# the loopback profiles discover by unicast only for that (README "Security").
+all_authenticated() {
+  local log count
+  for log in "$work/$1"/*.log; do
+    count=$(grep -c "DDS peer authenticated" "$log" || true)
+    if [ "$count" -lt 5 ]; then
+      echo "FAIL ($1): $(basename "$log" .log) authenticated $count of its 5 peers:"; grep "DDS peer" "$log"; exit 1
+    fi
+  done
 }
 attacker_field() { python3 -c "import json,sys; print(json.load(open(sys.argv[1]))[sys.argv[2]])" "$work/$1-attacker.json" "$2"; }
 
 lease_domain
 fly clean
-for attempt in 1 2; do
-  lease_domain
-  fly secure --security "$work/pki"
-  stalled secure || break
-done
+lease_domain
+fly secure --security "$work/pki"
+all_authenticated secure
 same_decisions clean secure
 
 # Without security the forger steers the drone.
@@ -127,12 +127,13 @@ if [ "$(attacker_field attack forged_applied)" -lt 1 ]; then
 fi
 
 # With security, an attacker without credentials takes no part.
-for attempt in 1 2; do
-  lease_domain
-  start_attacker outsider
-  fly outsider --security "$work/pki"
-  stop_attacker outsider
-  stalled outsider || break
+lease_domain
+start_attacker outsider
+fly outsider --security "$work/pki"
+stop_attacker outsider
+all_authenticated outsider
+for log in "$work/outsider"/*.log; do
+  grep -q "DDS peer refused" "$log" || { echo "FAIL (outsider): $(basename "$log" .log) logged no refusal of the attacker"; exit 1; }
 done
 same_decisions clean outsider
 if [ "$(attacker_field outsider states_seen)" -ne 0 ] || [ "$(attacker_field outsider forged_applied)" -ne 0 ]; then
@@ -140,13 +141,11 @@ if [ "$(attacker_field outsider states_seen)" -ne 0 ] || [ "$(attacker_field out
 fi
 
 # An attacker with the policy's credentials is authenticated but may not write `command`.
-for attempt in 1 2; do
-  lease_domain
-  start_attacker insider --security "$work/pki" --identity policy
-  fly insider --security "$work/pki"
-  stop_attacker insider
-  stalled insider || break
-done
+lease_domain
+start_attacker insider --security "$work/pki" --identity policy
+fly insider --security "$work/pki"
+stop_attacker insider
+all_authenticated insider
 same_decisions clean insider
 if [ "$(attacker_field insider command_writer)" != denied ]; then
   echo "FAIL (insider): the policy's identity got a DataWriter for command"; exit 1
