@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Another vendor reads the topics: during a lockstep flight of the small canyon through the five Fast DDS services
 # (default QoS profile), a Cyclone DDS subscriber (cyclone_reader) reads `state` and `command` of the drone. It
-# must receive both, with advancing sequence numbers and finite values. Cyclone is bound to loopback too.
+# must receive both, with advancing sequence numbers and finite values. Cyclone is bound to loopback too, and
+# discovers by unicast as the shipped profiles do (README "Monitoring and other DDS vendors"): a participant index
+# of its own (so its discovery port is where Fast DDS's announcements go) and 127.0.0.1 as its peer.
 # Usage: cyclone_interop_test.sh SKYSHIELD CYCLONE_READER SOURCE_DIR DOMAIN
 set -euo pipefail
 skyshield="$1"
@@ -19,7 +21,11 @@ cat > "$work/cyclonedds.xml" <<XML
 <CycloneDDS><Domain id="any"><General>
   <Interfaces><NetworkInterface address="127.0.0.1" multicast="true"/></Interfaces>
   <AllowMulticast>true</AllowMulticast>
-</General></Domain></CycloneDDS>
+</General><Discovery>
+  <ParticipantIndex>auto</ParticipantIndex>
+  <MaxAutoParticipantIndex>31</MaxAutoParticipantIndex>
+  <Peers><Peer address="127.0.0.1"/></Peers>
+</Discovery></Domain></CycloneDDS>
 XML
 CYCLONEDDS_URI="file://$work/cyclonedds.xml" "$reader" "$domain" cf1 240 > "$work/reader.json" &
 reader_pid=$!
