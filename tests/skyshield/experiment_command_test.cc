@@ -227,7 +227,12 @@ TEST_F(ExperimentCommandTest, ADomainWhereAnotherStackFliesIsRefused) {
   EXPECT_EQ(code, 2) << Slurp(out + ".log");
   EXPECT_NE(Slurp(out + ".log").find("another stack"), std::string::npos) << Slurp(out + ".log");
   EXPECT_FALSE(fs::exists(fs::path(out) / "manifest.json"));
-  std::system(("kill $(cat " + (root_ / "up.pid").string() + ") 2>/dev/null; sleep 1").c_str());
+  // SIGTERM: the gateway lands first (up to 30 s of simulated descent). Wait for the whole stack to be gone, so
+  // that it is off the domain before the lease is released for the next test.
+  std::system(("pid=$(cat " + (root_ / "up.pid").string() +
+               "); kill $pid 2>/dev/null; for i in $(seq 600); do case \"$(ps -o stat= -p $pid)\" in ''|Z*) break;; esac; "
+               "sleep 0.1; done")
+                  .c_str());
 }
 
 TEST_F(ExperimentCommandTest, BadInputIsExitTwoWithAClearMessage) {
