@@ -38,6 +38,15 @@ if(SKYSHIELD_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Sanitizers (deploy/test.sh --sanitize): everything compiled with AddressSanitizer and UndefinedBehaviorSanitizer,
+# in a build directory of its own (build-sanitize/), to run the unit tests under them. UBSan stops at its first
+# report, as ASan does, so that a report fails the test.
+option(SKYSHIELD_SANITIZE "Build everything with ASan and UBSan (deploy/test.sh --sanitize)" OFF)
+if(SKYSHIELD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # --- Dependencies: every one a Debian 12 package installed by deploy/setup.sh -------------
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Protobuf REQUIRED)
