@@ -48,14 +48,17 @@ loop::HealthReport SafetyVerifierNode::HealthReport() const {
                              bounds_reader_.malformed() + world_reader_.malformed();
   report.status = core_.has_world() ? loop::HealthStatus::kOk : loop::HealthStatus::kDegraded;
   report.processed = c.commands;
-  report.rejected_samples = core_.rejections().total() + malformed + state_reader_.refused();
+  report.rejected_samples = core_.rejections().total() + malformed + state_reader_.refused() + proposal_reader_.refused() +
+                            bounds_reader_.refused() + world_reader_.refused();
   report.timeouts = c.timeouts;
   report.latency_us_p50 = core_.verify_time_us().Percentile(50);
   report.latency_us_p99 = core_.verify_time_us().Percentile(99);
   report.detail = "safe=" + std::to_string(c.safe) + " replaced=" + std::to_string(c.replaced) +
                   " no_proposal=" + std::to_string(c.missing_proposals) + " worst_case=" + std::to_string(c.worst_case_fallbacks) +
                   " bounds_clipped=" + std::to_string(c.bounds_clipped) + " backup_unproven=" + std::to_string(c.backup_unproven) +
-                  " goals_refused=" + std::to_string(c.goals_refused) + " foreign_states=" + std::to_string(state_reader_.refused()) + " malformed=" + std::to_string(malformed) + (core_.rejections().total() ? " rejected: " + core_.rejections().Summary() : "");
+                  " goals_refused=" + std::to_string(c.goals_refused) + " foreign_states=" + std::to_string(state_reader_.refused()) +
+                  " foreign_proposals=" + std::to_string(proposal_reader_.refused()) + " foreign_bounds=" + std::to_string(bounds_reader_.refused()) +
+                  " foreign_worlds=" + std::to_string(world_reader_.refused()) + " malformed=" + std::to_string(malformed) + (core_.rejections().total() ? " rejected: " + core_.rejections().Summary() : "");
   return report;
 }
 

@@ -11,6 +11,9 @@ namespace skyshield::safety_verifier {
 /// Wires DDS samples to SafetyVerifierCore on a dds::ServiceNode: every sample goes to the core, then the core
 /// is asked for a command; the loop also wakes at the core's deadline (the wait for proposal(k) and bounds(k)).
 /// Publishes `command` and, every second, `health`. Only this service writes `command`.
+/// `state`, `action_proposal`, `disturbance_bounds` and `world` each have one writer in the loop (the gateway, the
+/// policy, the predictor, the mission): their readers keep to the first writer heard until it is silent for 1 s
+/// (dds::OneWriterReader), and count what other writers send (health `foreign_*`).
 class SafetyVerifierNode {
  public:
   /// @throws std::runtime_error if DDS entities cannot be created; std::invalid_argument for a bad config.
@@ -27,10 +30,10 @@ class SafetyVerifierNode {
   dds::ServiceNode node_;  // first: the endpoints below use its participant
   SafetyVerifierCore core_;
   dds::TypedWriter<msg::CommandPubSubType> command_writer_;
-  dds::PostingReader<msg::WorldPubSubType> world_reader_;
+  dds::OneWriterReader<msg::WorldPubSubType> world_reader_;
   dds::SourcedPostingReader<msg::GoalPubSubType> goal_reader_;
-  dds::PostingReader<msg::ActionProposalPubSubType> proposal_reader_;
-  dds::PostingReader<msg::DisturbanceBoundsPubSubType> bounds_reader_;
+  dds::OneWriterReader<msg::ActionProposalPubSubType> proposal_reader_;
+  dds::OneWriterReader<msg::DisturbanceBoundsPubSubType> bounds_reader_;
   dds::OneWriterReader<msg::StatePubSubType> state_reader_;
 };
 

@@ -159,6 +159,13 @@ TEST(HostileParticipant, WellFormedHostileSamplesNeitherStopNorSteerTheFlight) {
     ASSERT_NE(at, std::string::npos) << service << ": " << detail;
     EXPECT_GE(std::stoul(detail.substr(at + 15)), 100u) << service << ": the rogue's states were not refused as another writer's";
   }
+  {
+    // The predictor writes the bounds: the rogue's 50 zero-width ones are another writer's, refused at the verifier.
+    const std::string& detail = health.at("safety_verifier").detail;
+    const size_t at = detail.find("foreign_bounds=");
+    ASSERT_NE(at, std::string::npos) << detail;
+    EXPECT_GE(std::stoul(detail.substr(at + 15)), 50u) << "the rogue's bounds were not refused as another writer's: " << detail;
+  }
   for (const auto& truth : observer.Snapshot(observer.truth_samples)) ASSERT_FALSE(truth.collided);
   stack.Stop();
 }
