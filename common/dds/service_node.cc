@@ -32,6 +32,13 @@ void ServiceNode::PublishHealth() {
     if (!report.detail.empty()) report.detail += "; ";
     report.detail += "handler failures " + std::to_string(failures) + ", dropped samples " + std::to_string(dropped);
   }
+  // What the participant knows of its peers (PeerLog): a pair that never authenticated shows here and in `top`.
+  const PeerLog& peers = participant_.peer_log();
+  if (!report.detail.empty()) report.detail += "; ";
+  report.detail += "DDS peers " + std::to_string(peers.peers());
+  if (peers.authenticated() > 0 || peers.refused() > 0) {
+    report.detail += " (authenticated " + std::to_string(peers.authenticated()) + ", refused " + std::to_string(peers.refused()) + ")";
+  }
   health_.Publish(report);
 }
 

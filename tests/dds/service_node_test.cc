@@ -167,13 +167,20 @@ TEST(ServiceNodeTest, AnnouncesReadinessOnHealthOnceItsEndpointsMatched) {
   std::thread runner([&fake] { fake.Run(); });
   const auto deadline = Clock::now() + 10s;
   bool ready = false;
+  std::string detail;
   while (!ready && Clock::now() < deadline) {
     for (const loop::HealthReport& r : peer.health()) {
-      ready = ready || (r.service == "fake" && r.drone_id == "cf1" && r.status == loop::HealthStatus::kOk);
+      if (!ready && r.service == "fake" && r.drone_id == "cf1" && r.status == loop::HealthStatus::kOk) {
+        ready = true;
+        detail = r.detail;
+      }
     }
     std::this_thread::sleep_for(10ms);
   }
   EXPECT_TRUE(ready);
+  // Its one peer (the test's participant), as the participant's discovery counted it; no security here.
+  EXPECT_NE(detail.find("DDS peers 1"), std::string::npos) << detail;
+  EXPECT_EQ(detail.find("authenticated"), std::string::npos) << detail;
   EXPECT_TRUE(fake.node().health().ready());
   EXPECT_GE(fake.reader().matched_writers(), 1);
   fake.node().Stop();
