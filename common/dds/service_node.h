@@ -12,6 +12,7 @@
 #include "dds/codec.h"
 #include "dds/health_publisher.h"
 #include "dds/participant.h"
+#include "dds/test_faults.h"
 #include "dds/typed_endpoints.h"
 #include "loop/loop_messages.h"
 #include "loop/loop_validation.h"
@@ -82,7 +83,8 @@ ServiceNode::MatchCheck Matched(const TypedReader<PubSubType>& reader) {
 }
 
 /// A reader that decodes each sample on the DDS thread (dds::Decode; not validated: the core checks it) and
-/// hands it to `handler` on the node's loop, in arrival order.
+/// hands it to `handler` on the node's loop, in arrival order (after DelaySampleForTest: the chaos test's delay,
+/// off unless set).
 template <typename PubSubType>
 class PostingReader : public TypedReader<PubSubType> {
  public:
@@ -99,6 +101,7 @@ class PostingReader : public TypedReader<PubSubType> {
   // The handler is shared, not a member: the base's listener may fire before a member would be constructed.
   static typename TypedReader<PubSubType>::Callback Forward(util::EventLoop& loop, std::shared_ptr<const Handler> handler) {
     return [&loop, handler = std::move(handler)](Message&& message) {
+      DelaySampleForTest();  // test-only, off unless SKYSHIELD_TEST_FAULT_DELAY_MS is set (dds/test_faults.h)
       loop.Post([handler, sample = Decode(message)] { (*handler)(sample); });
     };
   }
@@ -120,6 +123,7 @@ class SourcedPostingReader : public TypedReader<PubSubType> {
  private:
   static typename TypedReader<PubSubType>::SourcedCallback Forward(util::EventLoop& loop, std::shared_ptr<const Handler> handler) {
     return [&loop, handler = std::move(handler)](Message&& message, const WriterGuid& writer) {
+      DelaySampleForTest();  // test-only, as PostingReader's
       loop.Post([handler, sample = Decode(message), writer] { (*handler)(sample, writer); });
     };
   }

@@ -12,6 +12,7 @@
 #include <spdlog/spdlog.h>
 
 #include "dds/qos_profiles.h"
+#include "dds/test_faults.h"
 #include "security/identity_files_check.h"
 #include "util/input_error.h"
 #include "util/run_main.h"
@@ -106,6 +107,7 @@ int RunServiceMain(const std::string& service, CLI::App& app, ServiceOptions& op
   }
   return util::RunMain(service, [&] {
     ConfigureLogging(service, options);
+    ConfigureTestFaultsFromEnvironment();  // test-only (README "Chaos test"); bad value: exit 2
     if (options.rt_priority > 0) {
       // Before any DDS thread exists, so that every thread of the service inherits the policy.
       sched_param param{};

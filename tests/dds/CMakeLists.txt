@@ -1,6 +1,7 @@
-# common/dds. Unit: the malformed-payload count of CountingPubSubType, the IDL's bounds at the encoder (no network).
+# common/dds. Unit: the malformed-payload count of CountingPubSubType, the IDL's bounds at the encoder, the chaos
+# test's fault hook (no network).
 skyshield_add_test(dds_test
-  SOURCES codec_bounds_test.cc counting_pub_sub_type_test.cc
+  SOURCES codec_bounds_test.cc counting_pub_sub_type_test.cc test_faults_test.cc
   DEPS skyshield::dds)
 
 # The service skeleton on a real DDS domain of its own (loopback, a DomainLease).

@@ -3,6 +3,7 @@
 // stderr (the file and line:column for a syntax error, never the parser's raw text alone); --version is exit 0
 // with the project's version.
 #include <chrono>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -98,6 +99,20 @@ TEST(ServiceExitCodes, UnknownOptionIsExitTwo) {
     const Outcome outcome = RunService(service, {"--no-such-option"});
     EXPECT_EQ(outcome.status, 2) << service << ":\n" << outcome.output;
   }
+}
+
+// The chaos test's fault hook (dds/test_faults.h): a bad SKYSHIELD_TEST_FAULT_DELAY_MS stops every service at
+// start-up, before it joins a domain.
+TEST(ServiceExitCodes, BadTestFaultDelayIsExitTwoNamingTheVariable) {
+  const std::string scenario = std::string(SKYSHIELD_SOURCE_DIR) + "/deploy/scenarios/canyon_small.textproto";
+  ASSERT_EQ(setenv("SKYSHIELD_TEST_FAULT_DELAY_MS", "5ms", 1), 0);  // inherited by the services started below
+  for (const std::string& service : kServices) {
+    const Outcome outcome = RunService(service, {"--scenario", scenario});
+    EXPECT_EQ(outcome.status, 2) << service << ":\n" << outcome.output;
+    EXPECT_NE(outcome.output.find(service + ": field 'SKYSHIELD_TEST_FAULT_DELAY_MS'"), std::string::npos)
+        << service << ":\n" << outcome.output;
+  }
+  unsetenv("SKYSHIELD_TEST_FAULT_DELAY_MS");
 }
 
 TEST(ServiceExitCodes, VersionIsExitZeroWithTheProjectsVersion) {
