@@ -5,6 +5,9 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <string>
+#include <variant>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -26,6 +29,28 @@ using metrics::ComputeFlightMetrics;
 using metrics::FlightMetrics;
 using metrics::LoadedRecording;
 using report::FlightMetricsToJson;
+
+namespace {
+
+// How the gateway says the flight ended: the "finished=<reason>" of its last health report in the recording
+// (what the recorder's stop rule reads), e.g. "plan_complete", "landed after stop requested", "landed after 100
+// fail-safe steps"; "unreported" when none was recorded (a gateway that died without its last report).
+std::string GatewayEnd(const std::vector<TimedSample>& samples, const std::string& drone_id) {
+  std::string end = "unreported";
+  for (const TimedSample& timed : samples) {
+    const auto* health = std::get_if<loop::HealthSample>(&timed.sample);
+    if (health == nullptr || health->report.service != "drone_gateway" || health->report.drone_id != drone_id) continue;
+    const std::string& detail = health->report.detail;
+    const auto at = detail.find("finished=");
+    if (at == std::string::npos) continue;
+    end = detail.substr(at + std::string("finished=").size());
+    const auto rejected = end.find(" rejected: ");  // what follows the reason in the detail line
+    if (rejected != std::string::npos) end.resize(rejected);
+  }
+  return end;
+}
+
+}  // namespace
 
 int RunFlyThroughServices(const FlyCommandOptions& options, std::ostream& out, std::ostream& err) {
   config::Scenario scenario;
@@ -96,8 +121,12 @@ int RunFlyThroughServices(const FlyCommandOptions& options, std::ostream& out, s
   // The gateway ends the flight; the recorder may stop first (it saw the gateway's last state).
   bool gateway_finished = false;
   bool services_ok = true;
+  int gateway_exit_status = -1;  // still running at the timeout (then stopped below)
   for (const auto& exit : exits) {
-    gateway_finished = gateway_finished || exit.name == "drone_gateway";
+    if (exit.name == "drone_gateway") {
+      gateway_finished = true;
+      gateway_exit_status = exit.status;
+    }
     services_ok = services_ok && exit.status == 0;
   }
   services_ok = services_ok && gateway_finished;
@@ -119,6 +148,9 @@ int RunFlyThroughServices(const FlyCommandOptions& options, std::ostream& out, s
   summary["timing"] = options.real_time ? "real_time" : "lockstep";
   summary["seed"] = options.seed ? *options.seed : scenario.seeds.simulation;
   summary["services_ok"] = services_ok;
+  const std::string gateway_end = GatewayEnd(samples, stack_options.drone_id);
+  summary["gateway_end"] = gateway_end;
+  summary["gateway_exit_status"] = gateway_exit_status;
   // Wall time from the services' start to the gateway's exit (includes discovery, about a second).
   summary["wall_time_s"] = wall_s;
   summary["steps_per_s"] = wall_s > 0.0 ? static_cast<double>(metrics.steps) / wall_s : 0.0;
@@ -127,6 +159,11 @@ int RunFlyThroughServices(const FlyCommandOptions& options, std::ostream& out, s
   summary["undecodable_samples"] = loaded.undecodable;
   summary["log_dir"] = stack.log_dir();
   out << summary.dump() << '\n';
+  // A flight the gateway ended before its plan (a stop request, its fail-safe landing, a crash) says so.
+  if (gateway_end != "plan_complete") {
+    err << "skyshield fly: the gateway ended the flight before its plan: " << gateway_end << " (after " << metrics.steps
+        << " steps; exit status " << gateway_exit_status << ", log in " << stack.log_dir() << ")\n";
+  }
   return metrics.completed && services_ok ? kExitOk : kExitFailure;
 }
 
