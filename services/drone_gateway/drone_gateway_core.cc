@@ -96,6 +96,7 @@ void DroneGatewayCore::OnGoal(const loop::GoalSample& goal, const WriterId& writ
   // refused while it is alive; one silent for goal_writer_silence_steps is taken to be gone (a restart).
   if (!goal_writer_.Offer(writer, step_)) {
     rejections_.Count("goal", "goal from another writer than the mission's");
+    if (goal.seq == step_ + 1) next_goal_from_other_writer_ = true;  // pacing only (OnGoal)
     return;
   }
   latest_goal_seq_ = std::max(latest_goal_seq_.value_or(0), goal.seq);
@@ -139,7 +140,8 @@ dynamics::Input DroneGatewayCore::LandingInput(const loop::StateSample& now_stat
 bool DroneGatewayCore::ReadyToAdvance(Clock::time_point now) const {
   if (config_.mode == TimingMode::kRealTime) return published_ && next_tick_ && now >= *next_tick_;
   if (landing_) return published_;  // lockstep: a landing waits for no one
-  const bool goal_ready = !config_.lockstep_wait_for_goal || (latest_goal_seq_ && *latest_goal_seq_ >= step_ + 1);
+  const bool goal_ready = !config_.lockstep_wait_for_goal || (latest_goal_seq_ && *latest_goal_seq_ >= step_ + 1) ||
+                          next_goal_from_other_writer_;
   if (command_ && goal_ready) return true;
   return published_ && now - published_at_ >= config_.lockstep_command_timeout;
 }
@@ -193,6 +195,7 @@ void DroneGatewayCore::Advance(Clock::time_point now) {
   }
   last_applied_ = backend_->Apply(u);
   command_.reset();
+  next_goal_from_other_writer_ = false;
   published_ = false;
   ++step_;
   ++counters_.steps;

@@ -91,7 +91,10 @@ class DroneGatewayCore {
   void MarkPublished(Clock::time_point now);
   void OnCommand(const loop::CommandSample& command, Clock::time_point now);
   /// A goal from `writer`: only the mission's (the first writer heard, DroneGatewayConfig::
-  /// goal_writer_silence_steps) paces the flight or ends it with plan_complete.
+  /// goal_writer_silence_steps) sets the goal in force or ends the flight with plan_complete. Lockstep pacing
+  /// takes goal(k+1) of another writer too: while the mission we follow is silent (dead, and a restarted one
+  /// answers), waiting for it would fly each of the goal_writer_silence_steps steps of the takeover at the
+  /// command timeout (50 × 2 s); a forger gains nothing by it but not waiting for the mission's goal(k+1).
   void OnGoal(const loop::GoalSample& goal, const WriterId& writer = WriterId{});
   /// Lands from where the drone is (DroneGatewayConfig::landing_*): commands are no longer applied; `why` is
   /// kept for finish_reason ("landed after <why>"). Idempotent.
@@ -149,6 +152,7 @@ class DroneGatewayCore {
   loop::CommandSource last_source_ = loop::CommandSource::kNone;
   std::optional<uint64_t> plan_complete_seq_;  ///< seq of the first plan_complete goal
   std::optional<uint64_t> latest_goal_seq_;
+  bool next_goal_from_other_writer_ = false;   ///< a refused writer's goal(k+1) arrived at step k (pacing only)
   loop::SingleWriterGate goal_writer_;         ///< the mission's writer
   uint64_t failsafe_streak_ = 0;               ///< consecutive fail-safe steps
   struct Landing {

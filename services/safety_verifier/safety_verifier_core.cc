@@ -84,6 +84,9 @@ void SafetyVerifierCore::OnGoal(const loop::GoalSample& goal, const loop::Writer
   }
   if (!goal_writer_.Offer(writer, state_gate_.last().value_or(0))) {
     rejections_.Count("goal", "goal from another writer than the mission's");
+    // Pacing only (Ready): a restarted mission's goals are refused for goal_writer_silence_steps, and waiting
+    // for the dead one's would make each of those lockstep steps wait lockstep_wait.
+    other_writer_goal_seq_ = goal.seq;
     return;
   }
   if (state_gate_.last() && goal.seq > *state_gate_.last() + config_.max_forward_steps) {
@@ -171,7 +174,8 @@ bool SafetyVerifierCore::Ready(const loop::StateSample& state) const {
   // i.e. the mission has published for step k (it publishes every step).
   const bool proposal_ok = proposals_.count(state.seq) != 0 || proposal_missing_streak_ >= config_.dead_after_missing_steps;
   const bool bounds_ok = bounds_.count(state.seq) != 0 || bounds_missing_streak_ >= config_.dead_after_missing_steps;
-  const bool goal_ok = !goals_.empty() && goals_.rbegin()->first >= state.seq;
+  const bool goal_ok = (!goals_.empty() && goals_.rbegin()->first >= state.seq) ||
+                       (other_writer_goal_seq_ && (*other_writer_goal_seq_ == state.seq || *other_writer_goal_seq_ == state.seq + 1));
   return proposal_ok && bounds_ok && goal_ok && shield_ != nullptr;
 }
 

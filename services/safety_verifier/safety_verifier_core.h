@@ -159,6 +159,9 @@ class SafetyVerifierCore {
   std::map<uint64_t, loop::BoundsSample> bounds_;
   std::map<uint64_t, loop::GoalSample> goals_;
   loop::SingleWriterGate goal_writer_;
+  /// The seq of the newest goal refused for its writer: a goal for k or k+1 of another writer lets lockstep decide
+  /// step k without waiting for the mission's (pacing only; its goal is never used). See OnGoal.
+  std::optional<uint64_t> other_writer_goal_seq_;
   std::optional<dynamics::State> admitted_goal_;  ///< the last goal admitted by GoalPathIsClear
   std::vector<zonotope::ConvexPrism> obstacles_;  ///< the shield's: the scenario's walls and the world's
   Eigen::Vector3d footprint_ = Eigen::Vector3d::Zero();  ///< the shield's footprint half extents

@@ -300,6 +300,40 @@ TEST(DroneGatewayGoals, ARestartedMissionTakesOverOnceTheOldOneFellSilent) {
   EXPECT_EQ(core.rejections().count("goal"), 5u);
 }
 
+// A mission killed and restarted in lockstep: the new mission's goals are refused for goal_writer_silence_steps,
+// but its goal(k+1) still paces the step, or each of those steps waited the command timeout (50 × 2 s measured
+// in the chaos test) for goals the dead mission would never send.
+TEST(DroneGatewayGoals, ARestartedMissionsGoalsPaceTheLockstepDuringTheTakeover) {
+  DroneGatewayConfig config;
+  config.lockstep_wait_for_goal = true;
+  config.goal_writer_silence_steps = 5;
+  config.lockstep_command_timeout = 500ms;
+  DroneGatewayCore core(config, std::make_unique<LinearBackend>());
+  const Clock::time_point t0 = Clock::now();
+  core.OnGoal(Goal(1, false), kMission);
+  core.MarkPublished(t0);
+  core.OnCommand(Command(0), t0);
+  ASSERT_TRUE(core.ReadyToAdvance(t0));
+  core.Advance(t0);
+  // Step 1: the mission is dead; without any goal(2) the step waits for the command timeout.
+  core.MarkPublished(t0);
+  core.OnCommand(Command(1), t0);
+  EXPECT_FALSE(core.ReadyToAdvance(t0 + 100ms));
+  core.OnGoal(Goal(2, false), kIntruder);  // the restarted mission's answer: refused, but it paces the step
+  EXPECT_EQ(core.rejections().count("goal"), 1u);
+  EXPECT_TRUE(core.ReadyToAdvance(t0 + 100ms));
+  core.Advance(t0 + 100ms);
+  // The pacing is per step: at step 2 nothing has come yet.
+  core.MarkPublished(t0 + 100ms);
+  core.OnCommand(Command(2), t0 + 100ms);
+  EXPECT_FALSE(core.ReadyToAdvance(t0 + 200ms));
+  core.OnGoal(Goal(4, true), kIntruder);  // not goal(k+1): no pacing, and never the plan's end
+  EXPECT_FALSE(core.ReadyToAdvance(t0 + 200ms));
+  EXPECT_TRUE(core.ReadyToAdvance(t0 + 600ms));
+  core.Advance(t0 + 600ms);
+  EXPECT_NE(core.finish_reason(), "plan_complete");
+}
+
 // A dead verifier (no command for 2 s) used to leave the drone in its fail-safe hold forever.
 TEST(DroneGatewayLanding, LandsAfterTheFailsafeTimeAndDisarms) {
   DroneGatewayConfig config;

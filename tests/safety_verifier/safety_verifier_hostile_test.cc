@@ -188,6 +188,32 @@ TEST(SafetyVerifierHostile, GoalsFromASecondWriterAreRefusedWhileTheMissionLives
   EXPECT_EQ(core.rejections().count("goal"), 1u);
 }
 
+// A mission killed and restarted in lockstep: its goals are refused for goal_writer_silence_steps, but they still
+// pace the decision (pacing only: the mission's goal stays in force). Before, each of those steps waited
+// lockstep_wait for goals the dead mission would never send (50 × 1 s measured in the chaos test).
+TEST(SafetyVerifierHostile, ARestartedMissionsGoalsPaceTheLockstepButAreNotUsed) {
+  SafetyVerifierCore core(Config());
+  core.OnWorld(World(true));
+  const loop::WriterId mission{7}, restarted{8};
+  const auto t = Clock::now();
+  core.OnGoal(Goal(0), mission);
+  core.OnState(State(1), t);
+  core.OnProposal(Proposal(1, 0.0, 0.35));
+  core.OnBounds(Bounds(1, 0.0005, 0.005));
+  EXPECT_FALSE(core.Poll(t).has_value());  // waits for the goal in force at 1
+  core.OnGoal(Goal(1, 0.5, 0.0), restarted);
+  const auto command = core.Poll(t);  // at once, not after lockstep_wait
+  ASSERT_TRUE(command.has_value());
+  EXPECT_NEAR(command->u(2), 0.0, 1e-9);  // the backup holds the mission's goal
+  EXPECT_EQ(core.counters().timeouts, 0u);
+  // A refused goal far ahead paces nothing.
+  core.OnGoal(Goal(50, 0.5, 0.0), restarted);
+  core.OnState(State(2), t);
+  core.OnProposal(Proposal(2, 0.0, 0.35));
+  core.OnBounds(Bounds(2, 0.0005, 0.005));
+  EXPECT_FALSE(core.Poll(t).has_value());
+}
+
 // Before: one state with seq 2⁶³ latched the gate and every real state after it was "stale".
 TEST(SafetyVerifierHostile, AHugeSequenceNumberDoesNotLatchTheStateGate) {
   SafetyVerifierCore core(Config());
