@@ -45,9 +45,15 @@ int DroneGatewayNode::Run() {
                  state_writer_.matched_readers(), options_.wait_for_state_readers, options_.match_timeout.count());
   }
   std::this_thread::sleep_for(options_.startup_settle);
+  if (node_.stopped()) {
+    // Stopped during the start-up waits: nothing has flown, so nothing to land (and no state(0) to publish).
+    spdlog::info("drone gateway stopped before the flight began");
+    return 0;
+  }
   node_.health().MarkReady();  // flying: the gateway's health now reports its real status
   PublishState();
   flying_ = true;
+  spdlog::info("flying: state(0) published");
   node_.Run();
   // The last state and truth reach every reader (the recorder included) before the writers go away.
   const bool state_acknowledged = state_writer_.WaitForAcknowledgments(std::chrono::seconds(1));
@@ -56,15 +62,22 @@ int DroneGatewayNode::Run() {
     spdlog::warn("not every reader acknowledged the last state within 1 s");
   }
   const auto& c = core_.counters();
-  spdlog::info("drone gateway stopped after {} steps ({}): {} commands applied, {} fail-safe steps, {} rejected; loop latency p50 {:.0f} us p99 {:.0f} us",
-               c.steps, core_.finished() ? core_.finish_reason() : "stopped", c.applied_commands, c.failsafes,
+  spdlog::info("drone gateway stopped after {} steps ({}): {} commands applied, {} fail-safe steps, {} landing steps, {} rejected; "
+               "loop latency p50 {:.0f} us p99 {:.0f} us",
+               c.steps, core_.finished() ? core_.finish_reason() : "stopped", c.applied_commands, c.failsafes, c.landing_steps,
                core_.rejections().total(), core_.loop_latency_us().Percentile(50), core_.loop_latency_us().Percentile(99));
   if (!lockstep_) {
     spdlog::info("control ticks: interval p50 {:.3f} ms p99 {:.3f} ms max {:.3f} ms, lateness p99 {:.0f} us, {} late ticks",
                  core_.tick_interval_ms().Percentile(50), core_.tick_interval_ms().Percentile(99), core_.tick_interval_ms().Max(),
                  core_.tick_lateness_us().Percentile(99), c.late_ticks);
   }
-  node_.PublishHealth();
+  // The last report says how the flight ended ("finished=..."), which the recorder stops on and `skyshield fly`
+  // reports; health is best effort, so it goes out three times: one lost packet must not hide the end (measured
+  // with 3 % of UDP lost in the chaos test: the recording of one flight in a few lacked it).
+  for (int i = 0; i < 3; ++i) {
+    if (i > 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    node_.PublishHealth();
+  }
   return 0;
 }
 
