@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <variant>
 #include <vector>
@@ -46,6 +47,24 @@ std::string GatewayEnd(const std::vector<TimedSample>& samples, const std::strin
     end = detail.substr(at + std::string("finished=").size());
     const auto rejected = end.find(" rejected: ");  // what follows the reason in the detail line
     if (rejected != std::string::npos) end.resize(rejected);
+  }
+  return end;
+}
+
+// The same from the gateway's own log (its last line, "drone gateway stopped after N steps (<reason>): ..."),
+// for a recording that lacks the report: the recorder may stop at the plan's end before it arrives, and health
+// is best effort. Empty if the log has no such line.
+std::string GatewayEndFromLog(const std::string& log_path) {
+  std::ifstream log(log_path);
+  const std::string marker = "drone gateway stopped after ";
+  std::string line, end;
+  while (std::getline(log, line)) {
+    const auto at = line.find(marker);
+    if (at == std::string::npos) continue;
+    const auto open = line.find(" steps (", at);
+    const auto close = line.find("): ", open == std::string::npos ? at : open);
+    if (open == std::string::npos || close == std::string::npos) continue;
+    end = line.substr(open + 8, close - open - 8);
   }
   return end;
 }
@@ -148,7 +167,11 @@ int RunFlyThroughServices(const FlyCommandOptions& options, std::ostream& out, s
   summary["timing"] = options.real_time ? "real_time" : "lockstep";
   summary["seed"] = options.seed ? *options.seed : scenario.seeds.simulation;
   summary["services_ok"] = services_ok;
-  const std::string gateway_end = GatewayEnd(samples, stack_options.drone_id);
+  std::string gateway_end = GatewayEnd(samples, stack_options.drone_id);
+  if (gateway_end == "unreported") {
+    const std::string from_log = GatewayEndFromLog(stack.log_dir() + "/drone_gateway.log");
+    if (!from_log.empty()) gateway_end = from_log;
+  }
   summary["gateway_end"] = gateway_end;
   summary["gateway_exit_status"] = gateway_exit_status;
   // Wall time from the services' start to the gateway's exit (includes discovery, about a second).
