@@ -65,3 +65,10 @@ set_tests_properties(multi_host_integration_test PROPERTIES LABELS integration T
 # A load generator (not a test): floods every topic for tests/integration/flood_measure.sh.
 add_executable(flood_publisher flood_publisher.cc)
 target_link_libraries(flood_publisher PRIVATE skyshield::dds CLI11::CLI11)
+
+# Chaos: flights of the small canyon, lockstep and real time, with the verifier, predictor, policy and mission
+# killed (SIGKILL) and restarted at random, UDP packets dropped (nftables) and samples delayed (the services'
+# test-only SKYSHIELD_TEST_FAULT_DELAY_MS), in a network namespace of the test's own (root; skipped otherwise).
+add_test(NAME chaos_integration_test
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chaos_test.sh $<TARGET_FILE:skyshield> ${PROJECT_BINARY_DIR}/services ${PROJECT_SOURCE_DIR})
+set_tests_properties(chaos_integration_test PROPERTIES LABELS integration TIMEOUT 600 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
