@@ -3,11 +3,19 @@
 # time, while the test SIGKILLs and restarts the safety verifier, the disturbance predictor, the policy and the
 # mission at random (a seeded, printed schedule: SKYSHIELD_CHAOS_SEED=N replays it), drops a share of every UDP
 # packet and delays every sample a service receives.
-#   - Everything runs in a network namespace of the test's own; nftables drops DROP_PCT % of the UDP packets on
-#     its loopback at random (`numgen random`), which the reliable topics must repair.
+#   - Everything runs in a network namespace of the test's own; nftables drops a share of the UDP packets on its
+#     loopback at random (`numgen random`), which the reliable topics must repair: 0.2 % in lockstep (each loss
+#     costs the step a heartbeat period, 100 ms), 3 % in real time.
 #   - Delay: this kernel has no netem, so the services' test-only fault hook does it:
-#     SKYSHIELD_TEST_FAULT_DELAY_MS=DELAY_MS makes each posting reader sleep a random 0..DELAY_MS ms on the DDS
-#     thread before it hands a sample on (common/dds/test_faults.h).
+#     SKYSHIELD_TEST_FAULT_DELAY_MS=MAX makes each posting reader sleep a random 0..MAX ms on the DDS thread before
+#     it hands a sample on (common/dds/test_faults.h): 1 ms in half the lockstep flights (it costs a lockstep
+#     step about 3.7 ms), 3 ms in every real-time one.
+#   - Lockstep: the verifier's --input-wait-ms and the policy's --goal-wait-ms are 300 ms (1 s by default), so
+#     that a dead peer costs the test less wall clock.
+#   - A verifier restarted in real time is back (process, discovery) later than the gateway's 2 s of fail-safe
+#     before it lands, so a real-time flight whose verifier is killed may land on its own ("landed after 100
+#     fail-safe steps"): accepted, as the safe outcome it is; the real-time flight that flies the whole plan kills
+#     the three others only.
 #   - The gateway and the recorder run as `skyshield fly --stack dds --services drone_gateway` (its JSON summary
 #     at the end); the four other services are started here as their own executables, so that each can be killed
 #     and restarted by its pid (UDP only: after a SIGKILL, Fast DDS 2.9.1's shared-memory ports can stay deaf,
@@ -26,9 +34,10 @@
 # summaries'.
 # Needs root, iproute2 and nftables; otherwise exits 77 (ctest: skipped).
 # Usage: chaos_test.sh SKYSHIELD_EXECUTABLE SERVICES_DIR SOURCE_DIR
-# Environment: SKYSHIELD_CHAOS_SEED (default: a fresh one, printed), SKYSHIELD_CHAOS_LOCKSTEP (flights, 14),
-# SKYSHIELD_CHAOS_REAL_TIME (flights, 6, of which SKYSHIELD_CHAOS_REAL_TIME_FULL=2 fly the whole plan),
-# SKYSHIELD_CHAOS_DROP_PCT (3), SKYSHIELD_CHAOS_DELAY_MS (2), SKYSHIELD_CHAOS_KEEP=1 keeps the work directory.
+# Environment: SKYSHIELD_CHAOS_SEED (default: a fresh one, printed), SKYSHIELD_CHAOS_LOCKSTEP (flights, 13),
+# SKYSHIELD_CHAOS_REAL_TIME (flights, 7, of which SKYSHIELD_CHAOS_REAL_TIME_FULL=1 flies the whole plan),
+# SKYSHIELD_CHAOS_{LOCKSTEP,REAL_TIME}_DROP_PCT (0.2, 3), SKYSHIELD_CHAOS_{LOCKSTEP,REAL_TIME}_DELAY_MS (1, 3),
+# SKYSHIELD_CHAOS_KEEP=1 keeps the work directory.
 set -euo pipefail
 skyshield="$1"
 services_dir="$2"
@@ -51,10 +60,11 @@ real_time_delay_ms="${SKYSHIELD_CHAOS_REAL_TIME_DELAY_MS:-3}"
 victims=(safety_verifier disturbance_predictor policy mission)
 ns="skyshield-chaos-$$"
 work="$(mktemp -d)"
-pids=()  # every process this test started and may still run
+pids=()  # every process this shell started and may still run: the flights' subshells, which stop their own
 cleanup() {
   local pid
-  for pid in "${pids[@]}"; do kill -KILL "$pid" 2>/dev/null || true; done
+  # SIGTERM: a flight's subshell then SIGKILLs every process it started (its EXIT trap).
+  for pid in "${pids[@]}"; do kill -TERM "$pid" 2>/dev/null || true; done
   for pid in "${pids[@]}"; do wait "$pid" 2>/dev/null || true; done
   ip netns del "$ns" 2>/dev/null || true
   if [ "${SKYSHIELD_CHAOS_KEEP:-0}" = 1 ]; then
@@ -69,13 +79,15 @@ started_test=$(date +%s.%N)
 # A DDS domain of the test's own (like the C++ tests' DomainLease), although the namespace isolates it anyway.
 mkdir -p /tmp/skyshield-domains
 chmod 0777 /tmp/skyshield-domains 2>/dev/null || true
-domain=""
+# Two flights fly at once (lanes 0 and 1, one domain each): lockstep is bound by latency, not by the two cores.
+lane_domains=()
 for id in $(seq 100 199); do
   exec {lease_fd}>"/tmp/skyshield-domains/$id.lock"
-  if flock -n "$lease_fd"; then domain=$id; break; fi
+  if flock -n "$lease_fd"; then lane_domains+=("$id"); [ ${#lane_domains[@]} = 2 ] && break; continue; fi
   exec {lease_fd}>&-
 done
-[ -n "$domain" ] || { echo "FAIL: no free DDS domain id in 100-199"; exit 1; }
+[ ${#lane_domains[@]} = 2 ] || { echo "FAIL: no two free DDS domain ids in 100-199"; exit 1; }
+domain="${lane_domains[0]}"
 
 if ! ip netns add "$ns" 2>/dev/null; then
   echo "skipped: cannot create network namespaces here"
@@ -85,19 +97,18 @@ ip -n "$ns" link set lo up
 # Each UDP packet leaves loopback once (output); PCT % of them are dropped (in 1/10000: numgen random mod 10000).
 ip netns exec "$ns" nft add table inet skyshield_chaos
 ip netns exec "$ns" nft add chain inet skyshield_chaos output "{ type filter hook output priority 0 ; }"
-set_faults() {
-  local pct="$1" delay="$2" per_10000
+set_drop() {
+  local pct="$1" per_10000
   per_10000=$(python3 -c "print(round($pct * 100))")
   ip netns exec "$ns" nft flush chain inet skyshield_chaos output
   ip netns exec "$ns" nft add rule inet skyshield_chaos output meta l4proto udp numgen random mod 10000 '<' "$per_10000" counter drop
-  export SKYSHIELD_TEST_FAULT_DELAY_MS="$delay"
 }
 dropped_packets() { ip netns exec "$ns" nft list chain inet skyshield_chaos output | grep -o 'packets [0-9]*' | awk '{ print $2 }'; }
-echo "chaos: seed $seed (SKYSHIELD_CHAOS_SEED=$seed replays this schedule), domain $domain; $lockstep_flights lockstep flights" \
+echo "chaos: seed $seed (SKYSHIELD_CHAOS_SEED=$seed replays this schedule), domains ${lane_domains[*]}, two flights at a time; $lockstep_flights lockstep flights" \
      "($lockstep_drop_pct % of UDP packets dropped, each sample delayed 0..$lockstep_delay_ms ms), $real_time_flights real-time" \
      "($real_time_drop_pct %, 0..$real_time_delay_ms ms)"
 
-# The schedule: per flight one line "<index> <lockstep|real_time> <full|stop> <actions...>", actions
+# The schedule: per flight one line "<index> <lockstep|real_time> <full|stop> <delay: 0|1> <actions...>", actions
 # sleep:S, kill:SERVICE, start:SERVICE, term:drone_gateway, run in order from the flight's state(0).
 python3 - "$seed" "$lockstep_flights" "$real_time_flights" "$real_time_full" > "$work/schedule" <<'PY'
 import random, sys
@@ -135,8 +146,11 @@ for j in range(real_time):
         actions = kills(rng.randint(2, 3), (2.0, 3.0), (0.5, 1.5), (0.2, 0.8), (0.3, 1.5), verifier_first=True)
         actions += ["sleep:%.2f" % rng.uniform(1.0, 2.0), "term:drone_gateway"]
         flights.append((i, "real_time", "stop", actions))
+# The delay serialises on each reader's DDS thread and lockstep waits for every sample of a step: 1 ms costs a
+# lockstep step about 3.7 ms, so half the lockstep flights (at random) fly without it; every real-time one with it.
+delayed = set(rng.sample(range(lockstep), (lockstep + 1) // 2)) | set(range(lockstep, lockstep + real_time))
 for f in flights:
-    print(f[0], f[1], f[2], " ".join(f[3]))
+    print(f[0], f[1], f[2], int(f[0] in delayed), " ".join(f[3]))
 PY
 cat "$work/schedule"
 
@@ -146,8 +160,17 @@ start_service() {
   local name="$1" n
   n=$(( ${svc_instance[$name]:-0} + 1 ))
   svc_instance[$name]=$n
+  local extra=()
+  # Lockstep: the verifier's and the policy's waits for a dead peer's sample (1 s each by default, three steps
+  # before the peer is presumed dead) shortened, so that a kill costs the test less wall clock.
+  if [ "$timing" = lockstep ]; then
+    case "$name" in
+      safety_verifier) extra=(--input-wait-ms 300) ;;
+      policy) extra=(--goal-wait-ms 300) ;;
+    esac
+  fi
   ip netns exec "$ns" "$services_dir/$name/$name" --scenario "$scenario" --drone-id cf1 --domain "$domain" --qos udp_only \
-    "$timing_flag" < /dev/null > "$dir/$name.$n.log" 2>&1 &
+    "$timing_flag" "${extra[@]}" < /dev/null > "$dir/$name.$n.log" 2>&1 &
   svc_pid[$name]=$!
   pids+=($!)
 }
@@ -178,24 +201,25 @@ fail() {
   exit 1
 }
 
-total_kills=0
-total_restarts=0
-recordings=()
-mkdir -p "$work/run"
-while read -r index timing ending actions <&3; do
+# One flight of the schedule, in a subshell of its own (two run at once): fails (exit 1) with its logs printed.
+run_flight() {
+  index="$1" timing="$2" ending="$3" delayed="$4" actions="$5" domain="$6"
+  pids=()
+  trap 'for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null || true; done; wait 2>/dev/null || true' EXIT
+  trap 'exit 1' TERM
   dir="$work/flight$index"
   mkdir -p "$dir"
   if [ "$timing" = lockstep ]; then
-    timing_flag=--lockstep; rt=(); set_faults "$lockstep_drop_pct" "$lockstep_delay_ms"
+    timing_flag=--lockstep; rt=()
+    export SKYSHIELD_TEST_FAULT_DELAY_MS="$([ "$delayed" = 1 ] && echo "$lockstep_delay_ms" || echo 0)"
   else
-    timing_flag=--real-time; rt=(--real-time); set_faults "$real_time_drop_pct" "$real_time_delay_ms"
+    timing_flag=--real-time; rt=(--real-time); export SKYSHIELD_TEST_FAULT_DELAY_MS="$real_time_delay_ms"
   fi
   svc_pid=(); svc_instance=()
-  expected_exit=()   # "pid:status" of every instance
   for s in "${victims[@]}"; do start_service "$s"; done
   flight_started=$(now_s)
   ip netns exec "$ns" "$skyshield" fly --stack dds --services drone_gateway --scenario "$scenario" --domain "$domain" \
-    "${rt[@]}" --qos udp_only --log-dir "$dir/fly" --record "$work/run/flight$index.skyrec" < /dev/null > "$dir/summary.json" 2> "$dir/fly.err" &
+    "${rt[@]}" --qos udp_only --log-dir "$dir/fly" --record "$work/run-$timing/flight$index.skyrec" < /dev/null > "$dir/summary.json" 2> "$dir/fly.err" &
   fly_pid=$!
   pids+=($fly_pid)
   # The schedule counts from state(0) (after discovery and the readiness handshake).
@@ -244,7 +268,7 @@ while read -r index timing ending actions <&3; do
   wait "$fly_pid" 2>/dev/null || fly_status=$?
   forget "$fly_pid"
   flight_s=$(python3 -c "print(round($(now_s) - $flight_started, 1))")
-  log+="; $(dropped_packets) UDP packets dropped"
+  log+="; samples delayed 0..${SKYSHIELD_TEST_FAULT_DELAY_MS} ms"
   # Every service instance still running stops cleanly (exit 0) on SIGTERM.
   for s in "${victims[@]}"; do
     reap "${svc_pid[$s]}" TERM
@@ -253,10 +277,8 @@ while read -r index timing ending actions <&3; do
   if grep -lE "\] (error|critical) | (error|critical) " "$dir"/*.log "$dir"/fly/drone_gateway.log > /dev/null 2>&1; then
     fail "a service logged an error: $(grep -hE "\] (error|critical) | (error|critical) " "$dir"/*.log "$dir"/fly/drone_gateway.log | head -n 3)"
   fi
-  total_kills=$((total_kills + kills)); total_restarts=$((total_restarts + restarts))
-  recordings+=("$work/run/flight$index.skyrec")
   # The summary, the gateway's log and the recording.
-  "$skyshield" replay "$work/run/flight$index.skyrec" > "$dir/replay.json" 2> "$dir/replay.err" || true  # 1: decisions differ (expected)
+  "$skyshield" replay "$work/run-$timing/flight$index.skyrec" > "$dir/replay.json" 2> "$dir/replay.err" || true  # 1: decisions differ (expected)
   python3 - "$dir" "$timing" "$ending" "$fly_status" "$verifier_down_in_flight" "$index" "$kills" "$restarts" "$flight_s" "$log" "$terminated" <<'PY' || fail "the checks above"
 import json, math, re, sys
 d, timing, ending, fly_status, verifier_down, index, kills, restarts, flight_s, log, terminated = sys.argv[1:]
@@ -327,16 +349,53 @@ with open(d + "/line.json", "w") as f:
 for p in problems: print("  problem:", p)
 sys.exit(1 if problems else 0)
 PY
-done 3< "$work/schedule"
+}
 
-# Every recording together through `skyshield report`: the same collisions and fail-safe steps per flight.
-"$skyshield" report "$work/run" --recordings "${recordings[@]}" > "$work/report.out" 2>&1 || {
-  echo "FAIL: skyshield report could not make a run of the recordings:"; tail -n 5 "$work/report.out"; exit 1; }
+mkdir -p "$work/run-lockstep" "$work/run-real_time"
+# The schedule two flights at a time (a lockstep flight beside a lockstep one, real time beside real time: the
+# namespace's drop rule is the timing's), each pair's output in order.
+mapfile -t schedule < "$work/schedule"
+for ((i = 0; i < ${#schedule[@]}; i += 2)); do
+  lanes=()
+  read -r _ first_timing _ <<< "${schedule[$i]}"
+  set_drop "$([ "$first_timing" = lockstep ] && echo "$lockstep_drop_pct" || echo "$real_time_drop_pct")"
+  for lane in 0 1; do
+    line="${schedule[$((i + lane))]:-}"
+    [ -n "$line" ] || continue
+    read -r f_index f_timing f_ending f_delayed f_actions <<< "$line"
+    if [ "$lane" = 1 ] && [ "$f_timing" != "$first_timing" ]; then i=$((i - 1)); break; fi  # alone, next round
+    ( run_flight "$f_index" "$f_timing" "$f_ending" "$f_delayed" "$f_actions" "${lane_domains[$lane]}" ) \
+      < /dev/null > "$work/flight$f_index.out" 2>&1 &
+    lanes+=("$!:$f_index")
+    pids+=($!)
+  done
+  pair_failed=0
+  for entry in "${lanes[@]}"; do
+    wait "${entry%%:*}" || pair_failed=1
+    forget "${entry%%:*}"
+    cat "$work/flight${entry#*:}.out"
+  done
+  echo "  $(dropped_packets) UDP packets dropped during these flights"
+  [ "$pair_failed" = 0 ] || exit 1
+done
+
+# The recordings through `skyshield report` (one run per timing: a run is of one timing): the same collisions and
+# fail-safe steps per flight.
+total() { python3 -c "import glob, json; print(sum(json.load(open(p))['$1'] for p in glob.glob('$work/flight*/line.json')))"; }
+total_kills=$(total kills)
+total_restarts=$(total restarts)
+for t in lockstep real_time; do
+  recordings=("$work/run-$t"/flight*.skyrec)
+  [ -e "${recordings[0]}" ] || continue
+  "$skyshield" report "$work/run-$t" --recordings "${recordings[@]}" > "$work/report-$t.out" 2>&1 || {
+    echo "FAIL: skyshield report could not make a run of the $t recordings:"; tail -n 5 "$work/report-$t.out"; exit 1; }
+done
 python3 - "$work" "$started_test" "$lockstep_drop_pct/$real_time_drop_pct" "$lockstep_delay_ms/$real_time_delay_ms" "$seed" "$total_kills" "$total_restarts" <<'PY'
 import glob, json, os, sys, time
 work, started, drop, delay, seed, kills, restarts = sys.argv[1:]
 lines = sorted((json.load(open(p)) for p in glob.glob(work + "/flight*/line.json")), key=lambda l: l["index"])
-report = json.load(open(work + "/run/summary.json"))["flights"]
+report = [f for t in ("lockstep", "real_time") if os.path.exists(work + "/run-%s/summary.json" % t)
+          for f in json.load(open(work + "/run-%s/summary.json" % t))["flights"]]
 by_recording = {f["recording"]: f for f in report}
 problems = []
 for l in lines:
