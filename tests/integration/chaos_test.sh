@@ -201,11 +201,21 @@ fail() {
   exit 1
 }
 
+# On a flight's exit: SIGKILLs every process it started that still runs, skyshield fly's own (the gateway and the
+# recorder, by their pids) before fly itself, which would leave them behind.
+stop_own() {
+  local p c
+  for p in "${pids[@]}"; do
+    for c in $(ps -o pid= --ppid "$p" 2>/dev/null); do kill -KILL "$c" 2>/dev/null || true; done
+    kill -KILL "$p" 2>/dev/null || true
+  done
+  wait 2>/dev/null || true
+}
 # One flight of the schedule, in a subshell of its own (two run at once): fails (exit 1) with its logs printed.
 run_flight() {
   index="$1" timing="$2" ending="$3" delayed="$4" actions="$5" domain="$6"
   pids=()
-  trap 'for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null || true; done; wait 2>/dev/null || true' EXIT
+  trap stop_own EXIT
   trap 'exit 1' TERM
   dir="$work/flight$index"
   mkdir -p "$dir"
