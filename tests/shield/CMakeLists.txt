@@ -5,7 +5,10 @@ skyshield_add_test(shield_test
 skyshield_add_benchmark(shield_benchmark
   SOURCES shield_benchmark.cc
   DEPS skyshield::shield skyshield::dynamics)
-# Replaces the global operator new to count allocations per decision: its own executable.
-skyshield_add_test(shield_allocation_test
-  SOURCES reachability_shield_allocation_test.cc
-  DEPS skyshield::shield)
+# Replaces malloc, calloc and realloc to count allocations per decision: its own executable. Not in the
+# sanitizer build, whose AddressSanitizer owns those functions (and whose counts would be its own).
+if(NOT SKYSHIELD_SANITIZE)
+  skyshield_add_test(shield_allocation_test
+    SOURCES reachability_shield_allocation_test.cc
+    DEPS skyshield::shield)
+endif()
