@@ -20,7 +20,7 @@ if [ "${1:-}" = --sanitize ]; then
   "$root/deploy/setup.sh"
   cmake -S "$root" -B "$build" -DSKYSHIELD_SANITIZE=ON -DSKYSHIELD_WERROR=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
   cmake --build "$build" -j "$(nproc)"
-  # Leaks are reported and fail a test, except those of Fast DDS's process-wide singletons (deploy/sanitize/lsan.supp).
+  # Leaks are reported and fail a test, except fontconfig's cache under cairo's text (deploy/sanitize/lsan.supp).
   export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1}"
   export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
   export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$root/deploy/sanitize/lsan.supp:print_suppressions=0}"

@@ -47,6 +47,8 @@ std::string GatewayEnd(const std::vector<TimedSample>& samples, const std::strin
     end = detail.substr(at + std::string("finished=").size());
     const auto rejected = end.find(" rejected: ");  // what follows the reason in the detail line
     if (rejected != std::string::npos) end.resize(rejected);
+    const auto appended = end.find("; ");  // what every service's node appends (dds::ServiceNode::PublishHealth)
+    if (appended != std::string::npos) end.resize(appended);
   }
   return end;
 }
