@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The fuzzing command (README "Fuzzing"): configures and builds the libFuzzer targets of tests/fuzz with clang,
+# The fuzzing command (README "Fuzzing and sanitizers"): configures and builds the libFuzzer targets of tests/fuzz with clang,
 # ASan and UBSan in their own build directory, runs each for SECONDS_PER_TARGET seconds (default 60) on a copy of
 # its seed corpus (tests/fuzz/corpus/<target>, which stays as committed) with its dictionary, and prints per target the executions
 # reached and whether it crashed. A crash, a sanitizer report, a leak or a timeout keeps the input under
