@@ -26,17 +26,17 @@ void PeerLog::on_participant_discovery(eprosima::fastdds::dds::DomainParticipant
   switch (info.status) {
     case Status::DISCOVERED_PARTICIPANT:
       peers_.fetch_add(1);
-      spdlog::info("{}: DDS peer discovered: '{}' {}", owner_, name, guid);
+      spdlog::debug("{}: DDS peer discovered: '{}' {}", owner_, name, guid);
       break;
     case Status::CHANGED_QOS_PARTICIPANT:
       break;
     case Status::REMOVED_PARTICIPANT:
       peers_.fetch_sub(1);
-      spdlog::info("{}: DDS peer left: '{}' {}", owner_, name, guid);
+      spdlog::debug("{}: DDS peer left: '{}' {}", owner_, name, guid);
       break;
     case Status::DROPPED_PARTICIPANT:
       peers_.fetch_sub(1);
-      spdlog::info("{}: DDS peer dropped (lease expired): '{}' {}", owner_, name, guid);
+      spdlog::warn("{}: DDS peer dropped (lease expired): '{}' {}", owner_, name, guid);
       break;
   }
 }

@@ -9,8 +9,9 @@
 namespace skyshield::dds {
 
 /// Logs what a participant learns of its peers, so that a pair that never matched can be told from the log:
-/// remote participants discovered, authenticated (DDS Security's handshake done), refused and gone (info), and
-/// remote readers and writers discovered (debug). Counts them for health.
+/// remote participants authenticated (DDS Security's handshake done; info), refused (warn), dropped when their
+/// lease expired (warn), discovered and gone (debug), and remote readers and writers discovered (debug). Counts
+/// them for health. Debug for the routine events, so that a tool's console (`skyshield experiment`) stays quiet.
 ///
 /// Installed with StatusMask::none(): Fast DDS calls the discovery and authentication callbacks whatever the
 /// mask, while data and status callbacks stay with the entities' own listeners (DESIGN §9).
