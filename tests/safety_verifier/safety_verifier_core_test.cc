@@ -6,22 +6,14 @@
 
 #include <gtest/gtest.h>
 
+#include "verifier_test_config.h"
+
 namespace skyshield::safety_verifier {
 namespace {
 
 using namespace std::chrono_literals;
 
-SafetyVerifierConfig Config(TimingMode mode = TimingMode::kLockstep) {
-  SafetyVerifierConfig c;
-  c.drone_id = "cf1";
-  c.mode = mode;
-  c.lockstep_wait = 250ms;
-  c.shield.deviation_input_box = zonotope::Box(c.quadrotor.DeviationInputLower(), c.quadrotor.DeviationInputUpper());
-  Eigen::VectorXd r(6);
-  r << 0.002, 0.002, 0.002, 0.03, 0.03, 0.03;
-  c.worst_case = zonotope::Box(-r, r);
-  return c;
-}
+SafetyVerifierConfig Config(TimingMode mode = TimingMode::kLockstep) { return testing::TestConfig(mode); }
 
 loop::WorldSample World() {
   loop::WorldSample w;

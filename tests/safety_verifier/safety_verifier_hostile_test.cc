@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "verifier_test_config.h"
+
 namespace skyshield::safety_verifier {
 namespace {
 
@@ -15,16 +17,7 @@ using namespace std::chrono_literals;
 
 const std::vector<Eigen::Vector2d> kWallXy = {{-1.0, 2.0}, {1.0, 2.0}, {1.0, 2.2}, {-1.0, 2.2}};
 
-SafetyVerifierConfig Config() {
-  SafetyVerifierConfig c;
-  c.drone_id = "cf1";
-  c.lockstep_wait = 250ms;
-  c.shield.deviation_input_box = zonotope::Box(c.quadrotor.DeviationInputLower(), c.quadrotor.DeviationInputUpper());
-  Eigen::VectorXd r(6);
-  r << 0.002, 0.002, 0.002, 0.03, 0.03, 0.03;
-  c.worst_case = zonotope::Box(-r, r);
-  return c;
-}
+SafetyVerifierConfig Config(TimingMode mode = TimingMode::kLockstep) { return testing::TestConfig(mode); }
 
 SafetyVerifierConfig ConfigWithScenarioWall() {
   SafetyVerifierConfig c = Config();
