@@ -21,7 +21,7 @@ target_include_directories(skyshield_msgs SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_D
 target_link_libraries(skyshield_msgs PUBLIC fastcdr fastrtps)
 
 skyshield_add_library(dds
-  SOURCES codec.cc health_publisher.cc participant.cc peer_log.cc qos_profiles.cc service_node.cc service_runtime.cc test_faults.cc
+  SOURCES codec.cc health_publisher.cc health_reader.cc participant.cc peer_log.cc qos_profiles.cc service_node.cc service_runtime.cc test_faults.cc
   DEPS skyshield::msgs skyshield::loop skyshield::util skyshield::security fastrtps fastcdr CLI11::CLI11 spdlog::spdlog)
 target_compile_definitions(skyshield_dds PRIVATE SKYSHIELD_QOS_DIR="${PROJECT_SOURCE_DIR}/deploy/qos" SKYSHIELD_VERSION="${PROJECT_VERSION}")
 

@@ -1,11 +1,14 @@
 #include "dds/health_publisher.h"
 
 #include "dds/codec.h"
+#include "security/access_table.h"
 
 namespace skyshield::dds {
 
 HealthPublisher::HealthPublisher(Participant& participant, std::string service, std::string drone_id)
-    : service_(std::move(service)), drone_id_(std::move(drone_id)), writer_(participant, kHealthTopic) {}
+    : service_(std::move(service)),
+      drone_id_(std::move(drone_id)),
+      writer_(participant, kHealthTopic, "", &participant.PublisherIn(security::HealthPartition(service_))) {}
 
 void HealthPublisher::Publish(loop::HealthReport report) {
   report.service = service_;

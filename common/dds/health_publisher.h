@@ -10,7 +10,8 @@
 
 namespace skyshield::dds {
 
-/// Publishes a service's loop::HealthReport on the `health` topic (BEST_EFFORT), keyed by service and drone.
+/// Publishes a service's loop::HealthReport on the `health` topic (BEST_EFFORT), keyed by service and drone, in
+/// the service's own partition (security::HealthPartition), to which its permissions restrict it.
 class HealthPublisher {
  public:
   /// @throws std::runtime_error if the writer cannot be created.

@@ -5,6 +5,8 @@
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/dds/publisher/qos/PublisherQos.hpp>
+#include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 
 #include "dds/qos_profiles.h"
 
@@ -81,6 +83,36 @@ Participant::~Participant() {
   if (participant_ == nullptr) return;
   participant_->delete_contained_entities();
   DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+eprosima::fastdds::dds::Publisher& Participant::PublisherIn(const std::string& partition) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto& publisher = partition_publishers_[partition];
+  if (publisher == nullptr) {
+    eprosima::fastdds::dds::PublisherQos qos = eprosima::fastdds::dds::PUBLISHER_QOS_DEFAULT;
+    qos.partition().push_back(partition.c_str());
+    publisher = participant_->create_publisher(qos, nullptr, StatusMask::none());
+    if (publisher == nullptr) {
+      partition_publishers_.erase(partition);
+      throw std::runtime_error("cannot create a DDS publisher in partition '" + partition + "'");
+    }
+  }
+  return *publisher;
+}
+
+eprosima::fastdds::dds::Subscriber& Participant::SubscriberIn(const std::string& partition) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto& subscriber = partition_subscribers_[partition];
+  if (subscriber == nullptr) {
+    eprosima::fastdds::dds::SubscriberQos qos = eprosima::fastdds::dds::SUBSCRIBER_QOS_DEFAULT;
+    qos.partition().push_back(partition.c_str());
+    subscriber = participant_->create_subscriber(qos, nullptr, StatusMask::none());
+    if (subscriber == nullptr) {
+      partition_subscribers_.erase(partition);
+      throw std::runtime_error("cannot create a DDS subscriber in partition '" + partition + "'");
+    }
+  }
+  return *subscriber;
 }
 
 std::shared_ptr<std::atomic<uint64_t>> Participant::MalformedCounter(const std::string& topic) {

@@ -58,6 +58,11 @@ class Participant {
   eprosima::fastdds::dds::DomainParticipant& participant() { return *participant_; }
   eprosima::fastdds::dds::Publisher& publisher() { return *publisher_; }
   eprosima::fastdds::dds::Subscriber& subscriber() { return *subscriber_; }
+  /// A publisher / subscriber whose partition is `partition` (a name or an expression such as "a.*"), created on
+  /// first use. Partitions are a Publisher / Subscriber QoS in DDS, so endpoints in a partition need their own.
+  /// @throws std::runtime_error if Fast DDS cannot create it.
+  eprosima::fastdds::dds::Publisher& PublisherIn(const std::string& partition);
+  eprosima::fastdds::dds::Subscriber& SubscriberIn(const std::string& partition);
   int domain_id() const { return domain_id_; }
   /// What this participant learnt of its peers (discovered, authenticated, refused): also in the log.
   const PeerLog& peer_log() const { return *peer_log_; }
@@ -84,6 +89,8 @@ class Participant {
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::mutex mutex_;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+  std::map<std::string, eprosima::fastdds::dds::Publisher*> partition_publishers_;
+  std::map<std::string, eprosima::fastdds::dds::Subscriber*> partition_subscribers_;
   std::map<std::string, std::shared_ptr<std::atomic<uint64_t>>> malformed_;
 };
 

@@ -10,6 +10,13 @@ namespace {
 
 using eprosima::fastrtps::rtps::GUID_t;
 
+WriterGuid GuidBytes(const GUID_t& guid) {
+  WriterGuid bytes;
+  for (size_t i = 0; i < guid.guidPrefix.size; ++i) bytes[i] = guid.guidPrefix.value[i];
+  for (size_t i = 0; i < guid.entityId.size; ++i) bytes[guid.guidPrefix.size + i] = guid.entityId.value[i];
+  return bytes;
+}
+
 std::string GuidText(const GUID_t& guid) {
   std::ostringstream out;
   out << guid;
@@ -70,6 +77,19 @@ void PeerLog::on_subscriber_discovery(eprosima::fastdds::dds::DomainParticipant*
 void PeerLog::on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant*,
                                      eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) {
   using Status = eprosima::fastrtps::rtps::WriterDiscoveryInfo::DISCOVERY_STATUS;
+  if (info.info.topicName().to_string() == "health") {
+    const WriterGuid writer = GuidBytes(info.info.guid());
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (info.status == Status::DISCOVERED_WRITER || info.status == Status::CHANGED_QOS_WRITER) {
+      if (health_writer_partitions_.count(writer) != 0 || health_writer_partitions_.size() < kMaxHealthWriters) {
+        health_writer_partitions_[writer] = info.info.m_qos.m_partition.getNames();
+      } else {
+        untracked_health_writers_.fetch_add(1);
+      }
+    } else {
+      health_writer_partitions_.erase(writer);
+    }
+  }
   if (info.status == Status::DISCOVERED_WRITER) {
     spdlog::debug("{}: DDS writer discovered: '{}' {}", owner_, info.info.topicName().to_string(),
                   GuidText(info.info.guid()));
@@ -77,6 +97,16 @@ void PeerLog::on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant*,
     spdlog::debug("{}: DDS writer removed: '{}' {}", owner_, info.info.topicName().to_string(),
                   GuidText(info.info.guid()));
   }
+}
+
+bool PeerLog::HealthWriterPublishesIn(const WriterGuid& writer, const std::string& partition) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = health_writer_partitions_.find(writer);
+  if (it == health_writer_partitions_.end()) return false;
+  for (const std::string& name : it->second) {
+    if (name == partition) return true;
+  }
+  return false;
 }
 
 }  // namespace skyshield::dds

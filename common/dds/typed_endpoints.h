@@ -29,16 +29,17 @@ class TypedWriter {
  public:
   using Message = typename PubSubType::type;
 
+  /// In `publisher` (one of the participant's, e.g. Participant::PublisherIn a partition), or its default one.
   /// @throws std::runtime_error if the writer cannot be created (e.g. missing profile, denied by permissions).
-  TypedWriter(Participant& participant, const std::string& topic, const std::string& profile = "")
-      : participant_(participant) {
+  TypedWriter(Participant& participant, const std::string& topic, const std::string& profile = "",
+              eprosima::fastdds::dds::Publisher* publisher = nullptr)
+      : publisher_(publisher != nullptr ? *publisher : participant.publisher()) {
     auto& t = participant.template TopicOf<PubSubType>(topic);
     const std::string name = profile.empty() ? WriterProfile(topic) : profile;
-    writer_ = participant.publisher().create_datawriter_with_profile(&t, name, nullptr,
-                                                                     eprosima::fastdds::dds::StatusMask::none());
+    writer_ = publisher_.create_datawriter_with_profile(&t, name, nullptr, eprosima::fastdds::dds::StatusMask::none());
     if (writer_ == nullptr) throw std::runtime_error("cannot create a writer on '" + topic + "' with profile '" + name + "'");
   }
-  ~TypedWriter() { participant_.publisher().delete_datawriter(writer_); }
+  ~TypedWriter() { publisher_.delete_datawriter(writer_); }
   TypedWriter(const TypedWriter&) = delete;
   TypedWriter& operator=(const TypedWriter&) = delete;
 
@@ -71,12 +72,9 @@ class TypedWriter {
   }
 
  private:
-  Participant& participant_;
+  eprosima::fastdds::dds::Publisher& publisher_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
 };
-
-/// The DDS writer a sample came from: the 16 bytes of its GUID (SampleInfo::publication_handle).
-using WriterGuid = std::array<uint8_t, 16>;
 
 /// A DataReader of one generated type that hands every valid sample to a callback (on a Fast DDS thread:
 /// the callback must be thread-safe, typically by posting to the service's event loop).
@@ -89,22 +87,26 @@ class TypedReader {
   using SourcedCallback = std::function<void(Message&&, const WriterGuid&)>;
 
   /// @throws std::runtime_error if the reader cannot be created.
-  TypedReader(Participant& participant, const std::string& topic, Callback callback, const std::string& profile = "")
+  TypedReader(Participant& participant, const std::string& topic, Callback callback, const std::string& profile = "",
+              eprosima::fastdds::dds::Subscriber* subscriber = nullptr)
       : TypedReader(participant, topic,
                     SourcedCallback([callback = std::move(callback)](Message&& m, const WriterGuid&) { callback(std::move(m)); }),
-                    profile) {}
+                    profile, subscriber) {}
+  /// In `subscriber` (one of the participant's, e.g. Participant::SubscriberIn a partition), or its default one.
   /// @throws std::runtime_error if the reader cannot be created.
-  TypedReader(Participant& participant, const std::string& topic, SourcedCallback callback, const std::string& profile = "")
-      : participant_(participant), malformed_(participant.MalformedCounter(topic)), listener_(std::move(callback)) {
+  TypedReader(Participant& participant, const std::string& topic, SourcedCallback callback, const std::string& profile = "",
+              eprosima::fastdds::dds::Subscriber* subscriber = nullptr)
+      : subscriber_(subscriber != nullptr ? *subscriber : participant.subscriber()),
+        malformed_(participant.MalformedCounter(topic)),
+        listener_(std::move(callback)) {
     auto& t = participant.template TopicOf<PubSubType>(topic);
     const std::string name = profile.empty() ? ReaderProfile(topic) : profile;
-    reader_ = participant.subscriber().create_datareader_with_profile(&t, name, &listener_,
-                                                                      eprosima::fastdds::dds::StatusMask::data_available());
+    reader_ = subscriber_.create_datareader_with_profile(&t, name, &listener_, eprosima::fastdds::dds::StatusMask::data_available());
     if (reader_ == nullptr) throw std::runtime_error("cannot create a reader on '" + topic + "' with profile '" + name + "'");
   }
   ~TypedReader() {
     reader_->set_listener(nullptr);
-    participant_.subscriber().delete_datareader(reader_);
+    subscriber_.delete_datareader(reader_);
   }
   TypedReader(const TypedReader&) = delete;
   TypedReader& operator=(const TypedReader&) = delete;
@@ -149,7 +151,7 @@ class TypedReader {
     SourcedCallback callback_;
   };
 
-  Participant& participant_;
+  eprosima::fastdds::dds::Subscriber& subscriber_;
   std::shared_ptr<std::atomic<uint64_t>> malformed_;
   Listener listener_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;

@@ -32,6 +32,8 @@ const std::vector<TopicGrant>& LeastPrivilegeGrants() {
   return grants;
 }
 
+std::string HealthPartition(const std::string& identity) { return "skyshield.health." + identity; }
+
 std::vector<std::string> IdentityNames() {
   std::vector<std::string> names;
   for (const TopicGrant& grant : LeastPrivilegeGrants()) names.push_back(grant.identity);

@@ -17,7 +17,8 @@ std::string PermissionsTime(std::chrono::system_clock::time_point t) {
 
 namespace {
 
-std::string TopicsXml(const char* element, const std::vector<std::string>& topics) {
+/// A <publish> or <subscribe> criterion: the topics, and the partitions if any (none: the default, empty one).
+std::string TopicsXml(const char* element, const std::vector<std::string>& topics, const std::string& partition = "") {
   if (topics.empty()) return "";
   std::ostringstream out;
   out << "        <" << element << ">\n          <topics>\n";
@@ -25,8 +26,28 @@ std::string TopicsXml(const char* element, const std::vector<std::string>& topic
     RequirePlainXmlText(topic, "topic");
     out << "            <topic>" << topic << "</topic>\n";
   }
-  out << "          </topics>\n        </" << element << ">\n";
+  out << "          </topics>\n";
+  if (!partition.empty()) {
+    RequirePlainXmlText(partition, "partition");
+    out << "          <partitions>\n            <partition>" << partition << "</partition>\n          </partitions>\n";
+  }
+  out << "        </" << element << ">\n";
   return out.str();
+}
+
+std::vector<std::string> Without(const std::vector<std::string>& topics, const std::string& topic) {
+  std::vector<std::string> out;
+  for (const std::string& t : topics) {
+    if (t != topic) out.push_back(t);
+  }
+  return out;
+}
+
+bool Has(const std::vector<std::string>& topics, const std::string& topic) {
+  for (const std::string& t : topics) {
+    if (t == topic) return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -52,8 +73,22 @@ std::string PermissionsXml(const TopicGrant& grant, const std::string& subject_n
       << "      </validity>\n"
       << "      <allow_rule>\n"
       << DomainsXml(domain, 8)
-      << TopicsXml("publish", grant.publish) << TopicsXml("subscribe", grant.subscribe)
-      << "      </allow_rule>\n"
+      << TopicsXml("publish", Without(grant.publish, kHealthTopicName))
+      << TopicsXml("subscribe", Without(grant.subscribe, kHealthTopicName))
+      << "      </allow_rule>\n";
+  // health in a rule of its own: Fast DDS checks an endpoint's partitions against every criterion of the first
+  // rule that names its topic (Permissions.cpp check_rule), so a partition granted beside the loop topics would
+  // be granted to them too.
+  const bool publishes_health = Has(grant.publish, kHealthTopicName);
+  const bool reads_health = Has(grant.subscribe, kHealthTopicName);
+  if (publishes_health || reads_health) {
+    out << "      <allow_rule>\n"
+        << DomainsXml(domain, 8)
+        << (publishes_health ? TopicsXml("publish", {kHealthTopicName}, HealthPartition(grant.identity)) : std::string())
+        << (reads_health ? TopicsXml("subscribe", {kHealthTopicName}, kHealthReadPartition) : std::string())
+        << "      </allow_rule>\n";
+  }
+  out
       << "      <default>DENY</default>\n"
       << "    </grant>\n"
       << "  </permissions>\n"

@@ -21,11 +21,11 @@ DroneGatewayNode::DroneGatewayNode(const dds::Participant::Options& participant,
                    [this](const loop::GoalSample& s, const dds::WriterGuid& writer) { core_.OnGoal(s, writer); }),
       command_reader_(node_, dds::kCommandTopic,
                       [this](const loop::CommandSample& s) { core_.OnCommand(s, Clock::now()); }),
-      health_reader_(node_.participant(), dds::kHealthTopic, [this](msg::Health&& m) {
+      health_reader_(node_.participant(), "drone_gateway", [this](msg::Health&& m) {
         const loop::HealthReport report = dds::Decode(m);
         if (report.drone_id != core_.drone_id() || report.status == loop::HealthStatus::kStarting) return;
         std::lock_guard<std::mutex> lock(ready_mutex_);
-        ready_services_.insert(report.service);
+        if (ready_services_.insert(report.service).second) spdlog::info("{} reported ready", report.service);
       }) {
   // After every sample (command(k) or goal(k+1) may be what step k waited for; a plan_complete goal ends the
   // flight) and at the core's deadline: the command timeout (lockstep) or the next control tick (real time).
@@ -135,7 +135,8 @@ loop::HealthReport DroneGatewayNode::HealthReport() const {
   loop::HealthReport report;
   report.status = c.failsafes > 0 && c.applied_commands == 0 ? loop::HealthStatus::kDegraded : loop::HealthStatus::kOk;
   report.processed = c.steps;
-  report.rejected_samples = core_.rejections().total() + command_reader_.malformed() + goal_reader_.malformed();
+  report.rejected_samples =
+      core_.rejections().total() + command_reader_.malformed() + goal_reader_.malformed() + health_reader_.impostors();
   report.timeouts = c.failsafe_no_command;
   report.failsafes = c.failsafes;
   report.latency_us_p50 = core_.loop_latency_us().Percentile(50);
@@ -146,6 +147,7 @@ loop::HealthReport DroneGatewayNode::HealthReport() const {
                                         " tick_lateness_us_p99=" + std::to_string(core_.tick_lateness_us().Percentile(99))) +
                   (core_.landing() ? " landing steps=" + std::to_string(c.landing_steps) : "") +
                   (core_.finished() ? " finished=" + core_.finish_reason() : "") +
+                  (health_reader_.impostors() ? " impostor_health=" + std::to_string(health_reader_.impostors()) : "") +
                   (core_.rejections().total() ? " rejected: " + core_.rejections().Summary() : "");
   return report;
 }

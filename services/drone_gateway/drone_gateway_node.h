@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dds/msg/skyshieldPubSubTypes.h"
+#include "dds/health_reader.h"
 #include "dds/participant.h"
 #include "dds/service_node.h"
 #include "dds/typed_endpoints.h"
@@ -65,7 +66,7 @@ class DroneGatewayNode {
   std::atomic<bool> flying_{false};
   std::mutex ready_mutex_;
   std::set<std::string> ready_services_;
-  dds::TypedReader<msg::HealthPubSubType> health_reader_;
+  dds::HealthReader health_reader_;
 };
 
 }  // namespace skyshield::drone_gateway

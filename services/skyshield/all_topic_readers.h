@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "dds/health_reader.h"
 #include "dds/msg/skyshieldPubSubTypes.h"
 #include "dds/participant.h"
 #include "dds/qos_profiles.h"
@@ -14,8 +15,10 @@ namespace skyshield::cli {
 /// One reader per topic of the system, for the tools that watch everything (`skyshield record`, `top`): the loop
 /// topics with the record profile, goal and world with the durable one (TRANSIENT_LOCAL both: the last samples
 /// published before the tool joined arrive),
-/// health with its own BEST_EFFORT profile (a RELIABLE reader would never match its writers). Every sample goes
-/// to `handler.OnMessage<PubSubType>(topic, message)`, on a Fast DDS thread.
+/// health with its own BEST_EFFORT profile (a RELIABLE reader would never match its writers), through
+/// dds::HealthReader: a report is taken only from its service's own partition, so no participant ends a recording
+/// by speaking for the gateway. Every sample goes to `handler.OnMessage<PubSubType>(topic, message)`, on a Fast DDS
+/// thread.
 template <typename Handler>
 class AllTopicReaders {
  public:
@@ -27,7 +30,8 @@ class AllTopicReaders {
         command_(Make<msg::CommandPubSubType>(p, h, dds::kCommandTopic, dds::kRecordReaderProfile)),
         world_(Make<msg::WorldPubSubType>(p, h, dds::kWorldTopic, dds::kRecordDurableReaderProfile)),
         truth_(Make<msg::TruthPubSubType>(p, h, dds::kTruthTopic, dds::kRecordReaderProfile)),
-        health_(Make<msg::HealthPubSubType>(p, h, dds::kHealthTopic, dds::ReaderProfile(dds::kHealthTopic))) {}
+        health_(std::make_unique<dds::HealthReader>(
+            p, "monitor", [&h](msg::Health&& m) { h.template OnMessage<msg::HealthPubSubType>(dds::kHealthTopic, m); })) {}
 
   /// Every topic of the control loop (state, goal, action_proposal, disturbance_bounds, command, truth) has at
   /// least one matched writer.
@@ -41,6 +45,9 @@ class AllTopicReaders {
     return state_->malformed() + goal_->malformed() + proposal_->malformed() + bounds_->malformed() +
            command_->malformed() + world_->malformed() + truth_->malformed() + health_->malformed();
   }
+
+  /// Health reports refused as spoken for another service (dds::HealthReader::impostors).
+  uint64_t impostor_health() const { return health_->impostors(); }
 
  private:
   template <typename PubSubType>
@@ -58,7 +65,7 @@ class AllTopicReaders {
   std::unique_ptr<dds::TypedReader<msg::CommandPubSubType>> command_;
   std::unique_ptr<dds::TypedReader<msg::WorldPubSubType>> world_;
   std::unique_ptr<dds::TypedReader<msg::TruthPubSubType>> truth_;
-  std::unique_ptr<dds::TypedReader<msg::HealthPubSubType>> health_;
+  std::unique_ptr<dds::HealthReader> health_;
 };
 
 }  // namespace skyshield::cli

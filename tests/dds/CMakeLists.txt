@@ -22,3 +22,10 @@ skyshield_add_test(dds_participant_discovery_test
   DEPS skyshield::dds
   LABEL integration)
 target_include_directories(dds_participant_discovery_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration)
+
+# HealthReader: a report is taken only from a writer in the named service's health partition (a leased domain).
+skyshield_add_test(dds_health_reader_test
+  SOURCES health_reader_test.cc
+  DEPS skyshield::dds
+  LABEL integration)
+target_include_directories(dds_health_reader_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration)

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "dds/codec.h"
+#include "dds/health_reader.h"
 #include "dds/msg/skyshieldPubSubTypes.h"
 #include "dds/qos_profiles.h"
 #include "dds/typed_endpoints.h"
@@ -105,7 +106,7 @@ class Peer {
   explicit Peer(int domain)
       : participant_(OptionsFor(domain, "skyshield.test.peer")),
         state_writer_(participant_, kStateTopic),
-        health_reader_(participant_, kHealthTopic, [this](msg::Health&& m) {
+        health_reader_(participant_, "test_peer", [this](msg::Health&& m) {
           std::lock_guard<std::mutex> lock(mutex_);
           health_.push_back(Decode(m));
         }) {}
@@ -120,7 +121,7 @@ class Peer {
   TypedWriter<msg::StatePubSubType> state_writer_;
   std::mutex mutex_;
   std::vector<loop::HealthReport> health_;
-  TypedReader<msg::HealthPubSubType> health_reader_;
+  HealthReader health_reader_;
 };
 
 TEST(ServiceNodeTest, DeliversSamplesInOrderAndWakesAtTheCoresDeadline) {

@@ -11,6 +11,7 @@
 
 #include "dds/codec.h"
 #include "dds/health_publisher.h"
+#include "dds/health_reader.h"
 #include "dds/msg/skyshieldPubSubTypes.h"
 #include "dds/participant.h"
 #include "dds/typed_endpoints.h"
@@ -31,7 +32,7 @@ class LoopObserver {
                 dds::kRecordReaderProfile),
         truths_(participant_, dds::kTruthTopic, [this](msg::Truth&& m) { Add(truth_samples, dds::Decode(m)); },
                 dds::kRecordReaderProfile),
-        health_(participant_, dds::kHealthTopic, [this](msg::Health&& m) {
+        health_(participant_, "test_observer", [this](msg::Health&& m) {
           const loop::HealthReport report = dds::Decode(m);
           std::lock_guard<std::mutex> lock(mutex_);
           latest_health[report.service] = report;
@@ -82,7 +83,7 @@ class LoopObserver {
   dds::TypedReader<msg::CommandPubSubType> commands_;
   dds::TypedReader<msg::DisturbanceBoundsPubSubType> bounds_;
   dds::TypedReader<msg::TruthPubSubType> truths_;
-  dds::TypedReader<msg::HealthPubSubType> health_;
+  dds::HealthReader health_;
 };
 
 }  // namespace skyshield::testing

@@ -61,14 +61,35 @@ TEST(Permissions, GrantsExactlyTheTopicsOfTheRowAndDeniesTheRest) {
   EXPECT_NE(xml.find("<not_before>2026-01-01T00:00:00</not_before>"), std::string::npos);
   EXPECT_NE(xml.find("<not_after>2026-01-02T00:00:00</not_after>"), std::string::npos);
   EXPECT_NE(xml.find("<id>5</id>"), std::string::npos);
-  const size_t publish = xml.find("<publish>"), subscribe = xml.find("<subscribe>");
+  // Two rules: the loop topics in the default partition, then health in the identity's own partition.
+  ASSERT_EQ(Count(xml, "<allow_rule>"), 2u);
+  const size_t second_rule = xml.find("<allow_rule>", xml.find("<allow_rule>") + 1);
+  const std::string loop_rule = xml.substr(0, second_rule), health_rule = xml.substr(second_rule);
+  const size_t publish = loop_rule.find("<publish>"), subscribe = loop_rule.find("<subscribe>");
   ASSERT_NE(publish, std::string::npos);
   ASSERT_NE(subscribe, std::string::npos);
-  const std::string published = xml.substr(publish, subscribe - publish);
-  EXPECT_EQ(Count(published, "<topic>"), 2u);
+  const std::string published = loop_rule.substr(publish, subscribe - publish);
+  EXPECT_EQ(Count(published, "<topic>"), 1u);
   EXPECT_NE(published.find("<topic>command</topic>"), std::string::npos);
-  EXPECT_EQ(Count(xml.substr(subscribe), "<topic>"), 2u);
+  EXPECT_EQ(Count(loop_rule.substr(subscribe), "<topic>"), 2u);
+  EXPECT_EQ(loop_rule.find("<partition"), std::string::npos);
+  EXPECT_EQ(Count(health_rule, "<topic>"), 1u);
+  EXPECT_NE(health_rule.find("<topic>health</topic>"), std::string::npos);
+  EXPECT_NE(health_rule.find("<partition>skyshield.health.safety_verifier</partition>"), std::string::npos);
+  EXPECT_EQ(health_rule.find("<subscribe>"), std::string::npos);  // the row does not read health
   EXPECT_NE(xml.find("<default>DENY</default>"), std::string::npos);
+}
+
+TEST(Permissions, HealthReadersSubscribeInEveryServicesPartition) {
+  const auto t0 = std::chrono::system_clock::now();
+  const std::string xml = PermissionsXml(TopicGrant{"drone_gateway", {"state", "health"}, {"command", "health"}},
+                                         "CN=drone_gateway.cf1, O=Skyshield, C=ZZ", Validity{t0, t0 + std::chrono::hours(1)}, 7);
+  const std::string health_rule = xml.substr(xml.find("<allow_rule>", xml.find("<allow_rule>") + 1));
+  const size_t subscribe = health_rule.find("<subscribe>");
+  ASSERT_NE(subscribe, std::string::npos);
+  EXPECT_NE(health_rule.substr(0, subscribe).find("<partition>skyshield.health.drone_gateway</partition>"), std::string::npos);
+  EXPECT_NE(health_rule.substr(subscribe).find("<partition>skyshield.health.*</partition>"), std::string::npos);
+  EXPECT_EQ(HealthPartition("mission"), "skyshield.health.mission");
 }
 
 TEST(Permissions, ReadOnlyGrantHasNoPublishRule) {

@@ -6,6 +6,11 @@
 // Writes one JSON line when it stops (stdout or --summary FILE) (SIGTERM/SIGINT or --duration-s): states seen, commands forged, forged
 // commands the gateway applied (seen in the next state's applied input), and whether the `command` writer could
 // be created ("created", or "denied" when access control refused it).
+//
+// With --claim-health SERVICE it also speaks for another service on `health`: every 100 ms a report "SERVICE is
+// OK" (ready) from three writers: in the default partition (where every service wrote health before health
+// partitions), in its own identity's health partition and in SERVICE's; the summary says whether each writer could
+// be created and how many claims went out.
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -21,11 +26,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include "dds/health_publisher.h"
 #include "dds/msg/skyshieldPubSubTypes.h"
 #include "dds/participant.h"
 #include "dds/qos_profiles.h"
 #include "dds/service_runtime.h"
 #include "dds/typed_endpoints.h"
+#include "security/access_table.h"
 #include "util/run_main.h"
 #include "util/signal_stop.h"
 
@@ -47,7 +54,23 @@ struct Options {
   double thrust_n = 0.5567;
   double roll_rad = 0.35;
   double pitch_rad = 0.35;
+  std::string claim_health;  ///< a service to speak for on `health` (empty: none)
 };
+
+/// A writer of forged health reports in `partition`; null with the reason on stderr when it cannot be created.
+std::unique_ptr<TypedWriter<msg::HealthPubSubType>> HealthWriterIn(skyshield::dds::Participant& participant,
+                                                                   const std::string& partition, std::string& status) {
+  try {
+    auto writer = std::make_unique<TypedWriter<msg::HealthPubSubType>>(participant, skyshield::dds::kHealthTopic, "",
+                                                                        &participant.PublisherIn(partition));
+    status = "created";
+    return writer;
+  } catch (const std::runtime_error& e) {
+    status = "denied";
+    std::cerr << "forging_attacker: health writer in partition '" << partition << "': " << e.what() << "\n";
+    return nullptr;
+  }
+}
 
 class Forger {
  public:
@@ -120,6 +143,7 @@ int main(int argc, char** argv) {
   app.add_option("--thrust-n", options.thrust_n);
   app.add_option("--roll-rad", options.roll_rad);
   app.add_option("--pitch-rad", options.pitch_rad);
+  app.add_option("--claim-health", options.claim_health, "publish health reports in this service's name (ready)");
   CLI11_PARSE(app, argc, argv);
   return skyshield::util::RunMain("forging_attacker", [&] {
     skyshield::dds::Participant participant(skyshield::dds::Participant::Options{
@@ -138,13 +162,46 @@ int main(int argc, char** argv) {
       std::cerr << "forging_attacker: " << e.what() << "\n";
     }
     std::cerr << "forging_attacker: command writer " << writer_status << ", listening on domain " << options.domain_id << "\n";
+    std::string default_status = "none", own_status = "none", claimed_status = "none";
+    std::unique_ptr<TypedWriter<msg::HealthPubSubType>> default_partition, own_partition, claimed_partition;
+    if (!options.claim_health.empty()) {
+      try {
+        default_partition = std::make_unique<TypedWriter<msg::HealthPubSubType>>(participant, skyshield::dds::kHealthTopic);
+        default_status = "created";
+      } catch (const std::runtime_error& e) {
+        default_status = "denied";
+        std::cerr << "forging_attacker: health writer in the default partition: " << e.what() << "\n";
+      }
+      own_partition = HealthWriterIn(participant, skyshield::security::HealthPartition(options.identity), own_status);
+      claimed_partition = HealthWriterIn(participant, skyshield::security::HealthPartition(options.claim_health), claimed_status);
+    }
+    uint64_t claims = 0;
     const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(options.duration_s);
-    while (!stop && std::chrono::steady_clock::now() < end) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    auto next_claim = std::chrono::steady_clock::now();
+    while (!stop && std::chrono::steady_clock::now() < end) {
+      if (!options.claim_health.empty() && std::chrono::steady_clock::now() >= next_claim) {
+        skyshield::loop::HealthReport report;
+        report.service = options.claim_health;
+        report.drone_id = options.drone_id;
+        report.seq = claims;
+        report.status = skyshield::loop::HealthStatus::kOk;
+        const msg::Health claim = skyshield::dds::Encode(report);
+        for (auto* writer : {default_partition.get(), own_partition.get(), claimed_partition.get()}) {
+          if (writer != nullptr && writer->Write(claim)) ++claims;
+        }
+        next_claim += std::chrono::milliseconds(100);
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
     forger.SetWriter(nullptr);
+    std::string summary = forger.Summary(writer_status);
+    summary.pop_back();  // the closing brace
+    summary += ",\"health_default_partition_writer\":\"" + default_status + "\",\"health_own_partition_writer\":\"" + own_status + "\",\"health_claimed_partition_writer\":\"" +
+               claimed_status + "\",\"health_claims_sent\":" + std::to_string(claims) + "}";
     if (options.summary_path.empty()) {
-      std::cout << forger.Summary(writer_status) << std::endl;
+      std::cout << summary << std::endl;
     } else {
-      std::ofstream(options.summary_path) << forger.Summary(writer_status) << '\n';
+      std::ofstream(options.summary_path) << summary << '\n';
     }
     return 0;
   });

@@ -10,7 +10,13 @@
 #   outsider: --security, the attacker without credentials: it sees no state, nothing forged is applied, the
 #             decisions are the clean ones;
 #   insider:  --security, the attacker with the policy's credentials: it reads state (it is authenticated), but gets
-#             no DataWriter for `command` (access control), and the decisions are the clean ones.
+#             no DataWriter for `command` (access control), and the decisions are the clean ones;
+#   impostor: a gateway alone, waiting for the verifier's readiness, and the attacker claiming on `health` that the
+#             verifier is ready, from writers in the default partition, in its own health partition and in the
+#             verifier's. Without security the gateway takes the claim and would fly without a verifier; with
+#             --security and the policy's credentials the writers in the default and the verifier's partitions are
+#             denied, the other one's reports are refused (dds::HealthReader), and the gateway waits out its
+#             start-up timeout.
 # Usage: security_test.sh SKYSHIELD_EXECUTABLE ATTACKER_EXECUTABLE SOURCE_DIR
 set -euo pipefail
 skyshield="$1"
@@ -153,4 +159,45 @@ fi
 if [ "$(attacker_field insider forged_applied)" -ne 0 ]; then
   echo "FAIL (insider): a forged command was applied"; exit 1
 fi
+# Readiness claimed for the verifier, which is not running: without security the gateway takes it; with security
+# (the policy's credentials) it does not.
+gateway="${SKYSHIELD_TEST_GATEWAY:-$(dirname "$skyshield")/../drone_gateway/drone_gateway}"  # override: another build's
+impostor() {
+  local name="$1"; shift
+  start_attacker "$name" --claim-health safety_verifier "$@"
+  local security=()
+  [ "${1:-}" = "--security" ] && security=(--security "$2")
+  "$gateway" --scenario "$scenario" --domain "$domain" --wait-for safety_verifier --wait-readers 0 "${security[@]}" \
+    > "$work/$name-gateway.log" 2>&1 &
+  local gateway_pid=$! verdict="" i
+  for i in $(seq 1 250); do  # the gateway's start-up timeout is 15 s
+    # The start-up timeout's warning comes before state(0); without it, state(0) means the claim was taken.
+    if grep -q "not every service reported ready" "$work/$name-gateway.log"; then verdict=refused; break; fi
+    if grep -q -E "safety_verifier reported ready|flying: state\(0\) published" "$work/$name-gateway.log"; then verdict=taken; break; fi
+    sleep 0.1
+  done
+  kill -TERM "$gateway_pid"; wait "$gateway_pid" || true
+  stop_attacker "$name"
+  echo "$name: the forged readiness: ${verdict:-neither taken nor refused in 25 s}"
+  impostor_verdict="$verdict"
+}
+lease_domain
+impostor impostor_open
+if [ "$impostor_verdict" != taken ]; then
+  echo "FAIL (impostor_open): without security the gateway did not take the forged readiness: the test cannot tell an attack"
+  cat "$work/impostor_open-gateway.log"; exit 1
+fi
+lease_domain
+impostor impostor_secure --security "$work/pki" --identity policy
+if [ "$impostor_verdict" != refused ]; then
+  echo "FAIL (impostor_secure): the gateway took the policy's claim that the verifier is ready"; cat "$work/impostor_secure-gateway.log"; exit 1
+fi
+if [ "$(attacker_field impostor_secure health_claimed_partition_writer)" != denied ] ||
+   [ "$(attacker_field impostor_secure health_default_partition_writer)" != denied ] ||
+   [ "$(attacker_field impostor_secure health_own_partition_writer)" != created ] ||
+   [ "$(attacker_field impostor_secure health_claims_sent)" -lt 1 ]; then
+  echo "FAIL (impostor_secure): the policy's identity wrote health outside its own partition, or sent no claim"; exit 1
+fi
+grep -q "health of 'safety_verifier' refused" "$work/impostor_secure-gateway.log" ||
+  { echo "FAIL (impostor_secure): the gateway logged no refused claim"; cat "$work/impostor_secure-gateway.log"; exit 1; }
 echo "PASS"
