@@ -6,14 +6,14 @@
 # BUILD/fuzz-findings/<target>/ and makes the command exit 1. Not part of ctest.
 #   deploy/fuzz.sh [SECONDS_PER_TARGET]
 # Environment: SKYSHIELD_FUZZ_BUILD_DIR (default build-fuzz), SKYSHIELD_FUZZ_JOBS (default 2),
-# SKYSHIELD_FUZZ_TARGETS (default: all six).
+# SKYSHIELD_FUZZ_TARGETS (default: all seven).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 seconds="${1:-60}"
 build="${SKYSHIELD_FUZZ_BUILD_DIR:-$root/build-fuzz}"
 jobs="${SKYSHIELD_FUZZ_JOBS:-2}"
 targets=(${SKYSHIELD_FUZZ_TARGETS:-fuzz_cdr_decode fuzz_recording_reader fuzz_scenario_loader fuzz_verify_case
-         fuzz_dlu_csv fuzz_dlu_config})
+         fuzz_dlu_csv fuzz_dlu_config fuzz_crtp_decode})
 if ! [[ "$seconds" =~ ^[1-9][0-9]*$ ]]; then
   echo "usage: $0 [SECONDS_PER_TARGET]  (a positive integer, got '$seconds')" >&2
   exit 2

@@ -18,6 +18,7 @@ skyshield_add_fuzzer(fuzz_scenario_loader SOURCES scenario_loader_fuzzer.cc DEPS
 skyshield_add_fuzzer(fuzz_verify_case SOURCES verify_case_fuzzer.cc DEPS skyshield_cli)
 skyshield_add_fuzzer(fuzz_dlu_csv SOURCES dlu_csv_fuzzer.cc DEPS skyshield::report)
 skyshield_add_fuzzer(fuzz_dlu_config SOURCES dlu_config_fuzzer.cc DEPS skyshield::report)
+skyshield_add_fuzzer(fuzz_crtp_decode SOURCES crtp_decode_fuzzer.cc DEPS skyshield::crtp)
 
 # The seeds of fuzz_cdr_decode (one valid sample per topic) and fuzz_recording_reader (a small recording):
 #   build-fuzz/tests/fuzz/fuzz_seed_writer tests/fuzz/corpus
