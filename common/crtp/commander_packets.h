@@ -6,7 +6,7 @@
 //  - firmware src/modules/src/crtp_commander_rpyt.c: struct CommanderCrtpLegacyValues <fffH> (roll deg,
 //    pitch deg, yaw deg/s, thrust u16); MIN_THRUST 1000 (below it the firmware sends 0 to the motors),
 //    MAX_THRUST 60000 (the firmware clips there); `thrustLocked` starts true, is cleared by a setpoint with
-//    thrust == 0 and set again when the commander priority drops to disabled (the setpoint watchdog).
+//    thrust == 0 and set again when the commander's active priority is COMMANDER_PRIORITY_DISABLE.
 //  - firmware src/modules/src/crtp_commander.c: port 3 channel 0 is RPYT; port 7 channel 0 the generic
 //    setpoint [type][data], channel 1 the meta commands [cmd][data] with notifySetpointsStop = 0 and
 //    `struct notifySetpointsStopPacket { uint32_t remainValidMillisecs; }`.

@@ -3,9 +3,10 @@
 // The host's copy of the firmware's RPYT thrust lock.
 //
 // Source (Bitcraze firmware src/modules/src/crtp_commander_rpyt.c, crtpCommanderRpytDecodeSetpoint):
-// `thrustLocked` is true at boot; a setpoint with thrust == 0 clears it; it is set again whenever the
-// commander's active priority is COMMANDER_PRIORITY_DISABLE (the setpoint watchdog has fired, i.e. no setpoint
-// for a while). While locked, the firmware sends thrust 0 to the motors whatever the packet says.
+// `thrustLocked` is true at boot; a setpoint with thrust == 0 clears it; it is set again whenever an RPYT
+// setpoint arrives while the commander's active priority is COMMANDER_PRIORITY_DISABLE (no setpoint source
+// active; which events lead there, e.g. the supervisor's setpoint timeouts in supervisor.c, was not traced
+// here). While locked, the firmware sends thrust 0 to the motors whatever the packet says.
 //
 // ThrustUnlock mirrors that rule on the host so that the sender knows what the copter will do: the state
 // starts locked, Gate() turns every requested thrust into the thrust to send (0 while locked, which is itself
