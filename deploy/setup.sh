@@ -25,6 +25,7 @@ PACKAGES=(
   iproute2 nftables                         # network namespaces and random loss for multi-host tests
   docker-compose                            # the container files are checked with docker-compose config
   clang libclang-rt-14-dev                  # deploy/fuzz.sh: libFuzzer targets with ASan and UBSan
+  libusb-1.0-0-dev                          # the Crazyradio PA / 2.0 link of the Crazyflie backend (common/radio)
 )
 
 missing=()
