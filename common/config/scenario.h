@@ -75,6 +75,17 @@ struct FixedBoxConfig {
   std::string provenance;
 };
 
+/// The `crazyflie` block (scenario.proto Crazyflie): the gateway flies a Crazyflie over a CRTP link.
+struct CrazyflieConfig {
+  std::string uri;
+  double low_battery_v = 3.0;
+  double position_std_m = 0.002;
+  double link_lost_after_s = 0.3;
+  double thrust_a = 2.130295e-11, thrust_b = 1.032633e-6, thrust_c = 5.484560e-4;
+  std::string toc_cache_dir;  ///< empty: the default cache directory
+  double request_timeout_s = 0.1;
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -107,6 +118,8 @@ struct Scenario {
   /// Required when mode or an experiment mode is kFixedBox (RequireFixedBox).
   std::optional<FixedBoxConfig> fixed_box;
   ScenarioSeeds seeds;
+  /// Present: the gateway's backend is this Crazyflie, not the simulated drone.
+  std::optional<CrazyflieConfig> crazyflie;
   ShieldMode mode = ShieldMode::kLearned;
   ExperimentConfig experiment;
 

@@ -781,6 +781,35 @@ std::optional<FixedBoxConfig> ReadFixedBox(const proto::Scenario& s, const Scena
   return c;
 }
 
+std::optional<CrazyflieConfig> ReadCrazyflie(const proto::Scenario& s) {
+  if (!s.has_crazyflie()) return std::nullopt;
+  const std::string path = "crazyflie";
+  const proto::Crazyflie& p = s.crazyflie();
+  CrazyflieConfig c;
+  if (p.uri().empty()) throw InputError(JoinPath(path, "uri"), "required: radio://N/CH/RATE/ADDRESS or udp://HOST:PORT");
+  if (p.uri().rfind("radio://", 0) != 0 && p.uri().rfind("udp://", 0) != 0) {
+    throw InputError(JoinPath(path, "uri"), "must start with radio:// or udp://, got \"" + p.uri() + "\"");
+  }
+  c.uri = p.uri();
+  if (p.has_low_battery_v()) {
+    c.low_battery_v = Finite(p.low_battery_v(), JoinPath(path, "low_battery_v"));
+    if (c.low_battery_v < 0.0 || c.low_battery_v > 4.2) {
+      throw InputError(JoinPath(path, "low_battery_v"), "must be in [0, 4.2] V (a 1-cell LiPo), got " + Num(c.low_battery_v));
+    }
+  }
+  if (p.has_position_std_m()) c.position_std_m = Positive(p.position_std_m(), JoinPath(path, "position_std_m"));
+  if (p.has_link_lost_after_s()) c.link_lost_after_s = Positive(p.link_lost_after_s(), JoinPath(path, "link_lost_after_s"));
+  if (p.has_thrust_a()) c.thrust_a = Finite(p.thrust_a(), JoinPath(path, "thrust_a"));
+  if (p.has_thrust_b()) c.thrust_b = Finite(p.thrust_b(), JoinPath(path, "thrust_b"));
+  if (p.has_thrust_c()) c.thrust_c = Finite(p.thrust_c(), JoinPath(path, "thrust_c"));
+  if (p.has_toc_cache_dir()) c.toc_cache_dir = p.toc_cache_dir();
+  if (p.has_request_timeout_s()) {
+    c.request_timeout_s = Positive(p.request_timeout_s(), JoinPath(path, "request_timeout_s"));
+    if (c.request_timeout_s > 10.0) throw InputError(JoinPath(path, "request_timeout_s"), "must be <= 10 s, got " + Num(c.request_timeout_s));
+  }
+  return c;
+}
+
 }  // namespace
 
 const char* ShieldModeName(ShieldMode mode) {
@@ -927,6 +956,7 @@ Scenario ScenarioFromProto(const proto::Scenario& s, bool require_envelope) {
 
   out.policy = ReadPolicy(s.policy(), out.quadrotor, out.seeds);
   if (out.has_worst_case_envelope) out.fixed_box = ReadFixedBox(s, out);
+  out.crazyflie = ReadCrazyflie(s);
   out.RequireFixedBoxFor(out.mode);
 
   const double rest_z = out.sim.world.floor_z_m() + out.sim.drone.footprint_half_extents_m.z();

@@ -483,3 +483,31 @@ TEST(ScenarioValidationTest, DuplicatesAndInconsistentValues) {
 
 }  // namespace
 }  // namespace skyshield::config
+
+namespace skyshield::config {
+namespace {
+
+TEST(ScenarioLoaderTest, TheCrazyflieBlockIsReadWithItsDefaults) {
+  EXPECT_FALSE(ParseScenario(kMinimal, "m").crazyflie.has_value());
+  const Scenario s = ParseScenario(With("crazyflie { uri: \"radio://0/80/2M/E7E7E7E7E7\" low_battery_v: 3.2 }"), "c");
+  ASSERT_TRUE(s.crazyflie.has_value());
+  EXPECT_EQ(s.crazyflie->uri, "radio://0/80/2M/E7E7E7E7E7");
+  EXPECT_DOUBLE_EQ(s.crazyflie->low_battery_v, 3.2);
+  EXPECT_DOUBLE_EQ(s.crazyflie->position_std_m, 0.002);
+  EXPECT_DOUBLE_EQ(s.crazyflie->link_lost_after_s, 0.3);
+  EXPECT_DOUBLE_EQ(s.crazyflie->thrust_a, 2.130295e-11);
+  EXPECT_DOUBLE_EQ(s.crazyflie->request_timeout_s, 0.1);
+}
+
+TEST(ScenarioLoaderTest, BadCrazyflieFieldsAreNamed) {
+  ExpectFieldError(With("crazyflie { }"), "crazyflie.uri", "required");
+  ExpectFieldError(With("crazyflie { uri: \"usb://0\" }"), "crazyflie.uri", "radio:// or udp://");
+  ExpectFieldError(With("crazyflie { uri: \"udp://127.0.0.1:19850\" low_battery_v: 5 }"), "crazyflie.low_battery_v", "[0, 4.2]");
+  ExpectFieldError(With("crazyflie { uri: \"udp://127.0.0.1:19850\" position_std_m: -1 }"), "crazyflie.position_std_m", "");
+  ExpectFieldError(With("crazyflie { uri: \"udp://127.0.0.1:19850\" link_lost_after_s: 0 }"), "crazyflie.link_lost_after_s", "");
+  ExpectFieldError(With("crazyflie { uri: \"udp://127.0.0.1:19850\" thrust_a: nan }"), "crazyflie.thrust_a", "");
+  ExpectFieldError(With("crazyflie { uri: \"udp://127.0.0.1:19850\" request_timeout_s: 60 }"), "crazyflie.request_timeout_s", "<= 10");
+}
+
+}  // namespace
+}  // namespace skyshield::config
