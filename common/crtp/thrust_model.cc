@@ -47,8 +47,8 @@ uint16_t ThrustModel::CommandFromThrustNewtons(double total_n) const {
   }
   if (total_n <= 0.0) return 0;
   if (total_n >= MaxThrustNewtons()) return kMaxThrust;
-  // Per motor F = f_T / n; a·pwm² + b·pwm + (c − F) = 0. Positive root written as 2(F − c) / (b + √(b² + 4a(F − c)))
-  // (no cancellation near F = c, and exact for a = 0).
+  // Per motor F = f_T / n; a·pwm² + b·pwm + (c − F) = 0. Positive root written as
+  // 2(F − c) / (b + √(b² + 4a(F − c))): no cancellation near F = c, and exact for a = 0.
   const double excess_n = total_n / config_.motor_count - config_.c;
   if (excess_n <= 0.0) return 1;  // below what a running motor gives: the smallest non-zero command
   const double pwm = 2.0 * excess_n / (config_.b + std::sqrt(config_.b * config_.b + 4.0 * config_.a * excess_n));

@@ -28,9 +28,9 @@ constexpr uint8_t kControlStartBlockV2 = 8;
 // crtp.h
 constexpr int32_t kCrtpProtocolVersion = 12;
 // supervisor.c
-constexpr milliseconds kWatchdogStabilize{500};    // COMMANDER_WDT_TIMEOUT_STABILIZE
-constexpr milliseconds kWatchdogShutdown{2000};    // COMMANDER_WDT_TIMEOUT_SHUTDOWN
-constexpr milliseconds kFlyingHysteresis{2000};    // IS_FLYING_HYSTERESIS_THRESHOLD
+constexpr milliseconds kWatchdogStabilize{500};       // COMMANDER_WDT_TIMEOUT_STABILIZE
+constexpr milliseconds kWatchdogShutdown{2000};       // COMMANDER_WDT_TIMEOUT_SHUTDOWN
+constexpr milliseconds kFlyingHysteresis{2000};       // IS_FLYING_HYSTERESIS_THRESHOLD
 constexpr milliseconds kEmergencyStopWatchdog{1000};  // DEFAULT_EMERGENCY_STOP_WATCHDOG_TIMEOUT
 // The firmware's TOC entries: a group start and stop around each group's variables (log.h, param.h).
 constexpr uint8_t kGroupStartType = 0x81;
@@ -76,7 +76,8 @@ std::vector<TocCrcEntry> FirmwareTocEntries(const std::vector<Entry>& variables,
     const std::string& group = variables[i].group;
     if (i == 0 || variables[i - 1].group != group) entries.push_back({kGroupStartType, group});
     entries.push_back({type_byte(variables[i]), variables[i].name});
-    if (i + 1 == variables.size() || variables[i + 1].group != group) entries.push_back({kGroupStopType, "stop_" + group});
+    if (i + 1 == variables.size() || variables[i + 1].group != group)
+      entries.push_back({kGroupStopType, "stop_" + group});
   }
   return entries;
 }
@@ -138,12 +139,18 @@ int32_t TruncateToInt32(double value) {
 int32_t AsStoredInteger(crtp::LogVariableType type, double value) {
   const int64_t wide = static_cast<int64_t>(TruncateToInt32(value));
   switch (type) {
-    case crtp::LogVariableType::kUint8: return static_cast<uint8_t>(wide);
-    case crtp::LogVariableType::kUint16: return static_cast<uint16_t>(wide);
-    case crtp::LogVariableType::kUint32: return static_cast<int32_t>(static_cast<uint32_t>(wide));
-    case crtp::LogVariableType::kInt8: return static_cast<int8_t>(wide);
-    case crtp::LogVariableType::kInt16: return static_cast<int16_t>(wide);
-    default: return static_cast<int32_t>(wide);
+    case crtp::LogVariableType::kUint8:
+      return static_cast<uint8_t>(wide);
+    case crtp::LogVariableType::kUint16:
+      return static_cast<uint16_t>(wide);
+    case crtp::LogVariableType::kUint32:
+      return static_cast<int32_t>(static_cast<uint32_t>(wide));
+    case crtp::LogVariableType::kInt8:
+      return static_cast<int8_t>(wide);
+    case crtp::LogVariableType::kInt16:
+      return static_cast<int16_t>(wide);
+    default:
+      return static_cast<int32_t>(wide);
   }
 }
 
@@ -156,18 +163,26 @@ std::vector<LogTocEntry> DefaultLogToc() {
   using T = crtp::LogVariableType;
   using S = LogSource;
   return {
-      {"stateEstimate", "x", T::kFloat, S::kEstimateX},   {"stateEstimate", "y", T::kFloat, S::kEstimateY},
-      {"stateEstimate", "z", T::kFloat, S::kEstimateZ},   {"stateEstimate", "vx", T::kFloat, S::kEstimateVx},
-      {"stateEstimate", "vy", T::kFloat, S::kEstimateVy}, {"stateEstimate", "vz", T::kFloat, S::kEstimateVz},
+      {"stateEstimate", "x", T::kFloat, S::kEstimateX},
+      {"stateEstimate", "y", T::kFloat, S::kEstimateY},
+      {"stateEstimate", "z", T::kFloat, S::kEstimateZ},
+      {"stateEstimate", "vx", T::kFloat, S::kEstimateVx},
+      {"stateEstimate", "vy", T::kFloat, S::kEstimateVy},
+      {"stateEstimate", "vz", T::kFloat, S::kEstimateVz},
       {"stabilizer", "roll", T::kFloat, S::kAttitudeRollDeg},
       {"stabilizer", "pitch", T::kFloat, S::kAttitudePitchDeg},
       {"stabilizer", "yaw", T::kFloat, S::kAttitudeYawDeg},
       {"pm", "vbat", T::kFloat, S::kBatteryVolts},
-      {"sim", "x", T::kFloat, S::kTrueX},                 {"sim", "y", T::kFloat, S::kTrueY},
-      {"sim", "z", T::kFloat, S::kTrueZ},                 {"sim", "vx", T::kFloat, S::kTrueVx},
-      {"sim", "vy", T::kFloat, S::kTrueVy},               {"sim", "vz", T::kFloat, S::kTrueVz},
-      {"sim", "roll", T::kFloat, S::kTrueRollDeg},        {"sim", "pitch", T::kFloat, S::kTruePitchDeg},
-      {"sim", "collided", T::kUint8, S::kCollided},       {"sim", "wall_clearance", T::kFloat, S::kWallClearance},
+      {"sim", "x", T::kFloat, S::kTrueX},
+      {"sim", "y", T::kFloat, S::kTrueY},
+      {"sim", "z", T::kFloat, S::kTrueZ},
+      {"sim", "vx", T::kFloat, S::kTrueVx},
+      {"sim", "vy", T::kFloat, S::kTrueVy},
+      {"sim", "vz", T::kFloat, S::kTrueVz},
+      {"sim", "roll", T::kFloat, S::kTrueRollDeg},
+      {"sim", "pitch", T::kFloat, S::kTruePitchDeg},
+      {"sim", "collided", T::kUint8, S::kCollided},
+      {"sim", "wall_clearance", T::kFloat, S::kWallClearance},
   };
 }
 
@@ -203,9 +218,10 @@ void CopterConfig::Validate() const {
   }
   if (!std::isfinite(battery.full_v) || !std::isfinite(battery.empty_v) || !std::isfinite(battery.drain_v_per_s) ||
       battery.empty_v > battery.full_v || battery.drain_v_per_s < 0.0) {
-    throw std::invalid_argument("CopterConfig: battery needs finite values, empty_v <= full_v and drain >= 0, got full " +
-                                std::to_string(battery.full_v) + " V, empty " + std::to_string(battery.empty_v) +
-                                " V, drain " + std::to_string(battery.drain_v_per_s) + " V/s");
+    throw std::invalid_argument(
+        "CopterConfig: battery needs finite values, empty_v <= full_v and drain >= 0, got full " +
+        std::to_string(battery.full_v) + " V, empty " + std::to_string(battery.empty_v) + " V, drain " +
+        std::to_string(battery.drain_v_per_s) + " V/s");
   }
 }
 
@@ -654,25 +670,44 @@ double SimulatedCopter::LogValue(LogSource source) const {
   const sim::Measurement& m = drone_.measurement();
   const sim::Truth& t = drone_.truth();
   switch (source) {
-    case LogSource::kEstimateX: return m.state(0);
-    case LogSource::kEstimateY: return m.state(1);
-    case LogSource::kEstimateZ: return m.state(2);
-    case LogSource::kEstimateVx: return m.state(3);
-    case LogSource::kEstimateVy: return m.state(4);
-    case LogSource::kEstimateVz: return m.state(5);
-    case LogSource::kAttitudeRollDeg: return Degrees(m.attitude_rad(0));
-    case LogSource::kAttitudePitchDeg: return -Degrees(m.attitude_rad(1));  // legacy CF2 frame: pitch inverted
-    case LogSource::kAttitudeYawDeg: return 0.0;
-    case LogSource::kBatteryVolts: return BatteryVolts();
-    case LogSource::kTrueX: return t.state(0);
-    case LogSource::kTrueY: return t.state(1);
-    case LogSource::kTrueZ: return t.state(2);
-    case LogSource::kTrueVx: return t.state(3);
-    case LogSource::kTrueVy: return t.state(4);
-    case LogSource::kTrueVz: return t.state(5);
-    case LogSource::kTrueRollDeg: return Degrees(t.attitude_rad(0));
-    case LogSource::kTruePitchDeg: return Degrees(t.attitude_rad(1));
-    case LogSource::kCollided: return t.collided ? 1.0 : 0.0;
+    case LogSource::kEstimateX:
+      return m.state(0);
+    case LogSource::kEstimateY:
+      return m.state(1);
+    case LogSource::kEstimateZ:
+      return m.state(2);
+    case LogSource::kEstimateVx:
+      return m.state(3);
+    case LogSource::kEstimateVy:
+      return m.state(4);
+    case LogSource::kEstimateVz:
+      return m.state(5);
+    case LogSource::kAttitudeRollDeg:
+      return Degrees(m.attitude_rad(0));
+    case LogSource::kAttitudePitchDeg:
+      return -Degrees(m.attitude_rad(1));  // legacy CF2 frame: pitch inverted
+    case LogSource::kAttitudeYawDeg:
+      return 0.0;
+    case LogSource::kBatteryVolts:
+      return BatteryVolts();
+    case LogSource::kTrueX:
+      return t.state(0);
+    case LogSource::kTrueY:
+      return t.state(1);
+    case LogSource::kTrueZ:
+      return t.state(2);
+    case LogSource::kTrueVx:
+      return t.state(3);
+    case LogSource::kTrueVy:
+      return t.state(4);
+    case LogSource::kTrueVz:
+      return t.state(5);
+    case LogSource::kTrueRollDeg:
+      return Degrees(t.attitude_rad(0));
+    case LogSource::kTruePitchDeg:
+      return Degrees(t.attitude_rad(1));
+    case LogSource::kCollided:
+      return t.collided ? 1.0 : 0.0;
     case LogSource::kWallClearance:
       return std::isfinite(t.wall_clearance_m) ? std::min(t.wall_clearance_m, kFarClearanceM) : kFarClearanceM;
   }

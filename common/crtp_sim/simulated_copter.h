@@ -86,15 +86,31 @@ enum class ClockMode {
   kPerSetpoint,
 };
 
-/// What a log variable reads.
+/// What a log variable reads, in m, m/s, degrees and V: kEstimate* Measurement::state (the estimate),
+/// kAttitude* the estimate's attitude in the firmware's signs (pitch inverted, yaw 0), kBatteryVolts the simulated
+/// battery, kTrue* Truth::state and Truth::attitude_rad (right-handed), kCollided Truth::collided (0 or 1),
+/// kWallClearance Truth::wall_clearance_m capped at 1000 m.
 enum class LogSource : uint8_t {
-  kEstimateX, kEstimateY, kEstimateZ, kEstimateVx, kEstimateVy, kEstimateVz,  ///< Measurement::state, m, m/s
-  kAttitudeRollDeg, kAttitudePitchDeg, kAttitudeYawDeg,  ///< the estimate's attitude, firmware signs, degrees
-  kBatteryVolts,                                         ///< the simulated battery, V
-  kTrueX, kTrueY, kTrueZ, kTrueVx, kTrueVy, kTrueVz,     ///< Truth::state, m, m/s
-  kTrueRollDeg, kTruePitchDeg,                           ///< Truth::attitude_rad in degrees, right-handed
-  kCollided,                                             ///< Truth::collided, 0 or 1
-  kWallClearance,                                        ///< Truth::wall_clearance_m, capped at 1000 m
+  kEstimateX,
+  kEstimateY,
+  kEstimateZ,
+  kEstimateVx,
+  kEstimateVy,
+  kEstimateVz,
+  kAttitudeRollDeg,
+  kAttitudePitchDeg,
+  kAttitudeYawDeg,
+  kBatteryVolts,
+  kTrueX,
+  kTrueY,
+  kTrueZ,
+  kTrueVx,
+  kTrueVy,
+  kTrueVz,
+  kTrueRollDeg,
+  kTruePitchDeg,
+  kCollided,
+  kWallClearance,
 };
 
 /// One log TOC variable: "group.name" of the given type, reading `source`.
@@ -158,32 +174,32 @@ struct CopterConfig {
 
 /// The supervisor's states as far as the simulation models them.
 enum class SupervisorState {
-  kIdle,              ///< not flying (pre-flight or landed): the watchdog does not act
+  kIdle,  ///< not flying (pre-flight or landed): the watchdog does not act
   kFlying,
-  kWarningLevelOut,   ///< setpoint older than 500 ms: roll = pitch = 0, thrust kept
-  kLocked,            ///< motors off until reboot (watchdog 2000 ms or emergency stop)
+  kWarningLevelOut,  ///< setpoint older than 500 ms: roll = pitch = 0, thrust kept
+  kLocked,           ///< motors off until reboot (watchdog 2000 ms or emergency stop)
 };
 
 enum class LockReason { kNone, kWatchdog, kEmergencyStop, kEmergencyStopWatchdog };
 
 /// What the copter counted since boot.
 struct CopterCounters {
-  std::uint64_t packets_handled = 0;        ///< every packet given to Handle
-  std::uint64_t null_packets = 0;           ///< header & 0xF3 == 0xF3 (polls), answered with nothing
-  std::uint64_t malformed_packets = 0;      ///< bytes that do not fit the layout of the packet they address
-  std::uint64_t unknown_packets = 0;        ///< ports, channels or commands the copter does not serve
+  std::uint64_t packets_handled = 0;    ///< every packet given to Handle
+  std::uint64_t null_packets = 0;       ///< header & 0xF3 == 0xF3 (polls), answered with nothing
+  std::uint64_t malformed_packets = 0;  ///< bytes that do not fit the layout of the packet they address
+  std::uint64_t unknown_packets = 0;    ///< ports, channels or commands the copter does not serve
   std::uint64_t rpyt_setpoints = 0;
   std::uint64_t stop_setpoints = 0;         ///< generic commander type 0
   std::uint64_t unsupported_setpoints = 0;  ///< generic position / velocity setpoints (not flown)
   std::uint64_t notify_setpoints_stop = 0;
   std::uint64_t external_positions = 0;
   std::uint64_t external_poses = 0;
-  std::uint64_t emergency_stops = 0;        ///< type 3 packets
+  std::uint64_t emergency_stops = 0;  ///< type 3 packets
   std::uint64_t emergency_stop_watchdog_feeds = 0;
-  std::uint64_t watchdog_level_outs = 0;    ///< entries into WarningLevelOut
-  std::uint64_t watchdog_shutdowns = 0;     ///< locks by the 2000 ms timeout
+  std::uint64_t watchdog_level_outs = 0;  ///< entries into WarningLevelOut
+  std::uint64_t watchdog_shutdowns = 0;   ///< locks by the 2000 ms timeout
   std::uint64_t log_data_packets = 0;
-  std::uint64_t param_writes = 0;           ///< accepted writes
+  std::uint64_t param_writes = 0;  ///< accepted writes
 };
 
 /// A flight's outcome.
@@ -302,7 +318,7 @@ class SimulatedCopter {
   bool thrust_locked_ = true;
   HeldSetpoint held_;
   std::optional<Clock::time_point> last_setpoint_;
-  std::optional<Clock::time_point> last_thrust_;   ///< the last step with the motors above idle
+  std::optional<Clock::time_point> last_thrust_;  ///< the last step with the motors above idle
   std::optional<Clock::time_point> last_estop_feed_;
   SupervisorState supervisor_ = SupervisorState::kIdle;
   LockReason lock_reason_ = LockReason::kNone;
