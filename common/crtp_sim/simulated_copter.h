@@ -55,7 +55,6 @@
 // but not flown (the simulated drone takes attitude and thrust only); yaw is held at 0.
 
 #include <Eigen/Core>
-#include <array>
 #include <chrono>
 #include <cstdint>
 #include <optional>

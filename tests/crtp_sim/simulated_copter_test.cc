@@ -267,17 +267,19 @@ TEST(SimulatedCopterLog, FetchAsAnotherTypeConvertsLikeTheFirmware) {
   crtp::LogCreateBlock create{3,
                               {{crtp::LogVariableType::kInt16, toc.at("stateEstimate.z").id},
                                {crtp::LogVariableType::kFp16, toc.at("pm.vbat").id},
-                               {crtp::LogVariableType::kFloat, toc.at("sim.collided").id}}};
+                               {crtp::LogVariableType::kFloat, toc.at("sim.collided").id},
+                               {crtp::LogVariableType::kFloat, toc.at("sim.wall_clearance").id}}};
   EXPECT_EQ(OneControlReply(copter.Handle(crtp::EncodeLogCreateBlock(create), T(0))).status, crtp::kLogStatusOk);
   const Packets out = copter.Handle(crtp::EncodeLogStartBlock({3, 0}), T(0));  // period 0: once, after the reply
   ASSERT_EQ(out.size(), 2u);
   EXPECT_EQ(out[0][0] & 0x03, crtp::kLogControlChannel);
-  const crtp::LogBlockLayout layout(
-      {crtp::LogVariableType::kInt16, crtp::LogVariableType::kFp16, crtp::LogVariableType::kFloat});
+  const crtp::LogBlockLayout layout({crtp::LogVariableType::kInt16, crtp::LogVariableType::kFp16,
+                                     crtp::LogVariableType::kFloat, crtp::LogVariableType::kFloat});
   const std::vector<double> v = Values(layout, out[1], 3);
   EXPECT_EQ(v[0], 0.0);  // 0.5 m truncated to an integer
   EXPECT_NEAR(v[1], 4.1, 2e-3);
   EXPECT_EQ(v[2], 0.0);
+  EXPECT_EQ(v[3], 1000.0);  // no walls: +∞ clearance sent as 1000 m (log floats must be finite)
   EXPECT_TRUE(LogData(copter.Tick(T(1000))).empty());  // a single run, not a timer
 }
 
