@@ -113,9 +113,9 @@ RadioUri ParseRadio(const std::string& uri) {
   if (parts.size() < 3) throw LinkError(uri, "expected radio://N/CHANNEL/RATE[/ADDRESS]: channel or rate missing");
   if (parts.size() > 4) throw LinkError(uri, "expected radio://N/CHANNEL/RATE[/ADDRESS]: too many parts after the address");
 
+  if (!AllDigits(parts[1])) throw LinkError(uri, "channel " + Quoted(parts[1]) + " is not a decimal number");
   const std::optional<long> channel = ParseDecimal(parts[1], 3);
-  if (!channel) throw LinkError(uri, "channel " + Quoted(parts[1]) + " is not a decimal number");
-  if (*channel > kMaxRadioChannel) throw LinkError(uri, "channel " + Quoted(parts[1]) + " is not in 0..125");
+  if (!channel || *channel > kMaxRadioChannel) throw LinkError(uri, "channel " + Quoted(parts[1]) + " is not in 0..125");
   result.channel = static_cast<int>(*channel);
 
   if (parts[2] == "250K") {
@@ -168,9 +168,9 @@ UdpUri ParseUdp(const std::string& uri) {
     throw LinkError(uri, "host " + Quoted(host) + " is not an IPv4 address (a.b.c.d) or localhost");
   }
   result.host = std::string(host);
+  if (!AllDigits(port)) throw LinkError(uri, "port " + Quoted(port) + " is not a decimal number");
   const std::optional<long> value = ParseDecimal(port, 5);
-  if (!value) throw LinkError(uri, "port " + Quoted(port) + " is not a decimal number");
-  if (*value < 1 || *value > 65535) throw LinkError(uri, "port " + Quoted(port) + " is not in 1..65535");
+  if (!value || *value < 1 || *value > 65535) throw LinkError(uri, "port " + Quoted(port) + " is not in 1..65535");
   result.port = static_cast<uint16_t>(*value);
   return result;
 }
