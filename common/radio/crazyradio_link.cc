@@ -154,26 +154,49 @@ std::string UsbOpenProblem(const char* step, int libusb_result) {
 
 // ---- CrazyradioLink ----
 
-struct CrazyradioLink::Usb {
+namespace {
+
+/// The opened dongle: closes what was opened, whatever the step that failed.
+struct Usb : CrazyradioTransport {
   libusb_context* context = nullptr;
   libusb_device_handle* handle = nullptr;
   bool claimed = false;
 
-  ~Usb() {
+  ~Usb() override {
     if (handle != nullptr) {
       if (claimed) libusb_release_interface(handle, kInterface);
       libusb_close(handle);
     }
     if (context != nullptr) libusb_exit(context);
   }
+  int Transfer(const Packet& out, std::vector<uint8_t>* reply) override {
+    reply->clear();
+    return BulkTransfer(handle, out, reply);
+  }
 };
 
-CrazyradioLink::CrazyradioLink(const RadioUri& uri, size_t queue_capacity)
+std::unique_ptr<CrazyradioTransport> CheckedTransport(std::unique_ptr<CrazyradioTransport> transport) {
+  if (!transport) throw std::invalid_argument("CrazyradioLink: the transport is null");
+  return transport;
+}
+
+}  // namespace
+
+CrazyradioLink::CrazyradioLink(std::unique_ptr<CrazyradioTransport> transport, const RadioUri& uri,
+                               size_t queue_capacity)
     : uri_(FormatRadioUri(uri)),
       settings_(CrazyradioSettingsFor(uri)),
-      usb_(std::make_unique<Usb>()),
+      transport_(CheckedTransport(std::move(transport))),
       outgoing_(queue_capacity),
       received_(queue_capacity) {
+  worker_ = std::thread([this] { Run(); });
+}
+
+CrazyradioLink::CrazyradioLink(const RadioUri& uri, size_t queue_capacity)
+    : uri_(FormatRadioUri(uri)), settings_(CrazyradioSettingsFor(uri)), outgoing_(queue_capacity), received_(queue_capacity) {
+  auto owned = std::make_unique<Usb>();
+  Usb* usb = owned.get();
+  transport_ = std::move(owned);
   UsbContext context;
   if (context.get() == nullptr) throw LinkError(uri_, std::string(kNoRadio) + " (libusb: " + UsbErrorName(context.error()) + ")");
   std::vector<FoundDevice> devices = ListCrazyradios(context.get());
@@ -189,9 +212,9 @@ CrazyradioLink::CrazyradioLink(const RadioUri& uri, size_t queue_capacity)
                                 std::to_string(present) + " present)");
     }
     const FoundDevice& chosen = devices[static_cast<size_t>(*uri.device_index)];
-    const int result = libusb_open(chosen.device, &usb_->handle);
+    const int result = libusb_open(chosen.device, &usb->handle);
     if (result != LIBUSB_SUCCESS) {
-      usb_->handle = nullptr;
+      usb->handle = nullptr;
       problem = UsbOpenProblem("open", result);
     } else {
       bcd_device_ = chosen.descriptor.bcdDevice;
@@ -206,7 +229,7 @@ CrazyradioLink::CrazyradioLink(const RadioUri& uri, size_t queue_capacity)
         continue;
       }
       if (ReadSerial(handle, candidate.descriptor) == uri.device_serial) {
-        usb_->handle = handle;
+        usb->handle = handle;
         bcd_device_ = candidate.descriptor.bcdDevice;
         problem.clear();
         break;
@@ -215,18 +238,18 @@ CrazyradioLink::CrazyradioLink(const RadioUri& uri, size_t queue_capacity)
     }
   }
   UnrefAll(&devices);
-  usb_->context = context.release();  // from here on ~Usb closes what was opened
-  if (usb_->handle == nullptr) throw LinkError(uri_, problem);
+  usb->context = context.release();  // from here on ~Usb closes what was opened
+  if (usb->handle == nullptr) throw LinkError(uri_, problem);
 
   const char* step = "";
-  int result = Claim(usb_->handle, &step);
+  int result = Claim(usb->handle, &step);
   if (result != LIBUSB_SUCCESS) throw LinkError(uri_, UsbOpenProblem(step, result));
-  usb_->claimed = true;
+  usb->claimed = true;
   if (CrazyradioFirmwareVersion(bcd_device_) < kMinimumCrazyradioFirmware) {
     throw LinkError(uri_, "Crazyradio firmware " + FormatCrazyradioFirmwareVersion(bcd_device_) +
                               " is too old: 0.4 or newer needed");
   }
-  result = Configure(usb_->handle, settings_);
+  result = Configure(usb->handle, settings_);
   if (result != LIBUSB_SUCCESS) throw LinkError(uri_, "cannot configure the Crazyradio: " + UsbErrorName(result));
   worker_ = std::thread([this] { Run(); });
 }
@@ -240,7 +263,7 @@ void CrazyradioLink::Close() {
   outgoing_.Close();
   received_.Close();
   if (worker_.joinable()) worker_.join();
-  usb_.reset();
+  transport_.reset();
 }
 
 bool CrazyradioLink::Send(const Packet& packet) {
@@ -269,11 +292,6 @@ LinkStatistics CrazyradioLink::statistics() const {
   return statistics;
 }
 
-int CrazyradioLink::Transfer(const Packet& out, std::vector<uint8_t>* reply) {
-  reply->clear();
-  return BulkTransfer(usb_->handle, out, reply);
-}
-
 void CrazyradioLink::Fail() {
   connected_ = false;
   outgoing_.Close();
@@ -285,7 +303,8 @@ void CrazyradioLink::Run() {
   int timeouts_in_a_row = 0;
   // Returns false when the dongle is gone; `outcome` is the classified reply otherwise.
   auto transmit = [&](const Packet& out, TransmitOutcome* outcome) {
-    const int result = Transfer(out, &reply);
+    reply.clear();
+    const int result = transport_->Transfer(out, &reply);
     if (IsFatalUsbError(result)) return false;
     if (result == LIBUSB_ERROR_TIMEOUT || result == LIBUSB_ERROR_INTERRUPTED) {
       if (++timeouts_in_a_row > kMaxUsbTimeoutsInARow) return false;

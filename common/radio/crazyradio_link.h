@@ -23,10 +23,12 @@
 // nothing once the queue is empty. Nothing is thrown from the worker.
 //
 // Not tested on hardware (no Crazyradio where this was written): everything that touches libusb in this file:
-// device enumeration and selection, serial matching, the claim, the control and bulk transfers, the worker's
-// timing, safelink against a real copter, hot-unplug, and ScanForCopters' USB part. Tested without hardware:
-// the URI to settings mapping, the request bytes, reply classification, link quality, back-off, safelink's bit
-// arithmetic, the scan report's formatting, and that opening with no dongle throws the LinkError naming the URI.
+// device enumeration and selection, serial matching, the claim, the control and bulk transfers and their
+// timing, safelink against a real copter, a real hot-unplug, and ScanForCopters' USB part. Tested without
+// hardware: the URI to settings mapping, the request bytes, reply classification, link quality, back-off,
+// safelink's bits, the scan report's formatting, that opening with no dongle throws the LinkError naming the
+// URI, and the worker itself over a scripted CrazyradioTransport (acks, resends, drops, downlink packets,
+// the handshake, an unplug error).
 
 #include <atomic>
 #include <chrono>
@@ -59,6 +61,15 @@ bool IsFatalUsbError(int libusb_result);
 /// has the dongle) or no permission (with the udev rule), else the libusb error's name.
 std::string UsbOpenProblem(const char* step, int libusb_result);
 
+/// One transmission to the dongle: the packet out on bulk endpoint 0x01, the reply in from 0x81. The USB
+/// implementation lives in crazyradio_link.cc; tests give a scripted one.
+class CrazyradioTransport {
+ public:
+  virtual ~CrazyradioTransport() = default;
+  /// Sends `out` and reads the reply into `reply`. Returns a libusb result (LIBUSB_SUCCESS = 0 or an error).
+  virtual int Transfer(const Packet& out, std::vector<uint8_t>* reply) = 0;
+};
+
 class CrazyradioLink : public CrtpLink {
  public:
   /// Opens and configures the dongle of `uri` and starts the worker.
@@ -67,6 +78,11 @@ class CrazyradioLink : public CrtpLink {
   ///         request that fails.
   /// @throws std::invalid_argument if queue_capacity is 0.
   explicit CrazyradioLink(const RadioUri& uri, size_t queue_capacity = kDefaultQueueCapacity);
+  /// The same link over `transport`, already configured (nothing is sent before the worker's handshake): the
+  /// worker's logic without USB, for tests.
+  /// @throws std::invalid_argument if transport is null or queue_capacity is 0.
+  CrazyradioLink(std::unique_ptr<CrazyradioTransport> transport, const RadioUri& uri,
+                 size_t queue_capacity = kDefaultQueueCapacity);
   ~CrazyradioLink() override;
   CrazyradioLink(const CrazyradioLink&) = delete;
   CrazyradioLink& operator=(const CrazyradioLink&) = delete;
@@ -84,15 +100,12 @@ class CrazyradioLink : public CrtpLink {
   uint16_t bcd_device() const { return bcd_device_; }
 
  private:
-  struct Usb;
   void Run();
-  /// One transmission: OUT then IN. Returns the libusb result; the reply in `reply`.
-  int Transfer(const Packet& out, std::vector<uint8_t>* reply);
   void Fail();
 
   const std::string uri_;
   const CrazyradioSettings settings_;
-  std::unique_ptr<Usb> usb_;
+  std::unique_ptr<CrazyradioTransport> transport_;
   uint16_t bcd_device_ = 0;
   PacketQueue outgoing_;
   PacketQueue received_;

@@ -28,6 +28,11 @@
 //    (mean of 10 - retries over the last 100 acks, times 10); LinkStatistics::link_quality here is the share of
 //    the last 100 transmissions acknowledged at the first attempt, as crtp_link.h defines it.
 //
+// Safelink's copter side is in the Crazyflie's nRF51 radio firmware (crazyflie2-nrf-firmware), which was not
+// read; the STM32 firmware (crazyflie-firmware 2a18fc2, src/hal/src/radiolink.c) does not look at header bits
+// 2-3. The link turns safelink on only after the copter echoes FF 05 01, so a copter without it is unaffected.
+// Safelink against a real copter is untested.
+//
 // Not from cflib: a packet is resent at most kMaxAttemptsPerPacket times and then dropped (counted in
 // send_failures), so a silent copter does not block the host's queue forever; cflib resends it indefinitely.
 

@@ -15,10 +15,13 @@
 //     CHANNEL  decimal 0..125 (1..3 digits)
 //     RATE     exactly `250K`, `1M` or `2M`
 //     ADDRESS  exactly 10 hex digits (either case), default E7E7E7E7E7
-//     KEY      `safelink` or `ackfilter`, VALUE `0` or `1`, each key at most once. These are the options of
-//              Bitcraze's crazyflie-link-cpp URIs. safelink=1 (default) means: use safelink if the copter
-//              answers the handshake (as cflib does always); safelink=0 never tries it. ackfilter is accepted
-//              for compatibility and has no effect: empty acks and null packets are never handed to the host.
+//     KEY      `safelink` or `ackfilter`, VALUE `0` or `1`, each key at most once. Two of the four options of
+//              Bitcraze's crazyflie-link-cpp URIs (src/Connection.cpp at 6250dbb: safelink, autoping, ackfilter,
+//              broadcast, each `=0|1`, all but broadcast default 1); autoping and broadcast are refused here.
+//              cflib's radiodriver.py (0417fba) knows no such option (its query has only rate_limit, refused
+//              here). safelink=1 (default) means: use safelink if the copter answers the handshake (as cflib
+//              does always); safelink=0 never tries it. ackfilter is accepted for compatibility and has no
+//              effect: empty acks and null packets are never handed to the host.
 //   udp://HOST:PORT
 //     HOST     an IPv4 literal (four decimal parts 0..255, no leading zeros) or `localhost` (127.0.0.1)
 //     PORT     decimal 1..65535
