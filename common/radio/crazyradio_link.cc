@@ -1,3 +1,5 @@
+// crazyradio_link.h documents the contract and the sources relied on.
+
 #include "radio/crazyradio_link.h"
 
 #include <libusb.h>

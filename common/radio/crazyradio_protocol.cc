@@ -1,3 +1,5 @@
+// crazyradio_protocol.h documents the contract and the sources relied on.
+
 #include "radio/crazyradio_protocol.h"
 
 #include <cstdio>

@@ -1,3 +1,5 @@
+// in_process_link.h documents the contract and the sources relied on.
+
 #include "radio/in_process_link.h"
 
 #include <algorithm>

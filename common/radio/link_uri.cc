@@ -1,3 +1,5 @@
+// link_uri.h documents the contract and the sources relied on.
+
 #include "radio/link_uri.h"
 
 #include <cctype>

@@ -1,3 +1,5 @@
+// packet_queue.h documents the contract and the sources relied on.
+
 #include "radio/packet_queue.h"
 
 #include <stdexcept>

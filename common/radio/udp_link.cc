@@ -1,3 +1,5 @@
+// udp_link.h documents the contract and the sources relied on.
+
 #include "radio/udp_link.h"
 
 #include <arpa/inet.h>

@@ -12,12 +12,15 @@
 //    and "\xFF\x01\x02\x02" at close, and appended a one-byte sum (mod 256) to every datagram it sent.
 //  - crazyflie-firmware: the master branch read (2a18fc2) has no UDP or software-in-the-loop link. A stored
 //    version of src/hal/src/udplink_sim.c (commit 5d6052f, not on that master branch) does the same as cflib:
-//    recvfrom() into the packet's raw bytes (size = bytes - 1; an empty datagram is skipped), the sender of a
-//    datagram becomes the peer, sendto() of header + data; no checksum, no handshake.
+//    recvfrom() into the packet's raw bytes (size = bytes - 1; an empty datagram is skipped), the sender of
+//    every datagram becomes the peer, sendto() of header + data; no checksum, no handshake. Its
+//    src/init/instance_sim.c (stored alongside) binds UDP port 50000 unless given --port; cflib's scan looks
+//    at 19850..19859 instead, so a URI names the port explicitly.
 //
 // Here: the host end (UdpLink) connect()s like cflib, so only the copter's datagrams are read. The copter end
-// (UdpCopterPort) binds HOST:PORT and answers the sender of the first datagram it gets; datagrams from any
-// other address afterwards are counted and dropped (a second host would otherwise steer a copter). A datagram
+// (UdpCopterPort) binds HOST:PORT and answers the sender of the first well-formed datagram it gets; unlike
+// the firmware file above, which re-learns the peer from every datagram, datagrams from any other address
+// afterwards are counted and dropped (a second host would otherwise steer the copter). A datagram
 // that is empty or longer than 31 bytes is counted as malformed and never queued. Every queue is bounded; a
 // packet arriving at a full queue is counted as dropped. Both ends stop and join their receive thread in
 // Close() and in the destructor.

@@ -1,3 +1,6 @@
+// The Crazyradio protocol as pure functions: request bytes, reply classification, link quality, back-off,
+// safelink bits, firmware version, scan report.
+
 #include "radio/crazyradio_protocol.h"
 
 #include <gtest/gtest.h>

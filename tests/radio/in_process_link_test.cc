@@ -1,3 +1,6 @@
+// The in-process pair and FaultyLink: order, seeded loss, delay, reordering, counts. Timing is only ever
+// asserted as a lower bound (a packet never arrives before its delay), never as an upper one.
+
 #include "radio/in_process_link.h"
 
 #include <gtest/gtest.h>

@@ -1,3 +1,5 @@
+// Parsing and refusals of radio:// and udp:// URIs; every LinkError text compared byte for byte.
+
 #include "radio/link_uri.h"
 
 #include <gtest/gtest.h>

@@ -1,3 +1,5 @@
+// The bounded queue under every link.
+
 #include "radio/packet_queue.h"
 
 #include <gtest/gtest.h>

@@ -1,3 +1,6 @@
+// UDP on 127.0.0.1 with ephemeral ports only: the wire format (one packet per datagram, nothing else), both ends,
+// malformed datagrams, full queues.
+
 #include "radio/udp_link.h"
 
 #include <arpa/inet.h>
