@@ -14,7 +14,7 @@
 //    version of src/hal/src/udplink_sim.c (commit 5d6052f, not on that master branch) does the same as cflib:
 //    recvfrom() into the packet's raw bytes (size = bytes - 1; an empty datagram is skipped), the sender of
 //    every datagram becomes the peer, sendto() of header + data; no checksum, no handshake. Its
-//    src/init/instance_sim.c (stored alongside) binds UDP port 50000 unless given --port; cflib's scan looks
+//    src/init/instance_sim.c (stored version c029df3) binds UDP port 50000 unless given --port; cflib's scan looks
 //    at 19850..19859 instead, so a URI names the port explicitly.
 //
 // Here: the host end (UdpLink) connect()s like cflib, so only the copter's datagrams are read. The copter end
