@@ -130,6 +130,11 @@ void CrazyflieClient::OnLogData(const radio::Packet& packet) {
     s.wall_clearance_m = contact[2];
     s.collided = contact[3] != 0.0;
   }
+  if (parts.count(5) != 0) {
+    const std::vector<double>& variance = parts[5];
+    sample.has_position_variance = true;
+    sample.position_variance_m2 = Eigen::Vector3d(variance[0], variance[1], variance[2]);
+  }
   pending_.erase(t);
   latest_ = sample;
   ++counters_.samples;
@@ -205,6 +210,8 @@ void CrazyflieClient::StartBlocks(const LogToc& toc, ConnectReport& report) {
     blocks.push_back({3, {"sim.x", "sim.y", "sim.z", "sim.vx", "sim.vy", "sim.vz"}, {}});
     blocks.push_back({4, {"sim.roll", "sim.pitch", "sim.wall_clearance", "sim.collided"}, {}});
   }
+  report.position_variance = toc.Find("kalman.varX") && toc.Find("kalman.varY") && toc.Find("kalman.varZ");
+  if (report.position_variance) blocks.push_back({5, {"kalman.varX", "kalman.varY", "kalman.varZ"}, {}});
   Request("log reset", crtp::EncodeLogReset(),
           ReplyStartingWith(crtp::Port::kLog, crtp::kLogControlChannel, {static_cast<uint8_t>(crtp::LogControlCommand::kReset)}));
   for (Block& block : blocks) {

@@ -16,6 +16,7 @@
 //   2 "attitude" stabilizer.roll, .pitch, .yaw, pm.vbat     (float: degrees as the firmware logs them, volts)
 //   3 "truth"    sim.x, .y, .z, .vx, .vy, .vz               (only if the TOC has the `sim` group: a simulated copter)
 //   4 "contact"  sim.roll, sim.pitch, sim.wall_clearance, sim.collided
+//   5 "variance" kalman.varX, .varY, .varZ                   (if the TOC has them: the Kalman estimator's P, m²)
 // A sample is complete when every started block has reported the same copter timestamp; a lost block packet loses
 // that sample (counted), never mixes two.
 
@@ -77,6 +78,8 @@ struct CopterSample {
   Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();
   double roll_deg = 0, pitch_deg = 0, yaw_deg = 0;  ///< as logged by stabilizer.* (pitch: the firmware's sign)
   double vbat_v = 0;
+  bool has_position_variance = false;  ///< position_variance_m2 is set (kalman.var*)
+  Eigen::Vector3d position_variance_m2 = Eigen::Vector3d::Zero();
   bool has_truth = false;  ///< `truth` is set (a simulated copter's `sim` group)
   SimTruth truth;
 };
@@ -89,6 +92,7 @@ struct ConnectReport {
   bool log_toc_from_cache = false;
   size_t parameters = 0;
   bool sim_truth = false;                       ///< the copter logs the `sim` group
+  bool position_variance = false;               ///< the copter logs kalman.varX, .varY, .varZ
   std::map<std::string, double> params_read;    ///< of ClientOptions::read_params, those present
   std::vector<std::string> params_missing;
   std::chrono::milliseconds duration{0};

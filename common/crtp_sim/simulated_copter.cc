@@ -183,6 +183,9 @@ std::vector<LogTocEntry> DefaultLogToc() {
       {"sim", "pitch", T::kFloat, S::kTruePitchDeg},
       {"sim", "collided", T::kUint8, S::kCollided},
       {"sim", "wall_clearance", T::kFloat, S::kWallClearance},
+      {"kalman", "varX", T::kFloat, S::kPositionVarianceX},
+      {"kalman", "varY", T::kFloat, S::kPositionVarianceY},
+      {"kalman", "varZ", T::kFloat, S::kPositionVarianceZ},
   };
 }
 
@@ -710,6 +713,12 @@ double SimulatedCopter::LogValue(LogSource source) const {
       return t.collided ? 1.0 : 0.0;
     case LogSource::kWallClearance:
       return std::isfinite(t.wall_clearance_m) ? std::min(t.wall_clearance_m, kFarClearanceM) : kFarClearanceM;
+    case LogSource::kPositionVarianceX:
+      return m.position_std_m(0) * m.position_std_m(0);
+    case LogSource::kPositionVarianceY:
+      return m.position_std_m(1) * m.position_std_m(1);
+    case LogSource::kPositionVarianceZ:
+      return m.position_std_m(2) * m.position_std_m(2);
   }
   return 0.0;
 }
@@ -853,6 +862,7 @@ void SimulatedCopter::HandleRpyt(const radio::Packet& from_host, Clock::time_poi
   ++counters_.rpyt_setpoints;
   const crtp::RpytSetpoint& s = decoded.value();
   // The lock is re-armed only at COMMANDER_PRIORITY_DISABLE, the commander's priority at boot alone.
+  const bool unlocking = thrust_locked_ && s.thrust == 0;
   if (s.thrust == 0) thrust_locked_ = false;
   held_.thrust_command =
       (thrust_locked_ || s.thrust < crtp::kMinThrust) ? 0 : std::min<uint16_t>(s.thrust, crtp::kMaxThrust);
@@ -862,8 +872,13 @@ void SimulatedCopter::HandleRpyt(const radio::Packet& from_host, Clock::time_poi
   held_.pitch_rad = Radians(s.pitch_deg);
   last_setpoint_ = now;
   if (config_.clock_mode == ClockMode::kPerSetpoint) {
-    UpdateSupervisor(now);
-    StepPhysics(now);
+    // The setpoint that only unlocks the thrust (the host's arming) does not step: the motors were off and stay
+    // off, and a lockstep host then flies the same steps, with the same noise draws, as the simulated drone
+    // alone. Its answer is the state at rest.
+    if (!unlocking) {
+      UpdateSupervisor(now);
+      StepPhysics(now);
+    }
     SendAllStartedBlocks(out);
   }
 }

@@ -81,7 +81,8 @@ enum class ClockMode {
   kWall,
   /// A test mode, NOT the firmware's behaviour: each RPYT setpoint steps the drone exactly once, then the data
   /// of every started log block is sent at once (whatever its period), so a host running in lockstep receives
-  /// exactly one state per command. Tick does nothing; log timestamps are the simulated time.
+  /// exactly one state per command. The zero-thrust setpoint that unlocks the thrust (arming) does not step: it
+  /// is answered with the state at rest. Tick does nothing; log timestamps are the simulated time.
   kPerSetpoint,
 };
 
@@ -110,6 +111,9 @@ enum class LogSource : uint8_t {
   kTruePitchDeg,
   kCollided,
   kWallClearance,
+  kPositionVarianceX,  ///< the estimate's position error variance per axis, m² (the Kalman filter's P)
+  kPositionVarianceY,
+  kPositionVarianceZ,
 };
 
 /// One log TOC variable: "group.name" of the given type, reading `source`.
@@ -125,7 +129,9 @@ struct LogTocEntry {
 ///  stabilizer.roll, .pitch, .yaw (float, degrees; pitch inverted as in the firmware, yaw 0);
 ///  pm.vbat (float, V);
 ///  sim.x, .y, .z, .vx, .vy, .vz (float: the TRUE state), sim.roll, sim.pitch (float, degrees, right-handed),
-///  sim.collided (uint8), sim.wall_clearance (float, m, the last step's smallest, capped at 1000).
+///  sim.collided (uint8), sim.wall_clearance (float, m, the last step's smallest, capped at 1000);
+///  kalman.varX, .varY, .varZ (float, m²: the position estimate's variance, as the firmware's Kalman filter logs
+///  its covariance P[X][X]…, kalman_core.c).
 /// The group `sim` does not exist in the firmware: a host uses it only when its TOC has it.
 std::vector<LogTocEntry> DefaultLogToc();
 

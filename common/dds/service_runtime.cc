@@ -1,5 +1,7 @@
 #include "dds/service_runtime.h"
 
+#include <csignal>
+
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -88,14 +90,44 @@ void ConfigureLogging(const std::string& service, const ServiceOptions& options)
   spdlog::set_pattern("%Y-%m-%dT%H:%M:%S.%e %n %^%l%$ %v");
 }
 
+namespace {
+std::mutex emergency_mutex;
+std::function<void()>& EmergencyStopSlot() {
+  static std::function<void()> action;
+  return action;
+}
+}  // namespace
+
+void SetEmergencyStop(std::function<void()> action) {
+  std::lock_guard<std::mutex> lock(emergency_mutex);
+  EmergencyStopSlot() = std::move(action);
+}
+
+std::function<void()> EmergencyStopAction() {
+  std::lock_guard<std::mutex> lock(emergency_mutex);
+  return EmergencyStopSlot();
+}
+
 int RunServiceMain(const std::string& service, CLI::App& app, ServiceOptions& options, int argc, char** argv,
                    const std::function<int(std::function<void(std::function<void()>)> set_stop)>& run) {
   // The stop action is installed by `run` once its loop exists; a signal before that just marks the request.
   auto mutex = std::make_shared<std::mutex>();
   auto stop = std::make_shared<std::function<void()>>();
   auto requested = std::make_shared<bool>(false);
-  util::StopOnTerminationSignals([mutex, stop, requested](int signal) {
+  // The first SIGINT / SIGTERM stops (the gateway lands); a second one, or SIGUSR1, is an emergency stop where a
+  // service installed one (SetEmergencyStop: the gateway cuts the motors), else it is ignored.
+  util::HandleEveryTerminationSignal([mutex, stop, requested](int signal) {
     std::lock_guard<std::mutex> lock(*mutex);
+    if (signal == SIGUSR1 || *requested) {
+      std::function<void()> emergency = EmergencyStopAction();
+      if (emergency) {
+        spdlog::warn("signal {} received: emergency stop", signal);
+        emergency();
+      } else {
+        spdlog::info("signal {} received again, already stopping", signal);
+      }
+      return;
+    }
     spdlog::info("signal {} received, stopping", signal);
     *requested = true;
     if (*stop) (*stop)();

@@ -62,10 +62,17 @@ void ConfigureLogging(const std::string& service, const ServiceOptions& options)
 
 /// The common main of every service: blocks SIGINT/SIGTERM first (so DDS threads never get them), parses
 /// `argv` with `app`, configures logging, then calls `run` through util::RunMain, which builds the node and runs
-/// its loop; a signal calls the action given to `set_stop` (`run` sets it to nullptr before its node goes).
+/// its loop; a first SIGINT / SIGTERM calls the action given to `set_stop` (`run` sets it to nullptr before its node
+/// goes), a second one or SIGUSR1 the emergency action (SetEmergencyStop), if any.
 /// Returns 0 on a clean stop (and for --help, --version), 2 on bad arguments, options or scenario (one line on
 /// stderr: util::BadInput, std::invalid_argument), 1 on a runtime failure.
 int RunServiceMain(const std::string& service, CLI::App& app, ServiceOptions& options, int argc, char** argv,
                    const std::function<int(std::function<void(std::function<void()>)> set_stop)>& run);
+
+/// The action of a second SIGINT / SIGTERM, or of SIGUSR1, in a service run by RunServiceMain (the gateway's
+/// emergency stop: motors off at once); nullptr removes it (before what it refers to goes).
+void SetEmergencyStop(std::function<void()> action);
+/// The installed emergency action, or an empty function.
+std::function<void()> EmergencyStopAction();
 
 }  // namespace skyshield::dds

@@ -180,10 +180,11 @@ bool UdpCopterPort::Send(const Packet& packet) {
     ++send_failures_;
     return false;
   }
+  const uint64_t current = host_.load();
   sockaddr_in host{};
   host.sin_family = AF_INET;
-  host.sin_addr.s_addr = host_address_;
-  host.sin_port = host_port_;
+  host.sin_addr.s_addr = static_cast<uint32_t>(current >> 32);
+  host.sin_port = static_cast<uint16_t>(current & 0xFFFF);
   const ssize_t sent = ::sendto(socket_, packet.data(), packet.size(), MSG_NOSIGNAL,
                                 reinterpret_cast<const sockaddr*>(&host), sizeof(host));
   if (sent != static_cast<ssize_t>(packet.size())) {
@@ -202,6 +203,7 @@ UdpCopterPortStatistics UdpCopterPort::statistics() const {
   statistics.dropped_received = dropped_received_.load();
   statistics.malformed = malformed_.load();
   statistics.from_other_hosts = from_other_hosts_.load();
+  statistics.host_changes = host_changes_.load();
   return statistics;
 }
 
@@ -214,11 +216,15 @@ void UdpCopterPort::ReceiveLoop() {
     const ssize_t length = ::recvfrom(socket_, buffer, sizeof(buffer), MSG_TRUNC | MSG_DONTWAIT,
                                       reinterpret_cast<sockaddr*>(&from), &from_length);
     if (length < 0) continue;  // EAGAIN, EINTR, or an ICMP error from an earlier answer: keep listening
-    if (host_known_.load()) {
-      if (from.sin_addr.s_addr != host_address_ || from.sin_port != host_port_) {
+    const uint64_t sender = (static_cast<uint64_t>(from.sin_addr.s_addr) << 32) | from.sin_port;
+    const auto now = std::chrono::steady_clock::now();
+    bool new_host = !host_known_.load();
+    if (!new_host && sender != host_.load()) {
+      if (now - last_from_host_ < kHostSilence) {
         ++from_other_hosts_;
         continue;
       }
+      new_host = true;  // the host fell silent: the new sender takes over if its datagram is well formed
     }
     if (length == 0 || static_cast<size_t>(length) > sizeof(buffer)) {
       ++malformed_;
@@ -229,11 +235,12 @@ void UdpCopterPort::ReceiveLoop() {
       ++malformed_;
       continue;
     }
-    if (!host_known_.load()) {
-      host_address_ = from.sin_addr.s_addr;
-      host_port_ = from.sin_port;
+    if (new_host) {
+      if (host_known_.load()) ++host_changes_;
+      host_.store(sender);
       host_known_ = true;
     }
+    last_from_host_ = now;
     if (!received_.Push(std::move(packet))) ++dropped_received_;
   }
 }

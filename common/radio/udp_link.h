@@ -19,8 +19,10 @@
 //
 // Here: the host end (UdpLink) connect()s like cflib, so only the copter's datagrams are read. The copter end
 // (UdpCopterPort) binds HOST:PORT and answers the sender of the first well-formed datagram it gets; unlike
-// the firmware file above, which re-learns the peer from every datagram, datagrams from any other address
-// afterwards are counted and dropped (a second host would otherwise steer the copter). A datagram
+// the firmware file above, which re-learns the peer from every datagram, datagrams from any other address are
+// counted and dropped while that host is heard (a second host would otherwise steer the copter), and a new host
+// takes over once the current one has been silent for kHostSilence (a host that reconnected or was restarted,
+// as a gateway after `skyshield radio check`). A datagram
 // that is empty or longer than 31 bytes is counted as malformed and never queued. Every queue is bounded; a
 // packet arriving at a full queue is counted as dropped. Both ends stop and join their receive thread in
 // Close() and in the destructor.
@@ -86,12 +88,15 @@ struct UdpCopterPortStatistics {
   uint64_t send_failures = 0;      ///< Send refused: no host known yet, malformed packet, socket error
   uint64_t dropped_received = 0;   ///< datagrams dropped because the copter's queue was full
   uint64_t malformed = 0;          ///< empty datagrams and datagrams over 31 bytes
-  uint64_t from_other_hosts = 0;   ///< datagrams from an address other than the first sender's
+  uint64_t from_other_hosts = 0;   ///< datagrams from another address than the current host's, dropped
+  uint64_t host_changes = 0;       ///< times a new host took over from a silent one
 };
 
-/// The copter's end: listens on HOST:PORT, answers the first sender.
+/// The copter's end: listens on HOST:PORT, answers the current host (the first sender, until it falls silent).
 class UdpCopterPort : public CopterPort {
  public:
+  /// How long the current host must have been silent before another sender becomes the host.
+  static constexpr std::chrono::milliseconds kHostSilence{1000};
   /// Binds host:port; port 0 lets the system choose (see bound_port()).
   /// @throws std::invalid_argument if host is not an IPv4 literal or "localhost", or queue_capacity is 0.
   /// @throws LinkError naming "udp://host:port" if the socket cannot be bound (port in use).
@@ -120,8 +125,11 @@ class UdpCopterPort : public CopterPort {
   PacketQueue received_;
   std::atomic<bool> stop_{false};
   std::atomic<bool> host_known_{false};
-  uint32_t host_address_ = 0;  // network order; written once by the receive thread before host_known_
-  uint16_t host_port_ = 0;     // network order
+  /// The host's IPv4 address (network order) in the high 32 bits and its port (network order) in the low 16:
+  /// one atomic, so that Send never pairs one host's address with another's port.
+  std::atomic<uint64_t> host_{0};
+  std::chrono::steady_clock::time_point last_from_host_;  // receive thread only
+  std::atomic<uint64_t> host_changes_{0};
   std::atomic<uint64_t> packets_received_{0};
   std::atomic<uint64_t> packets_sent_{0};
   std::atomic<uint64_t> send_failures_{0};

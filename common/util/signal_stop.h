@@ -9,4 +9,10 @@ namespace skyshield::util {
 /// may lock, log and post). Call first in main, before any thread (DDS, logging) is created.
 void StopOnTerminationSignals(std::function<void(int signal)> on_signal);
 
+/// As StopOnTerminationSignals, but for every SIGINT, SIGTERM and SIGUSR1 the process receives, for as long as
+/// it lives: `on_signal` is called once per signal, in order, on the waiting thread. The services use it to tell a
+/// first stop request (land) from a second one or SIGUSR1 (emergency stop). `on_signal` must stay valid for the
+/// life of the process (capture shared state by value).
+void HandleEveryTerminationSignal(std::function<void(int signal)> on_signal);
+
 }  // namespace skyshield::util

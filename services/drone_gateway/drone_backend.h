@@ -23,8 +23,18 @@ class DroneBackend {
   virtual std::optional<loop::TruthSample> Truth() const = 0;
   /// The drone has hit something and stopped.
   virtual bool collided() const = 0;
-  /// "sim", "radio", ...
+  /// "sim", "crazyflie", ...
   virtual std::string name() const = 0;
+  /// Why the drone must land now, or empty: a real drone's low battery or lost link. The gateway begins its
+  /// landing when it is non-empty (and says why in health).
+  virtual std::string Trouble() const { return ""; }
+  /// The flight is over (landed, or stopped): motors off and the drone's own setpoint handling restored. Called
+  /// once, after the last Apply.
+  virtual void Disarm() {}
+  /// Motors off at once, whatever the drone is doing (an operator's emergency stop). Apply is not called after.
+  virtual void EmergencyStop() {}
+  /// Extra words for the gateway's health detail (a radio's link quality and counters); empty for none.
+  virtual std::string HealthDetail() const { return ""; }
 };
 
 }  // namespace skyshield::drone_gateway

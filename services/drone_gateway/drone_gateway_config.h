@@ -4,7 +4,10 @@
 #include <memory>
 #include <optional>
 
+#include <string>
+
 #include "config/scenario.h"
+#include "crazyflie_backend.h"
 #include "drone_gateway_core.h"
 #include "sim_backend.h"
 
@@ -19,5 +22,14 @@ DroneGatewayConfig BuildDroneGatewayConfig(const config::Scenario& scenario);
 /// start, seeded with `seed` (default: the scenario's simulation seed).
 /// @throws std::invalid_argument as sim::SimulatedDrone.
 std::unique_ptr<SimBackend> BuildSimBackend(const config::Scenario& scenario, std::optional<std::uint64_t> seed = std::nullopt);
+
+/// The Crazyflie backend's configuration from the scenario's `crazyflie` block (defaults where absent) and U, the
+/// control period and the log period from the scenario; `uri` overrides the block's (required without a block).
+/// @throws util::InputError naming `--uri` if neither gives a URI.
+CrazyflieBackendConfig BuildCrazyflieBackendConfig(const config::Scenario& scenario, const std::string& uri, bool lockstep);
+
+/// Where log TOCs are cached by default: $XDG_CACHE_HOME/skyshield/crazyflie-toc, else
+/// $HOME/.cache/skyshield/crazyflie-toc, else none (empty).
+std::string DefaultTocCacheDir();
 
 }  // namespace skyshield::drone_gateway

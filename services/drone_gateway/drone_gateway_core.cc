@@ -167,6 +167,10 @@ void DroneGatewayCore::Advance(Clock::time_point now) {
       next_tick_ = now + Period();
     }
   }
+  if (!landing_) {
+    const std::string trouble = backend_->Trouble();
+    if (!trouble.empty()) BeginLanding(trouble);
+  }
   dynamics::Input u;
   if (landing_) {
     u = LandingInput(backend_->Measure());
@@ -207,7 +211,14 @@ void DroneGatewayCore::Advance(Clock::time_point now) {
 
 bool DroneGatewayCore::finished() const { return !finish_reason().empty(); }
 
+void DroneGatewayCore::EmergencyStop() {
+  if (emergency_stopped_) return;
+  emergency_stopped_ = true;
+  backend_->EmergencyStop();
+}
+
 std::string DroneGatewayCore::finish_reason() const {
+  if (emergency_stopped_) return "emergency_stop";
   if (backend_->collided()) return "collided";
   if (landing_ && !landing_->outcome.empty()) return landing_->outcome + " after " + landing_->why;
   if (config_.stop_when_plan_complete && plan_complete_seq_ && step_ >= *plan_complete_seq_) return "plan_complete";

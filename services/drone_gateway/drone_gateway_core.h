@@ -114,6 +114,8 @@ class DroneGatewayCore {
   void Advance(Clock::time_point now);
 
   bool finished() const;
+  /// An operator's emergency stop: the backend cuts the motors and the flight ends ("emergency_stop").
+  void EmergencyStop();
   /// "plan_complete", "collided", "max_steps", "landed after <why>", "landing_timeout after <why>" or "" while
   /// flying.
   std::string finish_reason() const;
@@ -127,6 +129,7 @@ class DroneGatewayCore {
   /// Real time: the interval between consecutive flown steps, ms (the last 4096): 20 ms at 50 Hz.
   const util::LatencyStats& tick_interval_ms() const { return tick_interval_ms_; }
   const DroneBackend& backend() const { return *backend_; }
+  DroneBackend& backend() { return *backend_; }
   const std::string& drone_id() const { return config_.drone_id; }
 
  private:
@@ -138,6 +141,7 @@ class DroneGatewayCore {
 
   DroneGatewayConfig config_;
   std::unique_ptr<DroneBackend> backend_;
+  bool emergency_stopped_ = false;
   dynamics::PredictionModel prediction_;
   control::LqrBackupController failsafe_;
   Eigen::VectorXd failsafe_x_, failsafe_goal_;  ///< the fail-safe's state and goal in the model's coordinates (reused)

@@ -55,6 +55,7 @@ int DroneGatewayNode::Run() {
   flying_ = true;
   spdlog::info("flying: state(0) published");
   node_.Run();
+  core_.backend().Disarm();  // motors off: a real drone's firmware hands back to its own setpoint handling
   // The last state and truth reach every reader (the recorder included) before the writers go away.
   const bool state_acknowledged = state_writer_.WaitForAcknowledgments(std::chrono::seconds(1));
   const bool truth_acknowledged = truth_writer_.WaitForAcknowledgments(std::chrono::seconds(1));
@@ -90,6 +91,15 @@ void DroneGatewayNode::LandAndStop() {
     spdlog::info("stop requested at step {}: landing", core_.step());
     core_.BeginLanding("stop requested");
   });
+}
+
+void DroneGatewayNode::EmergencyStop() {
+  node_.loop().Post([this] {
+    spdlog::warn("emergency stop at step {}: motors off", core_.step());
+    core_.EmergencyStop();
+    node_.Stop();
+  });
+  if (!flying_) node_.Stop();  // during the start-up waits: nothing flies, nothing to land
 }
 
 bool DroneGatewayNode::WaitForServices() {
@@ -141,7 +151,8 @@ loop::HealthReport DroneGatewayNode::HealthReport() const {
   report.failsafes = c.failsafes;
   report.latency_us_p50 = core_.loop_latency_us().Percentile(50);
   report.latency_us_p99 = core_.loop_latency_us().Percentile(99);
-  report.detail = "step=" + std::to_string(core_.step()) + " missed_deadlines=" + std::to_string(c.missed_deadlines) +
+  const std::string backend_detail = core_.backend().HealthDetail();
+  report.detail = "step=" + std::to_string(core_.step()) + (backend_detail.empty() ? "" : " " + backend_detail) + " missed_deadlines=" + std::to_string(c.missed_deadlines) +
                   " late_ticks=" + std::to_string(c.late_ticks) +
                   (lockstep_ ? "" : " tick_interval_ms_p99=" + std::to_string(core_.tick_interval_ms().Percentile(99)) +
                                         " tick_lateness_us_p99=" + std::to_string(core_.tick_lateness_us().Percentile(99))) +

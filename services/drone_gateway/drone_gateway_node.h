@@ -47,6 +47,9 @@ class DroneGatewayNode {
   /// Thread-safe (a signal's thread): once flying, lands (DroneGatewayCore::BeginLanding) and stops when down;
   /// before the first state, stops at once.
   void LandAndStop();
+  /// Motors off at once and the flight ends (a second SIGINT / SIGTERM, or SIGUSR1: `skyshield estop --pid`).
+  /// Thread-safe.
+  void EmergencyStop();
   const DroneGatewayCore& core() const { return core_; }
 
  private:

@@ -51,3 +51,12 @@ add_library(skyshield_pki STATIC pki_command.cc)
 target_include_directories(skyshield_pki PUBLIC ${PROJECT_SOURCE_DIR}/services)
 target_link_libraries(skyshield_pki PUBLIC skyshield::security nlohmann_json::nlohmann_json CLI11::CLI11)
 target_link_libraries(skyshield PRIVATE skyshield_pki)
+
+# `skyshield radio scan|check` and `skyshield estop`: the Crazyflie's link without the services (common/radio,
+# common/crazyflie).
+# `skyshield sim-copter`: the simulated Crazyflie at the protocol level on a UDP port (common/crtp_sim).
+add_library(skyshield_radio_cli STATIC radio_command.cc sim_copter_command.cc)
+target_include_directories(skyshield_radio_cli PUBLIC ${PROJECT_SOURCE_DIR}/services)
+target_link_libraries(skyshield_radio_cli PUBLIC skyshield::radio skyshield::crazyflie skyshield::crtp_sim skyshield::config
+                                                 nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(skyshield PRIVATE skyshield_radio_cli)

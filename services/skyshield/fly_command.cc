@@ -271,6 +271,11 @@ void AddFlyCommand(CLI::App& app) {
   fly->add_option("--services", options->services,
                   "--stack dds: the services started here, comma-separated (default: all five; the others run on other "
                   "hosts of the domain; must include drone_gateway)");
+  fly->add_option("--backend", options->backend,
+                  "--stack dds: the gateway's drone: sim, or crazyflie over --uri (README \"Flying a real Crazyflie\"); "
+                  "default: the scenario's")
+      ->check(CLI::IsMember({"sim", "crazyflie"}));
+  fly->add_option("--uri", options->uri, "--stack dds, --backend crazyflie: radio://N/CH/RATE/ADDRESS or udp://HOST:PORT");
   fly->add_option("--trace", options->trace_path,
                   "write a CSV trace: time, state, measurement, goal, input, true disturbance");
   fly->add_option("--calibrate-envelope", options->calibrate_envelope_flights,

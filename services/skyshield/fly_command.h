@@ -42,6 +42,10 @@ struct FlyCommandOptions {
   /// --stack dds: the services started here (comma-separated; empty: all five). The gateway and the recorder
   /// must be among them (the summary is computed from the recording); the others run on other hosts.
   std::string services;
+  /// --stack dds: the gateway's backend ("sim", "crazyflie"; empty: the gateway's default, from the scenario) and
+  /// the Crazyflie's link (empty: the scenario's crazyflie.uri).
+  std::string backend;
+  std::string uri;
 };
 
 /// The first line of the CSV trace (one row per control step, written by RunFlyCommand).

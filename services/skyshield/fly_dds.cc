@@ -105,6 +105,13 @@ int RunFlyThroughServices(const FlyCommandOptions& options, std::ostream& out, s
       return kExitBadInput;
     }
   }
+  if (!options.uri.empty() && options.backend == "sim") {
+    err << "skyshield fly: --uri is the crazyflie backend's link (got --backend sim)\n";
+    return kExitBadInput;
+  }
+  auto& gateway_args = stack_options.extra_args["drone_gateway"];
+  if (!options.backend.empty()) gateway_args.insert(gateway_args.end(), {"--backend", options.backend});
+  if (!options.uri.empty()) gateway_args.insert(gateway_args.end(), {"--uri", options.uri});
   stack_options.seed = options.seed;
   stack_options.lockstep = !options.real_time;
   stack_options.rt_priority = options.rt_priority;
@@ -167,6 +174,7 @@ int RunFlyThroughServices(const FlyCommandOptions& options, std::ostream& out, s
   summary["stack"] = "dds";
   summary["mode"] = config::ShieldModeName(stack_options.mode);
   summary["timing"] = options.real_time ? "real_time" : "lockstep";
+  summary["backend"] = !options.backend.empty() ? options.backend : (scenario.crazyflie || !options.uri.empty() ? "crazyflie" : "sim");
   summary["seed"] = options.seed ? *options.seed : scenario.seeds.simulation;
   summary["services_ok"] = services_ok;
   std::string gateway_end = GatewayEnd(samples, stack_options.drone_id);

@@ -11,6 +11,8 @@
 #include "fly_command.h"
 #include "identify_command.h"
 #include "pki_command.h"
+#include "radio_command.h"
+#include "sim_copter_command.h"
 #include "record_command.h"
 #include "report_command.h"
 #include "replay_command.h"
@@ -37,6 +39,8 @@ int main(int argc, char** argv) {
   skyshield::cli::AddReportCommand(app);
   skyshield::cli::AddIdentifyCommand(app);
   skyshield::cli::AddPkiCommand(app);
+  skyshield::cli::AddRadioCommands(app);
+  skyshield::cli::AddSimCopterCommand(app);
   // A first word that is no option and no command is named, with the commands there are (CLI11 alone would
   // only say that a command is required).
   if (argc > 1 && argv[1][0] != '-') {

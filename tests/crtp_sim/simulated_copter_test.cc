@@ -159,6 +159,9 @@ TEST(SimulatedCopterLogToc, DownloadByIdResolvesEveryName) {
       {"sim.pitch", crtp::LogVariableType::kFloat},
       {"sim.collided", crtp::LogVariableType::kUint8},
       {"sim.wall_clearance", crtp::LogVariableType::kFloat},
+      {"kalman.varX", crtp::LogVariableType::kFloat},
+      {"kalman.varY", crtp::LogVariableType::kFloat},
+      {"kalman.varZ", crtp::LogVariableType::kFloat},
   };
   ASSERT_EQ(toc.size(), expected.size());
   for (const auto& [name, type] : expected) {
@@ -167,7 +170,7 @@ TEST(SimulatedCopterLogToc, DownloadByIdResolvesEveryName) {
   }
 
   // An id past the end: the single byte [0x02].
-  const Packets out_of_range = copter.Handle(crtp::EncodeLogTocItemRequest(20), T(0));
+  const Packets out_of_range = copter.Handle(crtp::EncodeLogTocItemRequest(static_cast<uint16_t>(expected.size())), T(0));
   ASSERT_EQ(out_of_range.size(), 1u);
   EXPECT_EQ(out_of_range[0], (radio::Packet{0x50, 0x02}));
   EXPECT_EQ(copter.counters().malformed_packets + copter.counters().unknown_packets, 0u);
@@ -292,7 +295,7 @@ TEST(SimulatedCopterLog, FirmwareErrorReplies) {
         copter.Handle(crtp::EncodeLogCreateBlock({id, {{crtp::LogVariableType::kFloat, variable}}}), T(0)));
   };
   EXPECT_EQ(create(1, 0).status, crtp::kLogStatusExists);
-  const crtp::LogControlReply unknown_variable = create(2, 20);
+  const crtp::LogControlReply unknown_variable = create(2, 200);
   EXPECT_EQ(unknown_variable.status, crtp::kLogStatusNoEntry);
   EXPECT_EQ(unknown_variable.block_id, 2);
   // The block stays created (empty), as logCreateBlockV2 leaves it.
@@ -588,8 +591,9 @@ TEST(SimulatedCopterPerSetpoint, ExactlyOneStepAndOneStatePerSetpoint) {
   EXPECT_EQ(copter.Summary().steps, 0);
 
   const uint16_t hover = crtp::ThrustModel().CommandFromThrustNewtons(0.032 * 9.81);
-  for (int k = 1; k <= 30; ++k) {
-    const Packets out = copter.Handle(crtp::EncodeRpytSetpoint(0, 0, 0, k == 1 ? 0 : hover), T(5000));
+  // k = 0: the zero-thrust setpoint that unlocks the thrust (arming) is answered with the state at rest, no step.
+  for (int k = 0; k <= 30; ++k) {
+    const Packets out = copter.Handle(crtp::EncodeRpytSetpoint(0, 0, 0, k == 0 ? 0 : hover), T(5000));
     EXPECT_EQ(copter.Summary().steps, k);
     const Packets data = LogData(out);
     ASSERT_EQ(data.size(), 2u);  // every started block, whatever its period

@@ -190,6 +190,28 @@ TEST(UdpCopterPort, AnswersTheFirstHostAndIgnoresOthers) {
   EXPECT_EQ(answer->second, copter.bound_port());
 }
 
+TEST(UdpCopterPort, ANewHostTakesOverOnceTheFirstFellSilent) {
+  UdpCopterPort copter("127.0.0.1", 0);
+  RawSocket first;
+  RawSocket second;
+  first.SendTo(copter.bound_port(), {0x3C, 0x01});
+  EXPECT_EQ(copter.Receive(kPatience), (Packet{0x3C, 0x01}));
+  // Longer than kHostSilence without a datagram from the first host (a host that reconnected).
+  std::this_thread::sleep_for(UdpCopterPort::kHostSilence + milliseconds(200));
+  second.SendTo(copter.bound_port(), {0x3C, 0x02});
+  EXPECT_EQ(copter.Receive(kPatience), (Packet{0x3C, 0x02}));
+  EXPECT_EQ(copter.statistics().host_changes, 1u);
+  ASSERT_TRUE(copter.Send({0x52, 0x07}));
+  const auto answer = second.Receive();
+  ASSERT_TRUE(answer.has_value());
+  EXPECT_EQ(answer->first, (Packet{0x52, 0x07}));
+  // Now the first one is the other sender, and ignored while the second is heard.
+  first.SendTo(copter.bound_port(), {0x3C, 0x03});
+  second.SendTo(copter.bound_port(), {0x3C, 0x04});
+  EXPECT_EQ(copter.Receive(kPatience), (Packet{0x3C, 0x04}));
+  EXPECT_EQ(copter.statistics().from_other_hosts, 1u);
+}
+
 TEST(UdpCopterPort, MalformedDatagramsAreCountedAndDoNotPickTheHost) {
   UdpCopterPort copter("127.0.0.1", 0);
   RawSocket host;

@@ -1,0 +1,77 @@
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "crazyflie/crazyflie_client.h"
+#include "crtp/thrust_model.h"
+#include "drone_backend.h"
+#include "dynamics/quadrotor_params.h"
+#include "radio/crtp_link.h"
+
+namespace skyshield::drone_gateway {
+
+struct CrazyflieBackendConfig {
+  std::string uri;                    ///< radio://… or udp://… (radio::OpenLink)
+  crazyflie::ClientOptions client;    ///< timeouts, TOC cache, log period (= the control period)
+  crtp::ThrustModel thrust_model;     ///< newtons → the 16-bit thrust command (DESIGN §8)
+  dynamics::QuadrotorParams params;   ///< U: the gateway saturates into it before anything goes on the wire
+  double dt_s = 0.02;                 ///< the control period: sim_time_s advances by it per step
+  /// Lockstep (a simulated copter in its per-setpoint mode only): Apply waits for the sample that follows
+  /// the setpoint, at most this long (then the last sample stands, counted).
+  bool lockstep = false;
+  std::chrono::milliseconds lockstep_sample_timeout{1000};
+  /// Standard deviation of the onboard estimate's position error the shield is told (StateSample::position_std_m).
+  double position_std_m = 0.002;
+  /// Land when the battery is below this for `low_battery_samples` samples in a row (0: never).
+  double low_battery_v = 3.0;
+  int low_battery_samples = 25;
+  /// The link counts as lost when no sample arrived for this long.
+  std::chrono::milliseconds link_lost_after{300};
+};
+
+/// The Crazyflie as a gateway backend, over any CRTP link (the Crazyradio, UDP to a firmware's software-in-the-
+/// loop build or to the simulated copter, an in-process pair). Construction connects (crazyflie::CrazyflieClient:
+/// link check, versions, log TOC, log blocks at the control period, parameters) and arms: one zero-thrust setpoint.
+/// Apply sends an attitude setpoint (roll, pitch in degrees, yaw rate 0, thrust through the thrust model);
+/// Measure reads the latest sample of the log stream (stateEstimate.* and stabilizer.*: source ONBOARD).
+/// Truth and collisions exist only when the copter logs the `sim` group (a simulated copter).
+class CrazyflieBackend final : public DroneBackend {
+ public:
+  /// @throws radio::LinkError if the link cannot be opened; crazyflie::ConnectError if a connect step fails.
+  explicit CrazyflieBackend(const CrazyflieBackendConfig& config);
+  /// Over a link made elsewhere (tests: an in-process pair); the backend owns it.
+  CrazyflieBackend(const CrazyflieBackendConfig& config, std::unique_ptr<radio::CrtpLink> link);
+  ~CrazyflieBackend() override;
+
+  loop::StateSample Measure() const override;
+  dynamics::Input Apply(const dynamics::Input& u) override;
+  std::optional<loop::TruthSample> Truth() const override;
+  bool collided() const override;
+  std::string name() const override { return "crazyflie"; }
+  std::string Trouble() const override;
+  void Disarm() override;
+  /// The localization service's emergency stop, sent three times (a lost packet must not keep the motors on);
+  /// the firmware keeps the motors off until the copter is rebooted.
+  void EmergencyStop() override;
+  std::string HealthDetail() const override;
+
+  const crazyflie::ConnectReport& connect_report() const { return report_; }
+  /// Steps whose sample did not come within lockstep_sample_timeout (lockstep only).
+  uint64_t late_samples() const { return late_samples_; }
+
+ private:
+  CrazyflieBackendConfig config_;
+  std::unique_ptr<radio::CrtpLink> link_;
+  std::unique_ptr<crazyflie::CrazyflieClient> client_;
+  crazyflie::ConnectReport report_;
+  uint64_t steps_ = 0;
+  uint64_t late_samples_ = 0;
+  int consecutive_late_samples_ = 0;
+  int low_battery_streak_ = 0;
+  bool disarmed_ = false;
+};
+
+}  // namespace skyshield::drone_gateway
