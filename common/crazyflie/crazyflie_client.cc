@@ -14,8 +14,6 @@ namespace skyshield::crazyflie {
 namespace {
 
 constexpr size_t kMaxQueuedReplies = 64;
-/// Samples older than this many copter milliseconds behind the newest are given up as incomplete.
-constexpr uint32_t kPendingWindowMs = 200;
 
 bool IsPort(const radio::Packet& packet, crtp::Port port, uint8_t channel) {
   const auto frame = crtp::DecodeFrame(crtp::AsSpan(packet));
@@ -91,24 +89,23 @@ void CrazyflieClient::OnLogData(const radio::Packet& packet) {
   }
   ++counters_.log_packets;
   const uint32_t t = data.value().timestamp_ms;
-  auto& parts = pending_[t];
-  parts[block->id] = values.value();
-  // Give up on samples far behind this one (a block of theirs was lost), so that pending_ stays small. The u24
-  // clock wraps: distances are taken modulo 2^24.
-  for (auto it = pending_.begin(); it != pending_.end();) {
-    const uint32_t behind = (t - it->first) & crtp::kMaxLogTimestampMs;
-    if (it->first != t && behind > kPendingWindowMs && behind < (crtp::kMaxLogTimestampMs / 2)) {
-      ++counters_.incomplete_samples;
-      it = pending_.erase(it);
-    } else {
-      ++it;
-    }
+  // A round: every started block has sent fresh values since the last sample. Each block runs on its own timer
+  // in the firmware (log.c: one timer per block), so their timestamps differ by the blocks' phases; a block
+  // heard twice within one round means another block's packet of that round was lost (counted).
+  if (!fresh_.insert(block->id).second && !round_damaged_) {
+    ++counters_.incomplete_samples;
+    round_damaged_ = true;
   }
-  if (parts.size() < blocks_.size()) return;
-  // Every block of this timestamp is in: one sample.
+  latest_values_[block->id] = values.value();
+  if (block->id == 1) state_timestamp_ms_ = t;
+  if (fresh_.size() < blocks_.size()) return;
+  fresh_.clear();
+  round_damaged_ = false;
+  auto& parts = latest_values_;
+  // Every block of this round is in: one sample.
   CopterSample sample;
   sample.index = latest_ ? latest_->index + 1 : 1;
-  sample.timestamp_ms = t;
+  sample.timestamp_ms = state_timestamp_ms_;
   sample.received_at = std::chrono::steady_clock::now();
   const std::vector<double>& state = parts[1];
   sample.position_m = Eigen::Vector3d(state[0], state[1], state[2]);
@@ -135,7 +132,6 @@ void CrazyflieClient::OnLogData(const radio::Packet& packet) {
     sample.has_position_variance = true;
     sample.position_variance_m2 = Eigen::Vector3d(variance[0], variance[1], variance[2]);
   }
-  pending_.erase(t);
   latest_ = sample;
   ++counters_.samples;
   changed_.notify_all();
@@ -236,7 +232,8 @@ void CrazyflieClient::StartBlocks(const LogToc& toc, ConnectReport& report) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     blocks_ = blocks;  // before the start: the first data packet may come at once
-    pending_.clear();
+    latest_values_.clear();
+    fresh_.clear();
   }
   for (const Block& block : blocks) {
     const std::string step = "log block " + std::to_string(block.id) + " start";
@@ -347,6 +344,26 @@ bool CrazyflieClient::SendExternalPosition(const Eigen::Vector3d& p) {
 void CrazyflieClient::RelockThrust() {
   std::lock_guard<std::mutex> lock(mutex_);
   thrust_unlock_.Relock();
+}
+
+std::optional<std::chrono::microseconds> CrazyflieClient::EchoRoundTrip(std::chrono::milliseconds timeout) {
+  const uint32_t token = ++echo_token_;
+  const std::vector<uint8_t> payload = {static_cast<uint8_t>(token), static_cast<uint8_t>(token >> 8),
+                                        static_cast<uint8_t>(token >> 16), static_cast<uint8_t>(token >> 24)};
+  const auto sent_at = std::chrono::steady_clock::now();
+  if (!SendPacket(crtp::EncodeLinkEcho(payload))) return std::nullopt;
+  std::unique_lock<std::mutex> lock(mutex_);
+  const auto deadline = sent_at + timeout;
+  while (true) {
+    for (auto it = replies_.begin(); it != replies_.end(); ++it) {
+      if (IsPort(*it, crtp::Port::kLink, crtp::kLinkEchoChannel) && it->size() == 1 + payload.size() &&
+          std::equal(payload.begin(), payload.end(), it->begin() + 1)) {
+        replies_.erase(it);
+        return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - sent_at);
+      }
+    }
+    if (changed_.wait_until(lock, deadline) == std::cv_status::timeout) return std::nullopt;
+  }
 }
 
 std::optional<CopterSample> CrazyflieClient::Latest() const {

@@ -17,8 +17,10 @@
 //   3 "truth"    sim.x, .y, .z, .vx, .vy, .vz               (only if the TOC has the `sim` group: a simulated copter)
 //   4 "contact"  sim.roll, sim.pitch, sim.wall_clearance, sim.collided
 //   5 "variance" kalman.varX, .varY, .varZ                   (if the TOC has them: the Kalman estimator's P, m²)
-// A sample is complete when every started block has reported the same copter timestamp; a lost block packet loses
-// that sample (counted), never mixes two.
+// A sample is complete when every started block has sent fresh values since the last sample (a round): each block
+// runs on its own timer in the firmware, so their timestamps differ by the blocks' phases, and a sample's values are
+// at most one log period apart. A lost block packet costs a sample (counted: a block heard twice in one round), and
+// the next round mixes values up to two periods apart.
 
 #include <atomic>
 #include <chrono>
@@ -28,6 +30,7 @@
 #include <functional>
 #include <map>
 #include <mutex>
+#include <set>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -101,7 +104,7 @@ struct ConnectReport {
 struct ClientCounters {
   uint64_t log_packets = 0;         ///< log data packets decoded
   uint64_t samples = 0;             ///< complete samples
-  uint64_t incomplete_samples = 0;  ///< samples given up because a block of theirs never came
+  uint64_t incomplete_samples = 0;  ///< rounds in which a block was heard twice: another block's packet was lost (once per round)
   uint64_t bad_packets = 0;         ///< packets that failed to decode, or log data of an unknown block
   uint64_t other_packets = 0;       ///< console and unsolicited replies, ignored
   uint64_t setpoints_sent = 0;
@@ -133,6 +136,10 @@ class CrazyflieClient {
   bool SendExternalPosition(const Eigen::Vector3d& position_m);
   /// The next setpoint goes out with thrust 0 again (after a stop).
   void RelockThrust();
+
+  /// One link-service echo (port 15 channel 0) with a fresh 4-byte token, timed from send to its reply: the link's
+  /// round trip. nullopt if no reply came within `timeout` (lost, or the link is down).
+  std::optional<std::chrono::microseconds> EchoRoundTrip(std::chrono::milliseconds timeout);
 
   /// The latest complete sample, if any.
   std::optional<CopterSample> Latest() const;
@@ -171,12 +178,16 @@ class CrazyflieClient {
   mutable std::condition_variable changed_;
   std::deque<radio::Packet> replies_;  ///< non-log packets, for Request (bounded)
   std::vector<Block> blocks_;
-  /// Per copter timestamp, the values of each block received so far (block id → values).
-  std::map<uint32_t, std::map<uint8_t, std::vector<double>>> pending_;
+  /// The latest values of each block (block id → values), and the blocks heard in the current round.
+  std::map<uint8_t, std::vector<double>> latest_values_;
+  std::set<uint8_t> fresh_;
+  bool round_damaged_ = false;  ///< a block was heard twice in the current round (counted once)
+  uint32_t state_timestamp_ms_ = 0;
   std::optional<CopterSample> latest_;
   ClientCounters counters_;
   crtp::ThrustUnlock thrust_unlock_;
 
+  uint32_t echo_token_ = 0;
   std::atomic<bool> stop_{false};
   std::thread receiver_;
 };

@@ -34,6 +34,15 @@ void CopterRunner::Loop() {
     const Clock::time_point now = Clock::now();
     if (packet) {
       ++counters_.received;
+      // RPYT setpoint: port 3 channel 0, header 0x3C from a host (link bits set) or 0x30.
+      // Only setpoints with thrust (the bytes 13-14 of the payload): the arming setpoint's gap is no jitter.
+      if (packet->size() == 15 && ((*packet)[0] & 0xF3) == 0x30 && ((*packet)[13] != 0 || (*packet)[14] != 0)) {
+        if (last_setpoint_) {
+          const double ms = std::chrono::duration<double, std::milli>(now - *last_setpoint_).count();
+          if (ms <= 1000.0) setpoint_intervals_ms_.Add(ms);
+        }
+        last_setpoint_ = now;
+      }
       SendAll(copter_.Handle(*packet, now));
     } else {
       SendAll(copter_.Tick(now));
@@ -53,7 +62,12 @@ CopterCounters CopterRunner::CopterCountersNow() {
 
 RunnerCounters CopterRunner::counters() {
   std::lock_guard<std::mutex> lock(mutex_);
-  return counters_;
+  RunnerCounters c = counters_;
+  c.setpoint_interval_ms_p50 = setpoint_intervals_ms_.Percentile(50);
+  c.setpoint_interval_ms_p99 = setpoint_intervals_ms_.Percentile(99);
+  c.setpoint_interval_ms_max = setpoint_intervals_ms_.Max();
+  c.setpoint_intervals = setpoint_intervals_ms_.total_count();
+  return c;
 }
 
 }  // namespace skyshield::crtp_sim

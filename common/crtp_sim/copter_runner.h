@@ -7,10 +7,12 @@
 #include <atomic>
 #include <cstdint>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "crtp_sim/simulated_copter.h"
 #include "radio/copter_port.h"
+#include "util/latency_stats.h"
 
 namespace skyshield::crtp_sim {
 
@@ -18,6 +20,10 @@ struct RunnerCounters {
   uint64_t received = 0;      ///< packets from the host
   uint64_t sent = 0;          ///< packets to the host
   uint64_t send_failures = 0; ///< the port could not send (no host known yet, closed)
+  /// Intervals between consecutive attitude (RPYT) setpoints with thrust as they arrived here, ms: the host's
+  /// setpoint stream as the copter sees it (its jitter); gaps over 1 s and zero-thrust (arming) setpoints left out.
+  double setpoint_interval_ms_p50 = 0, setpoint_interval_ms_p99 = 0, setpoint_interval_ms_max = 0;
+  uint64_t setpoint_intervals = 0;
 };
 
 class CopterRunner {
@@ -43,6 +49,8 @@ class CopterRunner {
   radio::CopterPort& port_;
   std::mutex mutex_;  ///< the copter, between the loop and the snapshots
   RunnerCounters counters_;
+  util::LatencyStats setpoint_intervals_ms_{1 << 16};
+  std::optional<Clock::time_point> last_setpoint_;
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };

@@ -4,7 +4,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBUSB REQUIRED IMPORTED_TARGET GLOBAL libusb-1.0)
 skyshield_add_library(radio
   SOURCES link_uri.cc packet_queue.cc udp_link.cc in_process_link.cc crazyradio_protocol.cc crazyradio_link.cc
-          open_link.cc
+          open_link.cc link_faults_text.cc
   DEPS skyshield::crtp PkgConfig::LIBUSB)
 find_package(Threads REQUIRED)
 target_link_libraries(skyshield_radio PUBLIC Threads::Threads)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include <spdlog/spdlog.h>
 
@@ -37,9 +38,9 @@ CrazyflieBackend::CrazyflieBackend(const CrazyflieBackendConfig& config, std::un
   // the first sample, so that Measure has a state before the first step (a simulated copter in its per-setpoint
   // mode sends one only after a setpoint: this one).
   client_->SendAttitudeSetpoint(0.0, 0.0, 0.0, 0);
-  if (!client_->WaitForSampleAfter(0, std::chrono::milliseconds(2000))) {
-    throw crazyflie::ConnectError("first log sample: none within 2000 ms on " + link_->uri());
-  }
+  const auto first = client_->WaitForSampleAfter(0, std::chrono::milliseconds(2000));
+  if (!first) throw crazyflie::ConnectError("first log sample: none within 2000 ms on " + link_->uri());
+  rest_z_m_ = first->position_m.z();
 }
 
 CrazyflieBackend::~CrazyflieBackend() {
@@ -128,6 +129,21 @@ std::string CrazyflieBackend::Trouble() const {
 void CrazyflieBackend::Disarm() {
   if (disarmed_ || !client_) return;
   disarmed_ = true;
+  // Touchdown: the gateway's landing ends within landed_tolerance of the floor, so settle the last centimetres
+  // at 80 % of the hover thrust (−0.2 g: about 0.3 m/s after 2 cm, gentler than cutting the motors there, a
+  // free fall) until the state is at the rest height it had at connect, at most 1 s; then motors off.
+  const uint16_t settle = config_.thrust_model.CommandFromThrustNewtons(0.8 * config_.params.HoverThrustN());
+  for (int i = 0; i < 50 && link_->connected(); ++i) {
+    const auto sample = client_->Latest();
+    if (!sample || sample->position_m.z() <= rest_z_m_ + 0.005) break;
+    const uint64_t before = sample->index;
+    client_->SendAttitudeSetpoint(0.0, 0.0, 0.0, settle);
+    if (config_.lockstep) {
+      client_->WaitForSampleAfter(before, config_.lockstep_sample_timeout);
+    } else {
+      std::this_thread::sleep_for(std::chrono::duration<double>(config_.dt_s));
+    }
+  }
   client_->SendStop();
 }
 

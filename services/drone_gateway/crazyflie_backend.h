@@ -22,7 +22,7 @@ struct CrazyflieBackendConfig {
   /// Lockstep (a simulated copter in its per-setpoint mode only): Apply waits for the sample that follows
   /// the setpoint, at most this long (then the last sample stands, counted).
   bool lockstep = false;
-  std::chrono::milliseconds lockstep_sample_timeout{1000};
+  std::chrono::milliseconds lockstep_sample_timeout{200};
   /// Standard deviation of the onboard estimate's position error the shield is told (StateSample::position_std_m).
   double position_std_m = 0.002;
   /// Land when the battery is below this for `low_battery_samples` samples in a row (0: never).
@@ -71,6 +71,7 @@ class CrazyflieBackend final : public DroneBackend {
   uint64_t late_samples_ = 0;
   int consecutive_late_samples_ = 0;
   int low_battery_streak_ = 0;
+  double rest_z_m_ = 0.0;  ///< the estimate's height at connect (on the ground): the touchdown's target
   bool disarmed_ = false;
 };
 

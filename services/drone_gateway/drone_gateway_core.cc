@@ -221,6 +221,9 @@ std::string DroneGatewayCore::finish_reason() const {
   if (emergency_stopped_) return "emergency_stop";
   if (backend_->collided()) return "collided";
   if (landing_ && !landing_->outcome.empty()) return landing_->outcome + " after " + landing_->why;
+  // A landing in progress ends only by its own outcome (landed, timed out): the mission's end of plan does not cut
+  // it short, and the reason it began stays the flight's (a lost link, a low battery, a stop request).
+  if (landing_) return config_.max_steps > 0 && step_ >= config_.max_steps ? "max_steps" : "";
   if (config_.stop_when_plan_complete && plan_complete_seq_ && step_ >= *plan_complete_seq_) return "plan_complete";
   if (config_.max_steps > 0 && step_ >= config_.max_steps) return "max_steps";
   return "";

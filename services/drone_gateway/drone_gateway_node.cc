@@ -67,6 +67,9 @@ int DroneGatewayNode::Run() {
                "loop latency p50 {:.0f} us p99 {:.0f} us",
                c.steps, core_.finished() ? core_.finish_reason() : "stopped", c.applied_commands, c.failsafes, c.landing_steps,
                core_.rejections().total(), core_.loop_latency_us().Percentile(50), core_.loop_latency_us().Percentile(99));
+  if (const std::string backend = core_.backend().HealthDetail(); !backend.empty()) {
+    spdlog::info("{} backend: {}", core_.backend().name(), backend);
+  }
   if (!lockstep_) {
     spdlog::info("control ticks: interval p50 {:.3f} ms p99 {:.3f} ms max {:.3f} ms, lateness p99 {:.0f} us, {} late ticks",
                  core_.tick_interval_ms().Percentile(50), core_.tick_interval_ms().Percentile(99), core_.tick_interval_ms().Max(),

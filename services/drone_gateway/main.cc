@@ -2,16 +2,19 @@
 // `command` or its own fail-safe (DESIGN §1–2).
 #include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
 
 #include "config/scenario_loader.h"
 #include "dds/service_runtime.h"
 #include "drone_gateway_config.h"
 #include "drone_gateway_node.h"
+#include "radio/link_faults_text.h"
 #include "util/input_error.h"
 
 namespace skyshield::drone_gateway {
@@ -21,7 +24,19 @@ namespace {
 /// setup (exit 2, naming the URI and the step), not a crash.
 std::unique_ptr<DroneBackend> OpenCrazyflie(const CrazyflieBackendConfig& config) {
   try {
-    auto drone = std::make_unique<CrazyflieBackend>(config);
+    std::unique_ptr<radio::CrtpLink> link = radio::OpenLink(config.uri);
+    // Test-only (README "Flying a real Crazyflie"): loss, delay and reordering injected at the link.
+    if (const char* faults = std::getenv("SKYSHIELD_TEST_LINK_FAULTS"); faults != nullptr && *faults != '\0') {
+      radio::LinkFaultsSetting setting;
+      try {
+        setting = radio::ParseLinkFaults(faults);
+      } catch (const std::invalid_argument& e) {
+        throw util::BadInput(std::string("SKYSHIELD_TEST_LINK_FAULTS: ") + e.what());
+      }
+      spdlog::warn("test fault hook: link faults {} on {}", faults, config.uri);
+      link = std::make_unique<radio::FaultyLink>(std::move(link), setting.faults, setting.seed);
+    }
+    auto drone = std::make_unique<CrazyflieBackend>(config, std::move(link));
     if (config.lockstep && !drone->connect_report().sim_truth) {
       throw util::BadInput(config.uri + ": lockstep needs a simulated copter in its per-setpoint mode (`skyshield sim-copter "
                            "--clock per-setpoint`); fly a real Crazyflie with --real-time");

@@ -14,6 +14,7 @@
 #include "radio/crazyradio_link.h"
 #include "radio/crazyradio_protocol.h"
 #include "radio/crtp_link.h"
+#include "util/latency_stats.h"
 
 namespace skyshield::cli {
 
@@ -59,9 +60,27 @@ int RunRadioCheck(const RadioCheckOptions& options, std::ostream& out, std::ostr
       return kExitBadInput;
     }
     const uint64_t before = client.counters().samples;
-    std::this_thread::sleep_for(std::chrono::duration<double>(options.seconds));
+    const auto started = std::chrono::steady_clock::now();
+    std::vector<double> round_trips_ms;
+    int lost = 0;
+    for (int i = 0; i < options.echoes; ++i) {
+      const auto rtt = client.EchoRoundTrip(std::chrono::milliseconds(200));
+      if (rtt) {
+        round_trips_ms.push_back(static_cast<double>(rtt->count()) / 1000.0);
+      } else {
+        ++lost;
+      }
+    }
+    const auto until = started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(options.seconds));
+    std::this_thread::sleep_until(until);
+    const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const crazyflie::ClientCounters counters = client.counters();
     samples = counters.samples - before;
+    report["echoes"] = options.echoes;
+    report["echoes_lost"] = lost;
+    report["echo_round_trip_ms_p50"] = util::NearestRankPercentile(round_trips_ms, 50);
+    report["echo_round_trip_ms_p99"] = util::NearestRankPercentile(round_trips_ms, 99);
+    report["echo_round_trip_ms_max"] = util::NearestRankPercentile(round_trips_ms, 100);
     report["uri"] = link->uri();
     report["protocol_version"] = connected.protocol_version;
     report["firmware"] = connected.firmware;
@@ -73,7 +92,7 @@ int RunRadioCheck(const RadioCheckOptions& options, std::ostream& out, std::ostr
     report["params_missing"] = connected.params_missing;
     report["simulated"] = connected.sim_truth;
     report["connect_ms"] = connected.duration.count();
-    report["samples_per_s"] = static_cast<double>(samples) / options.seconds;
+    report["samples_per_s"] = static_cast<double>(samples) / elapsed_s;
     report["incomplete_samples"] = counters.incomplete_samples;
     report["bad_packets"] = counters.bad_packets;
     if (const auto last = client.Latest()) {
@@ -157,6 +176,8 @@ void AddRadioCommands(CLI::App& app) {
   CLI::App* check = radio->add_subcommand("check", "connect as the gateway does and read the state and battery; sends no setpoint");
   check->add_option("--uri", check_options->uri, "radio://N/CH/RATE/ADDRESS or udp://HOST:PORT")->required();
   check->add_option("--seconds", check_options->seconds, "how long to read the log stream")->capture_default_str();
+  check->add_option("--echoes", check_options->echoes, "link echoes to time, one after another")
+      ->check(CLI::Range(0, 100000))->capture_default_str();
   check->add_option("--toc-cache", check_options->toc_cache_dir, "log TOC cache directory (default: ~/.cache/skyshield/crazyflie-toc)");
   check->callback([check_options] { throw CLI::RuntimeError(RunRadioCheck(*check_options, std::cout, std::cerr)); });
 

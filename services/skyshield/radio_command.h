@@ -11,12 +11,14 @@ struct RadioCheckOptions {
   std::string uri;            ///< radio://… or udp://…
   double seconds = 2.0;       ///< how long to read the log stream after connecting
   std::string toc_cache_dir;  ///< empty: the gateway's default cache directory
+  int echoes = 200;           ///< link echoes to time (the radio's round trip, p50 / p99), one after another
 };
 
 /// `skyshield radio check --uri URI`: the props-off check of the first flight (README "Flying a real Crazyflie"):
 /// connects as the gateway does (link check, versions, log TOC, log blocks, parameters), reads the state and
 /// battery for `seconds` without sending a single setpoint, and prints one JSON line (firmware, TOC, samples per
-/// second, the last state, battery, link statistics). Exit 0 connected and samples came; 2 bad URI, absent or
+/// second, the last state, battery, link statistics, and the round trip of `echoes` link echoes sent one after
+/// another, p50 / p99 / max and how many were lost). Exit 0 connected and samples came; 2 bad URI, absent or
 /// busy device, a copter that does not answer (one line naming the URI and the step); 1 no samples.
 int RunRadioCheck(const RadioCheckOptions& options, std::ostream& out, std::ostream& err);
 

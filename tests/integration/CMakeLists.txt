@@ -72,3 +72,10 @@ target_link_libraries(flood_publisher PRIVATE skyshield::dds CLI11::CLI11)
 add_test(NAME chaos_integration_test
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chaos_test.sh $<TARGET_FILE:skyshield> ${PROJECT_BINARY_DIR}/services ${PROJECT_SOURCE_DIR})
 set_tests_properties(chaos_integration_test PROPERTIES LABELS integration TIMEOUT 600 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+
+# The radio path: the five services with the gateway's crazyflie backend over udp:// to `skyshield sim-copter` (the
+# simulated Crazyflie at the CRTP level): lockstep agreement with the direct backend, real time, injected link
+# faults, a lost link, a peer sending random bytes, no Crazyradio (README "Flying a real Crazyflie").
+add_test(NAME radio_path_integration_test
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/radio_path_test.sh $<TARGET_FILE:skyshield> ${PROJECT_SOURCE_DIR})
+set_tests_properties(radio_path_integration_test PROPERTIES LABELS integration TIMEOUT 600 RUN_SERIAL TRUE)
