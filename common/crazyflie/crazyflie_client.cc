@@ -30,6 +30,12 @@ std::function<bool(const radio::Packet&)> ReplyStartingWith(crtp::Port port, uin
   };
 }
 
+/// a − b on the copter's u24 millisecond clock, in [−2^23, 2^23).
+int32_t WrappedDistanceMs(uint32_t a, uint32_t b) {
+  const uint32_t d = (a - b) & crtp::kMaxLogTimestampMs;
+  return d > crtp::kMaxLogTimestampMs / 2 ? static_cast<int32_t>(d) - static_cast<int32_t>(crtp::kMaxLogTimestampMs + 1) : static_cast<int32_t>(d);
+}
+
 std::vector<uint8_t> U16(uint8_t command, uint16_t id) {
   return {command, static_cast<uint8_t>(id & 0xFF), static_cast<uint8_t>(id >> 8)};
 }
@@ -91,13 +97,26 @@ void CrazyflieClient::OnLogData(const radio::Packet& packet) {
   }
   ++counters_.log_packets;
   const uint32_t t = data.value().timestamp_ms;
-  auto& parts = pending_[t];
+  // The sample this packet belongs to: the pending one nearest in time within half a log period that lacks this
+  // block, else a new one keyed by t. The firmware runs each block on its own timer, started by its own request
+  // (log.c logStartBlock), so the blocks of one sample carry timestamps a few ms apart; a simulated copter in
+  // its per-setpoint mode gives them the same one. The u24 clock wraps: distances are taken modulo 2^24.
+  const int32_t window_ms = static_cast<int32_t>(std::max<uint32_t>(1, options_.log_period_ms / 2));
+  uint32_t key = t;
+  int32_t nearest_ms = window_ms;
+  for (const auto& [timestamp, blocks] : pending_) {
+    const int32_t distance_ms = std::abs(WrappedDistanceMs(t, timestamp));
+    if (distance_ms < nearest_ms && blocks.count(block->id) == 0) {
+      nearest_ms = distance_ms;
+      key = timestamp;
+    }
+  }
+  auto& parts = pending_[key];
   parts[block->id] = values.value();
-  // Give up on samples far behind this one (a block of theirs was lost), so that pending_ stays small. The u24
-  // clock wraps: distances are taken modulo 2^24.
+  // Give up on samples far behind this one (a block of theirs was lost), so that pending_ stays small.
   for (auto it = pending_.begin(); it != pending_.end();) {
     const uint32_t behind = (t - it->first) & crtp::kMaxLogTimestampMs;
-    if (it->first != t && behind > kPendingWindowMs && behind < (crtp::kMaxLogTimestampMs / 2)) {
+    if (it->first != key && behind > kPendingWindowMs && behind < (crtp::kMaxLogTimestampMs / 2)) {
       ++counters_.incomplete_samples;
       it = pending_.erase(it);
     } else {
@@ -108,7 +127,7 @@ void CrazyflieClient::OnLogData(const radio::Packet& packet) {
   // Every block of this timestamp is in: one sample.
   CopterSample sample;
   sample.index = latest_ ? latest_->index + 1 : 1;
-  sample.timestamp_ms = t;
+  sample.timestamp_ms = key;
   sample.received_at = std::chrono::steady_clock::now();
   const std::vector<double>& state = parts[1];
   sample.position_m = Eigen::Vector3d(state[0], state[1], state[2]);
@@ -135,7 +154,7 @@ void CrazyflieClient::OnLogData(const radio::Packet& packet) {
     sample.has_position_variance = true;
     sample.position_variance_m2 = Eigen::Vector3d(variance[0], variance[1], variance[2]);
   }
-  pending_.erase(t);
+  pending_.erase(key);
   latest_ = sample;
   ++counters_.samples;
   changed_.notify_all();
@@ -229,7 +248,9 @@ void CrazyflieClient::StartBlocks(const LogToc& toc, ConnectReport& report) {
                                           ReplyStartingWith(crtp::Port::kLog, crtp::kLogControlChannel,
                                                             {static_cast<uint8_t>(crtp::LogControlCommand::kCreateBlockV2), block.id}));
     const auto reply = crtp::DecodeLogControlReply(crtp::AsSpan(created));
-    if (!reply.ok() || reply.value().status != crtp::kLogStatusOk) {
+    // A create whose reply was lost is sent again and refused EEXIST: the block is the one the first attempt
+    // made (the log reset above deleted every other), so it stands, as in cflib (log.py _new_packet_cb).
+    if (!reply.ok() || (reply.value().status != crtp::kLogStatusOk && reply.value().status != crtp::kLogStatusExists)) {
       throw ConnectError(step + " create: refused (status " + (reply.ok() ? std::to_string(reply.value().status) : reply.error().message) + ")");
     }
   }

@@ -17,8 +17,9 @@
 //   3 "truth"    sim.x, .y, .z, .vx, .vy, .vz               (only if the TOC has the `sim` group: a simulated copter)
 //   4 "contact"  sim.roll, sim.pitch, sim.wall_clearance, sim.collided
 //   5 "variance" kalman.varX, .varY, .varZ                   (if the TOC has them: the Kalman estimator's P, m²)
-// A sample is complete when every started block has reported the same copter timestamp; a lost block packet loses
-// that sample (counted), never mixes two.
+// A sample is complete when every started block has reported a copter timestamp within half a log period of the
+// sample's first (the firmware runs each block on its own timer, started by its own request: their timestamps
+// differ by the time between the start requests); a lost block packet loses that sample (counted), never mixes two.
 
 #include <atomic>
 #include <chrono>
@@ -171,7 +172,8 @@ class CrazyflieClient {
   mutable std::condition_variable changed_;
   std::deque<radio::Packet> replies_;  ///< non-log packets, for Request (bounded)
   std::vector<Block> blocks_;
-  /// Per copter timestamp, the values of each block received so far (block id → values).
+  /// Per pending sample (keyed by the copter timestamp of its first block), the values of each block received so
+  /// far (block id → values).
   std::map<uint32_t, std::map<uint8_t, std::vector<double>>> pending_;
   std::optional<CopterSample> latest_;
   ClientCounters counters_;

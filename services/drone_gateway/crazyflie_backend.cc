@@ -35,10 +35,22 @@ CrazyflieBackend::CrazyflieBackend(const CrazyflieBackendConfig& config, std::un
   for (const std::string& name : report_.params_missing) spdlog::warn("crazyflie: no parameter {} on this copter", name);
   // Arm: one zero-thrust setpoint unlocks the firmware's thrust (crtp::ThrustUnlock sends it as the first). Then
   // the first sample, so that Measure has a state before the first step (a simulated copter in its per-setpoint
-  // mode sends one only after a setpoint: this one).
-  client_->SendAttitudeSetpoint(0.0, 0.0, 0.0, 0);
-  if (!client_->WaitForSampleAfter(0, std::chrono::milliseconds(2000))) {
-    throw crazyflie::ConnectError("first log sample: none within 2000 ms on " + link_->uri());
+  // mode sends one only after a setpoint: this one). On a lossy link that setpoint or a block of its answer may be
+  // lost, and a per-setpoint copter sends nothing more: the zero-thrust setpoint (motors off) goes again after
+  // each wait of a step's timeout (lockstep) or a request's, until a sample comes or 2000 ms have passed (a
+  // per-setpoint copter flies one step at rest, motors off, per repeat).
+  const std::chrono::milliseconds first_sample_budget{2000};
+  const std::chrono::milliseconds attempt_wait = config_.lockstep ? config_.lockstep_sample_timeout : config_.client.request_timeout;
+  const auto deadline = std::chrono::steady_clock::now() + first_sample_budget;
+  bool sampled = false;
+  while (!sampled) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) break;
+    client_->SendAttitudeSetpoint(0.0, 0.0, 0.0, 0);
+    sampled = client_->WaitForSampleAfter(0, std::min(attempt_wait, left)).has_value();
+  }
+  if (!sampled) {
+    throw crazyflie::ConnectError("first log sample: none within " + std::to_string(first_sample_budget.count()) + " ms on " + link_->uri());
   }
 }
 

@@ -34,7 +34,8 @@ struct CrazyflieBackendConfig {
 
 /// The Crazyflie as a gateway backend, over any CRTP link (the Crazyradio, UDP to a firmware's software-in-the-
 /// loop build or to the simulated copter, an in-process pair). Construction connects (crazyflie::CrazyflieClient:
-/// link check, versions, log TOC, log blocks at the control period, parameters) and arms: one zero-thrust setpoint.
+/// link check, versions, log TOC, log blocks at the control period, parameters) and arms: one zero-thrust setpoint,
+/// sent again until the first sample comes (at most 2000 ms).
 /// Apply sends an attitude setpoint (roll, pitch in degrees, yaw rate 0, thrust through the thrust model);
 /// Measure reads the latest sample of the log stream (stateEstimate.* and stabilizer.*: source ONBOARD).
 /// Truth and collisions exist only when the copter logs the `sim` group (a simulated copter).

@@ -6,3 +6,8 @@ skyshield_add_test(drone_gateway_test
 skyshield_add_test(drone_gateway_config_test
   SOURCES drone_gateway_config_test.cc
   DEPS drone_gateway_config)
+
+# The Crazyflie backend over in-process links to the simulated copter (no sockets).
+skyshield_add_test(crazyflie_backend_test
+  SOURCES crazyflie_backend_test.cc
+  DEPS drone_gateway_config skyshield::crtp_sim skyshield::radio)
