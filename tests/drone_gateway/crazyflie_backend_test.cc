@@ -4,12 +4,11 @@
 // stop and disarm, and a low battery. No sockets.
 #include "drone_gateway/crazyflie_backend.h"
 
-#include <unistd.h>
-
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
+#include <cstdlib>  // mkdtemp
 #include <filesystem>
 #include <memory>
 #include <optional>
