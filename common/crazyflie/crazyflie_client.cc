@@ -225,7 +225,9 @@ void CrazyflieClient::StartBlocks(const LogToc& toc, ConnectReport& report) {
                                           ReplyStartingWith(crtp::Port::kLog, crtp::kLogControlChannel,
                                                             {static_cast<uint8_t>(crtp::LogControlCommand::kCreateBlockV2), block.id}));
     const auto reply = crtp::DecodeLogControlReply(crtp::AsSpan(created));
-    if (!reply.ok() || reply.value().status != crtp::kLogStatusOk) {
+    // A create whose reply was lost is sent again and refused EEXIST: the block is the one the first attempt
+    // made (the log reset above deleted every other), so it stands, as in cflib (log.py _new_packet_cb).
+    if (!reply.ok() || (reply.value().status != crtp::kLogStatusOk && reply.value().status != crtp::kLogStatusExists)) {
       throw ConnectError(step + " create: refused (status " + (reply.ok() ? std::to_string(reply.value().status) : reply.error().message) + ")");
     }
   }
