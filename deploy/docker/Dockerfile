@@ -17,10 +17,10 @@ RUN cmake -S /src -B /build -DCMAKE_BUILD_TYPE=Release > /dev/null \
 
 FROM debian:bookworm-slim
 # Only the runtime libraries (Fast DDS 2.9, Protobuf, spdlog, GLPK, cairo, OpenSSL's libcrypto for DDS Security
-# and `skyshield pki init`) and the discovery server's binary.
+# and `skyshield pki init`, libusb for the gateway's Crazyradio link) and the discovery server's binary.
 RUN apt-get update \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
-      libfastrtps2.9 libfastcdr1 libprotobuf32 libspdlog1.10 libfmt9 libglpk40 libcairo2 libssl3 \
+      libfastrtps2.9 libfastcdr1 libprotobuf32 libspdlog1.10 libfmt9 libglpk40 libcairo2 libssl3 libusb-1.0-0 \
  && rm -rf /var/lib/apt/lists/* /usr/share/doc/* /usr/share/man/*
 COPY --from=build /opt/skyshield/bin/ /opt/skyshield/bin/
 COPY --from=build /usr/bin/fast-discovery-server /usr/local/bin/fast-discovery-server

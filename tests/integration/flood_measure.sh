@@ -4,6 +4,8 @@
 # flood_publisher writing RATE samples/s over state, goal, action_proposal, disturbance_bounds and command for 15 s.
 # Prints the flight's summary figures, the gateway's control-tick figures and each process's peak resident memory.
 # Usage: tests/integration/flood_measure.sh BUILD_DIR [RATE_HZ] [DOMAIN] [--forged]
+# SKYSHIELD_FLOOD_RT_PRIORITY=N runs the six processes of the flight SCHED_FIFO at priority N (`fly --rt-priority`,
+# root), the publisher at normal priority.
 set -euo pipefail
 build="$(cd "${1:?build directory}" && pwd)"
 rate="${2:-100000}"
@@ -12,7 +14,8 @@ forged="${4:-}"
 source_dir="$(cd "$(dirname "$0")/../.." && pwd)"
 work="$(mktemp -d)"
 "$build/services/skyshield/skyshield" fly --stack dds --real-time --scenario "$source_dir/deploy/scenarios/canyon_small.textproto" \
-  --domain "$domain" --log-dir "$work/logs" > "$work/fly.json" 2> "$work/fly.err" &
+  --domain "$domain" --log-dir "$work/logs" ${SKYSHIELD_FLOOD_RT_PRIORITY:+--rt-priority "$SKYSHIELD_FLOOD_RT_PRIORITY"} \
+  > "$work/fly.json" 2> "$work/fly.err" &
 fly=$!
 declare -A peak
 sample_memory() {
