@@ -1,6 +1,7 @@
 #include "crazyflie/log_toc.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -15,6 +16,14 @@ std::optional<crtp::LogTocItem> LogToc::Find(const std::string& full_name) const
   const auto it = by_name_.find(full_name);
   if (it == by_name_.end()) return std::nullopt;
   return items_[it->second];
+}
+
+std::string LogToc::DefaultCacheDir() {
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg != nullptr && *xdg != '\0') {
+    return std::string(xdg) + "/skyshield/crazyflie-toc";
+  }
+  if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0') return std::string(home) + "/.cache/skyshield/crazyflie-toc";
+  return "";
 }
 
 std::string LogToc::CachePath(const std::string& dir, uint32_t crc) {

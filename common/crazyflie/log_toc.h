@@ -27,6 +27,9 @@ class LogToc {
   /// The variable "group.name", if the copter has it.
   std::optional<crtp::LogTocItem> Find(const std::string& full_name) const;
 
+  /// Where TOCs are cached by default: $XDG_CACHE_HOME/skyshield/crazyflie-toc, else
+  /// $HOME/.cache/skyshield/crazyflie-toc, else none (empty).
+  static std::string DefaultCacheDir();
   /// The cache file of `crc` in `dir`: DIR/log_toc_<crc as 8 hex digits>.txt.
   static std::string CachePath(const std::string& dir, uint32_t crc);
   /// Writes the cache file (creating `dir`); false with `error` set when it cannot (the flight goes on).

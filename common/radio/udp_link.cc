@@ -38,6 +38,22 @@ uint16_t LocalPort(int socket) {
   return ntohs(local.sin_port);
 }
 
+/// A UDP socket connected to (the host's end) or bound at (the copter's end) address:port.
+/// @throws LinkError naming `uri` if it cannot be created, connected or bound.
+int OpenUdpSocket(const std::string& uri, uint32_t address_network_order, uint16_t port, bool bind_here) {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  if (fd < 0) throw LinkError(uri, "cannot create a UDP socket: " + ErrnoText(errno));
+  const sockaddr_in at = MakeAddress(address_network_order, port);
+  const int result = bind_here ? ::bind(fd, reinterpret_cast<const sockaddr*>(&at), sizeof(at))
+                               : ::connect(fd, reinterpret_cast<const sockaddr*>(&at), sizeof(at));
+  if (result != 0) {
+    const int error = errno;
+    ::close(fd);
+    throw LinkError(uri, std::string(bind_here ? "cannot bind" : "cannot connect") + " the UDP socket: " + ErrnoText(error));
+  }
+  return fd;
+}
+
 /// Waits up to kPollPeriodMs for a datagram; true if one can be read.
 bool WaitReadable(int socket) {
   pollfd descriptor{socket, POLLIN, 0};
@@ -51,14 +67,7 @@ bool WaitReadable(int socket) {
 UdpLink::UdpLink(const UdpUri& uri, size_t queue_capacity) : uri_(FormatUdpUri(uri)), received_(queue_capacity) {
   in_addr address{};
   if (inet_pton(AF_INET, uri.ipv4.c_str(), &address) != 1) throw LinkError(uri_, "not an IPv4 address: " + uri.ipv4);
-  socket_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
-  if (socket_ < 0) throw LinkError(uri_, "cannot create a UDP socket: " + ErrnoText(errno));
-  const sockaddr_in peer = MakeAddress(address.s_addr, uri.port);
-  if (::connect(socket_, reinterpret_cast<const sockaddr*>(&peer), sizeof(peer)) != 0) {
-    const int error = errno;
-    ::close(socket_);
-    throw LinkError(uri_, "cannot connect the UDP socket: " + ErrnoText(error));
-  }
+  socket_ = OpenUdpSocket(uri_, address.s_addr, uri.port, false);
   local_port_ = LocalPort(socket_);
   receiver_ = std::thread([this] { ReceiveLoop(); });
 }
@@ -143,14 +152,7 @@ UdpCopterPort::UdpCopterPort(const std::string& host, uint16_t port, size_t queu
     throw std::invalid_argument("UdpCopterPort: host \"" + host + "\" is not an IPv4 address or localhost");
   }
   const std::string uri = "udp://" + host + ":" + std::to_string(port);
-  socket_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
-  if (socket_ < 0) throw LinkError(uri, "cannot create a UDP socket: " + ErrnoText(errno));
-  const sockaddr_in local = MakeAddress(address.s_addr, port);
-  if (::bind(socket_, reinterpret_cast<const sockaddr*>(&local), sizeof(local)) != 0) {
-    const int error = errno;
-    ::close(socket_);
-    throw LinkError(uri, "cannot bind the UDP socket: " + ErrnoText(error));
-  }
+  socket_ = OpenUdpSocket(uri, address.s_addr, port, true);
   bound_port_ = LocalPort(socket_);
   receiver_ = std::thread([this] { ReceiveLoop(); });
 }

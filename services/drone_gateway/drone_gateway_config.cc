@@ -26,14 +26,6 @@ std::unique_ptr<SimBackend> BuildSimBackend(const config::Scenario& scenario, st
   return std::make_unique<SimBackend>(scenario.sim, start, seed.value_or(scenario.seeds.simulation));
 }
 
-std::string DefaultTocCacheDir() {
-  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg != nullptr && *xdg != '\0') {
-    return std::string(xdg) + "/skyshield/crazyflie-toc";
-  }
-  if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0') return std::string(home) + "/.cache/skyshield/crazyflie-toc";
-  return "";
-}
-
 CrazyflieBackendConfig BuildCrazyflieBackendConfig(const config::Scenario& scenario, const std::string& uri, bool lockstep) {
   const config::CrazyflieConfig block = scenario.crazyflie.value_or(config::CrazyflieConfig{});
   CrazyflieBackendConfig c;
@@ -48,7 +40,7 @@ CrazyflieBackendConfig BuildCrazyflieBackendConfig(const config::Scenario& scena
   }
   c.client.log_period_ms = static_cast<uint32_t>(std::lround(period_ms));
   c.client.request_timeout = std::chrono::milliseconds(std::max<long>(1, std::lround(block.request_timeout_s * 1000.0)));
-  c.client.toc_cache_dir = block.toc_cache_dir.empty() ? DefaultTocCacheDir() : block.toc_cache_dir;
+  c.client.toc_cache_dir = block.toc_cache_dir.empty() ? crazyflie::LogToc::DefaultCacheDir() : block.toc_cache_dir;
   crtp::ThrustModelConfig thrust;
   thrust.a = block.thrust_a;
   thrust.b = block.thrust_b;

@@ -28,8 +28,4 @@ std::unique_ptr<SimBackend> BuildSimBackend(const config::Scenario& scenario, st
 /// @throws util::InputError naming `--uri` if neither gives a URI.
 CrazyflieBackendConfig BuildCrazyflieBackendConfig(const config::Scenario& scenario, const std::string& uri, bool lockstep);
 
-/// Where log TOCs are cached by default: $XDG_CACHE_HOME/skyshield/crazyflie-toc, else
-/// $HOME/.cache/skyshield/crazyflie-toc, else none (empty).
-std::string DefaultTocCacheDir();
-
 }  // namespace skyshield::drone_gateway

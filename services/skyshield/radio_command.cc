@@ -20,12 +20,6 @@ namespace skyshield::cli {
 
 namespace {
 
-std::string DefaultCacheDir() {
-  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg != nullptr && *xdg != '\0') return std::string(xdg) + "/skyshield/crazyflie-toc";
-  if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0') return std::string(home) + "/.cache/skyshield/crazyflie-toc";
-  return "";
-}
-
 nlohmann::json LinkJson(const radio::LinkStatistics& s) {
   return {{"packets_sent", s.packets_sent}, {"packets_received", s.packets_received}, {"null_polls", s.null_polls},
           {"retries", s.retries}, {"send_failures", s.send_failures}, {"dropped_received", s.dropped_received},
@@ -47,7 +41,7 @@ int RunRadioCheck(const RadioCheckOptions& options, std::ostream& out, std::ostr
     return kExitBadInput;
   }
   crazyflie::ClientOptions client_options;
-  client_options.toc_cache_dir = options.toc_cache_dir.empty() ? DefaultCacheDir() : options.toc_cache_dir;
+  client_options.toc_cache_dir = options.toc_cache_dir.empty() ? crazyflie::LogToc::DefaultCacheDir() : options.toc_cache_dir;
   nlohmann::json report;
   uint64_t samples = 0;
   {

@@ -86,7 +86,7 @@ TEST(ModeFlown, WithoutModeTheScenariosModeIsFlownAndReported) {
   EXPECT_EQ(f.summary.value("learned_bounds_steps", -1), 0) << f.summary.dump();
   // The keys README "skyshield fly" lists for --stack dds, no more, no fewer.
   const std::set<std::string> documented = {
-      "scenario", "stack", "mode", "timing", "seed", "steps", "completed", "collided", "min_clearance_m", "duration_s",
+      "scenario", "stack", "backend", "mode", "timing", "seed", "steps", "completed", "collided", "min_clearance_m", "duration_s",
       "tracking_error_m", "commands", "safe", "replaced", "safe_share", "failsafe_steps", "learned_bounds_steps",
       "verify_time_us_p50", "verify_time_us_p99", "loop_latency_ms_p50", "loop_latency_ms_p99",
       "gateway_round_trip_ms_p50", "gateway_round_trip_ms_p99", "services_ok", "gateway_end", "gateway_exit_status",

@@ -24,16 +24,10 @@ cleanup() {
 }
 trap cleanup EXIT
 
-mkdir -p /tmp/skyshield-domains
-chmod 0777 /tmp/skyshield-domains 2>/dev/null || true
-lease_domain() {
-  local id fd
-  for id in $(seq 100 199); do
-    exec {fd}>"/tmp/skyshield-domains/$id.lock"
-    if flock -n "$fd"; then domain=$id; port=$((19700 + id)); return 0; fi
-    exec {fd}>&-
-  done
-  echo "FAIL: no free DDS domain id in 100-199"; exit 1
+source "$source_dir/tests/integration/lease_domain.sh"
+lease() {  # a domain and the UDP port 19700 + domain
+  lease_domain
+  port=$((19700 + domain))
 }
 field() { python3 -c "import json,sys; print(json.load(open(sys.argv[1]))[sys.argv[2]])" "$1" "$2"; }
 start_copter() {  # $1 name, then sim-copter options
@@ -60,7 +54,7 @@ fly() {  # $1 name, then fly options; the summary in $work/$1.json
 }
 
 # 1. Lockstep: the same decisions as the direct simulator backend.
-lease_domain
+lease
 fly direct
 start_copter lockstep --clock per-setpoint
 fly lockstep --backend crazyflie --uri "udp://127.0.0.1:$port"
@@ -86,7 +80,7 @@ if diff:
 PY
 
 # 2. Real time on the copter's own clock.
-lease_domain
+lease
 start_copter realtime
 fly realtime --real-time --backend crazyflie --uri "udp://127.0.0.1:$port"
 stop_copter
@@ -103,7 +97,7 @@ if not 19.0 <= c["setpoint_interval_ms_p50"] <= 21.0:
 PY
 
 # 3. Faults injected at the link.
-lease_domain
+lease
 start_copter faults
 SKYSHIELD_TEST_LINK_FAULTS="loss=0.03,delay_ms=2,jitter_ms=2,reorder=0.02,seed=5" \
   fly faults --real-time --backend crazyflie --uri "udp://127.0.0.1:$port" || true
@@ -116,7 +110,7 @@ incomplete="$(sed -n 's/.*incomplete_samples=\([0-9]*\).*/\1/p' <<<"$backend_lin
 [ "${incomplete:-0}" -gt 0 ] || { echo "FAIL (faults): no lost sample counted: $backend_line"; exit 1; }
 
 # 4. The link lost mid-flight.
-lease_domain
+lease
 start_copter lost
 ( sleep 4; kill -KILL "$copter_pid" ) &
 killer=$!
@@ -129,7 +123,7 @@ grep -q "no state from the copter" <<<"$end" || { echo "FAIL (lost link): the ga
 [ "$(field "$work/lost.json" gateway_exit_status)" = 0 ] || { echo "FAIL (lost link): the gateway did not exit cleanly"; exit 1; }
 
 # 5. A peer that answers with random bytes, and no Crazyradio.
-lease_domain
+lease
 python3 - "$port" > "$work/garbage.log" 2>&1 <<'PY' &
 import os, random, socket, sys, time
 s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)

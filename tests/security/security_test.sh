@@ -32,17 +32,7 @@ cleanup() {
 trap cleanup EXIT
 
 # Leases a free domain id into $domain (the lock lives as long as this shell).
-mkdir -p /tmp/skyshield-domains
-chmod 0777 /tmp/skyshield-domains 2>/dev/null || true
-lease_domain() {
-  local id fd
-  for id in $(seq 100 199); do
-    exec {fd}>"/tmp/skyshield-domains/$id.lock"
-    if flock -n "$fd"; then domain=$id; return 0; fi
-    exec {fd}>&-
-  done
-  echo "FAIL: no free DDS domain id in 100-199"; exit 1
-}
+source "$source_dir/tests/integration/lease_domain.sh"
 
 "$skyshield" pki init "$work/pki" > "$work/pki.json"
 
