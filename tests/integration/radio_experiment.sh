@@ -4,6 +4,7 @@
 # (on its own 50 Hz clock), each through `skyshield fly --stack dds` with the direct backend and with the
 # crazyflie backend over udp:// to `skyshield sim-copter`. Prints one table row per flight.
 #   tests/integration/radio_experiment.sh BUILD_DIR [SCENARIO] [DOMAIN]
+# SKYSHIELD_RADIO_TIMINGS (default "lockstep real_time") and SKYSHIELD_RADIO_MODES (default all four) choose the rows.
 set -euo pipefail
 build="$1"
 root="$(cd "$(dirname "$0")/../.." && pwd)"
@@ -26,8 +27,8 @@ PY
 }
 echo "| timing | mode | backend | steps | safe | completed | collided | fail-safe | min clearance m | tracking error m |"
 echo "|---|---|---|---|---|---|---|---|---|---|"
-for timing in lockstep real_time; do
-  for mode in restrictive fixed_box learned learned_calibrated; do
+for timing in ${SKYSHIELD_RADIO_TIMINGS:-lockstep real_time}; do
+  for mode in ${SKYSHIELD_RADIO_MODES:-restrictive fixed_box learned learned_calibrated}; do
     extra=()
     clock=per-setpoint
     if [ "$timing" = real_time ]; then extra=(--real-time); clock=wall; fi
