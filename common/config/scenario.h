@@ -76,6 +76,12 @@ struct FixedBoxConfig {
 };
 
 /// The `crazyflie` block (scenario.proto Crazyflie): the gateway flies a Crazyflie over a CRTP link.
+/// Where the Crazyflie backend's measured position comes from.
+enum class CrazyflieStateSource {
+  kOnboard,  ///< the onboard estimator, through the log stream
+  kMocap,    ///< the latest `mocap_pose` of a motion-capture bridge (velocity and attitude stay onboard)
+};
+
 struct CrazyflieConfig {
   std::string uri;
   double low_battery_v = 3.0;
@@ -84,6 +90,7 @@ struct CrazyflieConfig {
   double thrust_a = 2.130295e-11, thrust_b = 1.032633e-6, thrust_c = 5.484560e-4;
   std::string toc_cache_dir;  ///< empty: the default cache directory
   double request_timeout_s = 0.1;
+  CrazyflieStateSource state_source = CrazyflieStateSource::kOnboard;
 };
 
 struct Scenario {

@@ -807,6 +807,15 @@ std::optional<CrazyflieConfig> ReadCrazyflie(const proto::Scenario& s) {
     c.request_timeout_s = Positive(p.request_timeout_s(), JoinPath(path, "request_timeout_s"));
     if (c.request_timeout_s > 10.0) throw InputError(JoinPath(path, "request_timeout_s"), "must be <= 10 s, got " + Num(c.request_timeout_s));
   }
+  if (p.has_state_source()) {
+    if (p.state_source() == "onboard") {
+      c.state_source = CrazyflieStateSource::kOnboard;
+    } else if (p.state_source() == "mocap") {
+      c.state_source = CrazyflieStateSource::kMocap;
+    } else {
+      throw InputError(JoinPath(path, "state_source"), "must be \"onboard\" or \"mocap\", got \"" + p.state_source() + "\"");
+    }
+  }
   return c;
 }
 

@@ -343,6 +343,18 @@ bool CrazyflieClient::SendExternalPosition(const Eigen::Vector3d& p) {
   return SendPacket(crtp::EncodeExternalPosition({static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())}));
 }
 
+bool CrazyflieClient::SendExternalPose(const Eigen::Vector3d& p, const Eigen::Vector4d& q) {
+  crtp::ExternalPose pose;
+  pose.x_m = static_cast<float>(p.x());
+  pose.y_m = static_cast<float>(p.y());
+  pose.z_m = static_cast<float>(p.z());
+  pose.qx = static_cast<float>(q(0));
+  pose.qy = static_cast<float>(q(1));
+  pose.qz = static_cast<float>(q(2));
+  pose.qw = static_cast<float>(q(3));
+  return SendPacket(crtp::EncodeExternalPose(pose));
+}
+
 void CrazyflieClient::RelockThrust() {
   std::lock_guard<std::mutex> lock(mutex_);
   thrust_unlock_.Relock();

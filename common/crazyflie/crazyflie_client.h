@@ -134,6 +134,10 @@ class CrazyflieClient {
   bool SendEmergencyStop();
   /// External position (motion capture) for the onboard estimator, m.
   bool SendExternalPosition(const Eigen::Vector3d& position_m);
+  /// External pose (motion capture) for the onboard estimator: position m and attitude quaternion x, y, z, w,
+  /// world frame, as float32 (crtp::EncodeExternalPose; the quaternion as given). False if the link refused it.
+  /// @throws std::invalid_argument on a non-finite value or an all-zero quaternion (the codec's preconditions).
+  bool SendExternalPose(const Eigen::Vector3d& position_m, const Eigen::Vector4d& quaternion_xyzw);
   /// The next setpoint goes out with thrust 0 again (after a stop).
   void RelockThrust();
 

@@ -315,4 +315,24 @@ loop::TruthSample Decode(const msg::Truth& m) {
   return s;
 }
 
+msg::MocapPose Encode(const loop::MocapPoseSample& s) {
+  msg::MocapPose m;
+  m.drone_id(BoundedKey(s.drone_id, kDroneIdBound, "drone_id"));
+  m.seq(s.seq);
+  m.stamp_ns(s.stamp_ns);
+  m.position_m(V3(s.position_m));
+  for (int i = 0; i < 4; ++i) m.quaternion_xyzw()[i] = s.quaternion_xyzw[i];
+  return m;
+}
+
+loop::MocapPoseSample Decode(const msg::MocapPose& m) {
+  loop::MocapPoseSample s;
+  s.drone_id = m.drone_id();
+  s.seq = m.seq();
+  s.stamp_ns = m.stamp_ns();
+  s.position_m = E3(m.position_m());
+  for (int i = 0; i < 4; ++i) s.quaternion_xyzw[i] = m.quaternion_xyzw()[i];
+  return s;
+}
+
 }  // namespace skyshield::dds

@@ -43,6 +43,8 @@ msg::World Encode(const loop::WorldSample& s);
 loop::WorldSample Decode(const msg::World& m);
 msg::Truth Encode(const loop::TruthSample& s);
 loop::TruthSample Decode(const msg::Truth& m);
+msg::MocapPose Encode(const loop::MocapPoseSample& s);
+loop::MocapPoseSample Decode(const msg::MocapPose& m);
 
 /// Nanoseconds of CLOCK_REALTIME, the stamp of every published sample.
 int64_t NowNs();

@@ -15,6 +15,8 @@ inline constexpr const char* kCommandTopic = "command";
 inline constexpr const char* kWorldTopic = "world";
 inline constexpr const char* kTruthTopic = "truth";
 inline constexpr const char* kHealthTopic = "health";
+/// A motion-capture bridge's pose of the drone (skyshield::msg::MocapPose), read by the drone gateway.
+inline constexpr const char* kMocapPoseTopic = "mocap_pose";
 
 /// The participant profile present in every QoS file.
 inline constexpr const char* kParticipantProfile = "skyshield_participant";

@@ -49,6 +49,7 @@ std::string TypeNameOfTopic(const std::string& topic) {
   if (topic == dds::kWorldTopic) return NameOf<msg::WorldPubSubType>();
   if (topic == dds::kTruthTopic) return NameOf<msg::TruthPubSubType>();
   if (topic == dds::kHealthTopic) return NameOf<msg::HealthPubSubType>();
+  if (topic == dds::kMocapPoseTopic) return NameOf<msg::MocapPosePubSubType>();
   return "";
 }
 
@@ -69,6 +70,7 @@ template recording::proto::RecordedSample RecordMessage<msg::CommandPubSubType>(
 template recording::proto::RecordedSample RecordMessage<msg::WorldPubSubType>(const std::string&, const msg::World&, int64_t);
 template recording::proto::RecordedSample RecordMessage<msg::TruthPubSubType>(const std::string&, const msg::Truth&, int64_t);
 template recording::proto::RecordedSample RecordMessage<msg::HealthPubSubType>(const std::string&, const msg::Health&, int64_t);
+template recording::proto::RecordedSample RecordMessage<msg::MocapPosePubSubType>(const std::string&, const msg::MocapPose&, int64_t);
 
 recording::proto::RecordedSample EncodeRecordedSample(const loop::LoopSample& sample, int64_t receive_time_ns) {
   return std::visit(
@@ -90,6 +92,9 @@ recording::proto::RecordedSample EncodeRecordedSample(const loop::LoopSample& sa
             msg::Health m = dds::Encode(s.report);
             m.stamp_ns(s.stamp_ns);
             return RecordMessage<msg::HealthPubSubType>(dds::kHealthTopic, m, receive_time_ns);
+          },
+          [&](const loop::MocapPoseSample& s) {
+            return RecordMessage<msg::MocapPosePubSubType>(dds::kMocapPoseTopic, dds::Encode(s), receive_time_ns);
           }},
       sample);
 }
@@ -112,6 +117,7 @@ std::optional<loop::LoopSample> DecodeRecordedSample(const recording::proto::Rec
   if (topic == dds::kCommandTopic) return DecodeAs<msg::CommandPubSubType>(sample, error);
   if (topic == dds::kWorldTopic) return DecodeAs<msg::WorldPubSubType>(sample, error);
   if (topic == dds::kTruthTopic) return DecodeAs<msg::TruthPubSubType>(sample, error);
+  if (topic == dds::kMocapPoseTopic) return DecodeAs<msg::MocapPosePubSubType>(sample, error);
   return DecodeAs<msg::HealthPubSubType>(sample, error);
 }
 
@@ -130,6 +136,7 @@ std::optional<std::string> Check(const loop::LoopSample& sample, const std::stri
         }
         if constexpr (std::is_same_v<T, loop::WorldSample>) return loop::CheckWorld(s, drone);
         if constexpr (std::is_same_v<T, loop::TruthSample>) return loop::CheckTruth(s, drone);
+        if constexpr (std::is_same_v<T, loop::MocapPoseSample>) return loop::CheckMocapPose(s, drone);
         return std::nullopt;  // health: counters and text, not used for measures
       },
       sample);

@@ -50,7 +50,7 @@ bool DeserializeCdr(const std::string& cdr, typename PubSubType::type* message) 
 }
 
 /// The registered type name of a topic's type ("skyshield::msg::State" for "state"), empty for a name that
-/// is not one of the eight topics.
+/// is not one of the nine topics.
 std::string TypeNameOfTopic(const std::string& topic);
 
 /// A recorded sample of a received message (the recorder's path: no loop conversion).

@@ -117,6 +117,16 @@ struct TruthSample {
   double min_clearance_m = 0.0;
 };
 
+/// Topic `mocap_pose`: the drone's pose from a motion-capture system, in the world frame of `state` (published by
+/// a motion-capture bridge, read by the drone gateway).
+struct MocapPoseSample {
+  std::string drone_id;
+  uint64_t seq = 0;       ///< the bridge's frame counter
+  int64_t stamp_ns = 0;   ///< when the pose was measured, ns of CLOCK_REALTIME
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  Eigen::Vector4d quaternion_xyzw = Eigen::Vector4d(0.0, 0.0, 0.0, 1.0);  ///< unit quaternion x, y, z, w
+};
+
 }  // namespace skyshield::loop
 
 namespace skyshield::loop {

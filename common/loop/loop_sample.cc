@@ -20,7 +20,8 @@ const char* TopicOf(const LoopSample& sample) {
                                [](const CommandSample&) { return "command"; },
                                [](const WorldSample&) { return "world"; },
                                [](const TruthSample&) { return "truth"; },
-                               [](const HealthSample&) { return "health"; }},
+                               [](const HealthSample&) { return "health"; },
+                               [](const MocapPoseSample&) { return "mocap_pose"; }},
                     sample);
 }
 

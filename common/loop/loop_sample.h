@@ -20,7 +20,7 @@ struct HealthSample {
 };
 
 using LoopSample = std::variant<StateSample, GoalSample, ProposalSample, BoundsSample,
-                                CommandSample, WorldSample, TruthSample, HealthSample>;
+                                CommandSample, WorldSample, TruthSample, HealthSample, MocapPoseSample>;
 
 /// A sample with the time the recorder (or the monitor) received it, ns of CLOCK_REALTIME.
 struct TimedSample {
@@ -29,7 +29,7 @@ struct TimedSample {
 };
 
 /// The topic a sample travels on (the names of common/dds/qos_profiles.h: "state", "goal", "action_proposal",
-/// "disturbance_bounds", "command", "world", "truth", "health").
+/// "disturbance_bounds", "command", "world", "truth", "health", "mocap_pose").
 const char* TopicOf(const LoopSample& sample);
 /// The drone the sample is about (its key; for health the drone of the reporting service).
 const std::string& DroneOf(const LoopSample& sample);

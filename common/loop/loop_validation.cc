@@ -104,6 +104,15 @@ std::optional<std::string> CheckTruth(const TruthSample& s, const std::string& d
   return std::nullopt;
 }
 
+std::optional<std::string> CheckMocapPose(const MocapPoseSample& s, const std::string& drone_id, const SampleLimits& limits) {
+  if (auto e = CheckDrone(s.drone_id, drone_id, limits)) return e;
+  if (!s.position_m.allFinite()) return "non-finite mocap position";
+  if (!Within(s.position_m, limits.max_abs_position_m)) return "mocap position out of range";
+  if (!s.quaternion_xyzw.allFinite()) return "non-finite mocap quaternion";
+  if (std::abs(s.quaternion_xyzw.norm() - 1.0) > limits.max_quaternion_norm_error) return "mocap quaternion not of unit norm";
+  return std::nullopt;
+}
+
 SequenceGate::SequenceGate(Options options) : options_(options) {
   if (options_.max_forward_jump < 1) throw std::invalid_argument("SequenceGate: max_forward_jump must be >= 1");
   if (options_.resync_after < 1) throw std::invalid_argument("SequenceGate: resync_after must be >= 1");

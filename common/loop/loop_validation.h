@@ -18,6 +18,7 @@ struct SampleLimits {
   double max_abs_angle_rad = 3.5;
   double max_abs_disturbance = 100.0;  ///< per-step bound magnitude (m or m/s per step)
   double max_position_std_m = 1.0;     ///< the state's position estimate standard deviation
+  double max_quaternion_norm_error = 1e-3;  ///< | ||q|| - 1 | of a mocap pose's attitude
   size_t max_drone_id_length = 64;
   size_t max_obstacles = 256;
   size_t max_polygon_vertices = 64;
@@ -34,6 +35,9 @@ std::optional<std::string> CheckCommand(const CommandSample& s, const std::strin
                                         const dynamics::Input& u_upper, const SampleLimits& limits = {});
 std::optional<std::string> CheckWorld(const WorldSample& s, const std::string& drone_id, const SampleLimits& limits = {});
 std::optional<std::string> CheckTruth(const TruthSample& s, const std::string& drone_id, const SampleLimits& limits = {});
+/// A mocap pose: finite, each position axis within max_abs_position_m, the quaternion of norm 1 within
+/// max_quaternion_norm_error (a bridge sends unit quaternions; anything else is corrupt, not a rotation).
+std::optional<std::string> CheckMocapPose(const MocapPoseSample& s, const std::string& drone_id, const SampleLimits& limits = {});
 
 /// Accepts increasing sequence numbers within a bounded forward jump, so that one sample with a huge seq (2⁶³,
 /// hostile or corrupt) cannot latch the gate and lock out the real stream; a repeated or older seq (a replay, a

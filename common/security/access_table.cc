@@ -5,8 +5,8 @@
 namespace skyshield::security {
 
 const std::vector<std::string>& AllTopics() {
-  static const std::vector<std::string> topics = {"state",   "goal",  "action_proposal", "disturbance_bounds",
-                                                  "command", "world", "truth",           "health"};
+  static const std::vector<std::string> topics = {"state", "goal",  "action_proposal", "disturbance_bounds", "command",
+                                                  "world", "truth", "mocap_pose",      "health"};
   return topics;
 }
 
@@ -19,13 +19,15 @@ const std::vector<TopicGrant>& LeastPrivilegeGrants() {
   // The readers and writers each node creates (services/*/*_node.cc, common/dds/health_publisher.cc,
   // services/skyshield/all_topic_readers.h, record_command.cc).
   static const std::vector<TopicGrant> grants = {
-      {"drone_gateway", {"state", "truth", "health"}, {"command", "goal", "health"}},
+      {"drone_gateway", {"state", "truth", "health"}, {"command", "goal", "health", "mocap_pose"}},
       {"policy", {"action_proposal", "health"}, {"state", "goal", "command"}},
       {"disturbance_predictor", {"disturbance_bounds", "health"}, {"state"}},
       {"safety_verifier", {"command", "health"}, {"state", "goal", "action_proposal", "disturbance_bounds", "world"}},
       {"mission", {"goal", "world", "health"}, {"state"}},
       {"record", {"health"}, AllTopics()},
       {"top", {}, AllTopics()},
+      // A motion-capture bridge (README "Flying a real Crazyflie"): the drone's pose, nothing else; no health.
+      {"mocap", {"mocap_pose"}, {}},
       // A Fast DDS discovery server relays discovery only: it must authenticate, and needs no topic.
       {"discovery_server", {}, {}},
   };

@@ -13,13 +13,15 @@ struct TopicGrant {
   std::vector<std::string> subscribe;  ///< topics it may read
 };
 
-/// Every topic of the system (README "The distributed system"): the loop topics, then `health`.
+/// Every topic of the system (README "The distributed system"): the loop topics, `mocap_pose`, then `health`.
 const std::vector<std::string>& AllTopics();
-/// The loop topics, whose data and metadata the governance encrypts (every topic but `health`).
+/// Every topic but `health`: the loop topics and `mocap_pose`, each with exactly one writer identity, whose data
+/// and metadata the governance encrypts.
 const std::vector<std::string>& LoopTopics();
 
 /// The least-privilege table: one row per identity, the five services in the order of README's table, then the
-/// monitoring tools `record` and `top`, and `discovery_server` (a Fast DDS discovery server, no topic). Each topic of the loop has exactly one writer identity; every service
+/// monitoring tools `record` and `top`, `mocap` (a motion-capture bridge: `mocap_pose` only, which the gateway
+/// reads), and `discovery_server` (a Fast DDS discovery server, no topic). Each topic of the loop has exactly one writer identity; every service
 /// and `record` (its readiness announcement) may publish `health`, each in its own partition (HealthPartition):
 /// access control cannot restrict the key (drone id, service) a writer uses, but it does restrict its partition;
 /// `top` publishes nothing.

@@ -74,11 +74,14 @@ command RELIABLE TRANSIENT_LOCAL 1 -
 world RELIABLE TRANSIENT_LOCAL 1 -
 truth RELIABLE TRANSIENT_LOCAL 1 -
 health BEST_EFFORT VOLATILE 1 -
+mocap_pose BEST_EFFORT VOLATILE 1 -
 record RELIABLE TRANSIENT_LOCAL 200 -
 record_durable RELIABLE TRANSIENT_LOCAL 200 -
 TABLE
 # goal: the writer keeps the last 64 goals for late joiners (a recorder that matched after take-off still gets
 # the goals in force at the first steps); readers keep the newest.
+# mocap_pose: a motion-capture bridge's stream (100 Hz and more); only the newest pose matters, a lost one is
+# replaced by the next, so like health it is best effort and not kept for late joiners.
 }
 
 participant() {

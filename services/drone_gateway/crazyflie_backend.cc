@@ -25,6 +25,9 @@ CrazyflieBackend::CrazyflieBackend(const CrazyflieBackendConfig& config, std::un
     : config_(config), link_(std::move(link)) {
   config_.params.Validate();
   if (!link_) throw std::invalid_argument("CrazyflieBackend: null link");
+  if (config_.state_source != loop::StateSource::kOnboard && config_.state_source != loop::StateSource::kMocap) {
+    throw std::invalid_argument("CrazyflieBackend: state_source must be onboard or mocap");
+  }
   if (!(config_.dt_s > 0.0)) throw std::invalid_argument("CrazyflieBackend: dt_s must be positive, got " + std::to_string(config_.dt_s));
   client_ = std::make_unique<crazyflie::CrazyflieClient>(*link_, config_.client);
   report_ = client_->Connect();
@@ -77,7 +80,34 @@ loop::StateSample CrazyflieBackend::Measure() const {
                                                              : Eigen::Vector3d::Constant(config_.position_std_m);
   s.sim_time_s = static_cast<double>(steps_) * config_.dt_s;  // the gateway's control clock: advances with seq
   s.source = loop::StateSource::kOnboard;
+  if (const loop::MocapPoseSample* pose = FreshMocapPose()) {
+    // The position the motion-capture system measured; velocity and attitude stay the estimator's (which fuses
+    // the same poses on the copter).
+    s.x.head<3>() = pose->position_m;
+    s.position_std_m = Eigen::Vector3d::Constant(config_.position_std_m);
+    s.source = loop::StateSource::kMocap;
+  }
   return s;
+}
+
+const loop::MocapPoseSample* CrazyflieBackend::FreshMocapPose() const {
+  if (config_.state_source != loop::StateSource::kMocap || !mocap_pose_) return nullptr;
+  if (std::chrono::steady_clock::now() - mocap_received_at_ > config_.link_lost_after) return nullptr;
+  return &*mocap_pose_;
+}
+
+void CrazyflieBackend::OnMocapPose(const loop::MocapPoseSample& pose) {
+  mocap_pose_ = pose;
+  mocap_received_at_ = std::chrono::steady_clock::now();
+  ++mocap_poses_;
+  bool sent = false;
+  try {
+    sent = client_->SendExternalPose(pose.position_m, pose.quaternion_xyzw);
+  } catch (const std::invalid_argument& e) {
+    // The gateway validated the pose (finite, unit quaternion): unreachable unless a caller skipped that.
+    spdlog::warn("crazyflie {}: motion-capture pose not sent: {}", link_->uri(), e.what());
+  }
+  if (!sent) ++mocap_send_failures_;
 }
 
 dynamics::Input CrazyflieBackend::Apply(const dynamics::Input& u) {
@@ -131,6 +161,11 @@ std::string CrazyflieBackend::Trouble() const {
   } else if (!sample || std::chrono::steady_clock::now() - sample->received_at > config_.link_lost_after) {
     return "no state from the copter for " + std::to_string(config_.link_lost_after.count()) + " ms";
   }
+  if (config_.state_source == loop::StateSource::kMocap && !FreshMocapPose()) {
+    if (!mocap_pose_) return "no motion-capture pose yet (state_source mocap)";
+    const auto age = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - mocap_received_at_);
+    return "no motion-capture pose for " + std::to_string(age.count()) + " ms";
+  }
   if (sample && config_.low_battery_samples > 0 && low_battery_streak_ >= config_.low_battery_samples) {
     std::ostringstream out;
     out << "low battery (" << sample->vbat_v << " V < " << config_.low_battery_v << " V)";
@@ -176,6 +211,8 @@ std::string CrazyflieBackend::HealthDetail() const {
       << " samples=" << c.samples << " incomplete_samples=" << c.incomplete_samples << " bad_packets=" << c.bad_packets;
   if (sample) out << " vbat=" << sample->vbat_v;
   if (config_.lockstep) out << " late_samples=" << late_samples_;
+  out << " mocap_poses=" << mocap_poses_;
+  if (mocap_send_failures_ > 0) out << " mocap_send_failures=" << mocap_send_failures_;
   return out.str();
 }
 

@@ -33,6 +33,9 @@ class DroneBackend {
   virtual void Disarm() {}
   /// Motors off at once, whatever the drone is doing (an operator's emergency stop). Apply is not called after.
   virtual void EmergencyStop() {}
+  /// A motion-capture pose of the drone (topic `mocap_pose`), already validated by the gateway (loop::CheckMocapPose,
+  /// this drone, a newer frame than the last). A real drone forwards it to its estimator; the simulation ignores it.
+  virtual void OnMocapPose(const loop::MocapPoseSample& /*pose*/) {}
   /// Extra words for the gateway's health detail (a radio's link quality and counters); empty for none.
   virtual std::string HealthDetail() const { return ""; }
 };

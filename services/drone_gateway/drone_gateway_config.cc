@@ -58,6 +58,7 @@ CrazyflieBackendConfig BuildCrazyflieBackendConfig(const config::Scenario& scena
   c.low_battery_samples = std::max(1, static_cast<int>(std::lround(0.5 / scenario.control_period_s)));
   c.position_std_m = block.position_std_m;
   c.link_lost_after = std::chrono::milliseconds(std::lround(block.link_lost_after_s * 1000.0));
+  c.state_source = block.state_source == config::CrazyflieStateSource::kMocap ? loop::StateSource::kMocap : loop::StateSource::kOnboard;
   c.lockstep = lockstep;
   return c;
 }

@@ -81,6 +81,19 @@ void DroneGatewayCore::OnCommand(const loop::CommandSample& command, Clock::time
   command_ = command;
 }
 
+void DroneGatewayCore::OnMocapPose(const loop::MocapPoseSample& pose) {
+  if (auto reason = loop::CheckMocapPose(pose, config_.drone_id)) {
+    rejections_.Count("mocap_pose", *reason);
+    return;
+  }
+  const loop::SequenceGate::Result result = mocap_gate_.Offer(pose.seq);
+  if (result != loop::SequenceGate::Result::kAccepted) {
+    rejections_.Count("mocap_pose", loop::RejectionReason(result));
+    return;
+  }
+  backend_->OnMocapPose(pose);
+}
+
 void DroneGatewayCore::OnGoal(const loop::GoalSample& goal, const WriterId& writer) {
   if (auto reason = loop::CheckGoal(goal, config_.drone_id)) {
     rejections_.Count("goal", *reason);

@@ -96,6 +96,10 @@ class DroneGatewayCore {
   /// answers), waiting for it would fly each of the goal_writer_silence_steps steps of the takeover at the
   /// command timeout (50 × 2 s); a forger gains nothing by it but not waiting for the mission's goal(k+1).
   void OnGoal(const loop::GoalSample& goal, const WriterId& writer = WriterId{});
+  /// A motion-capture pose (topic `mocap_pose`): validated (loop::CheckMocapPose, this drone) and gated by its
+  /// frame counter (a repeated or older frame is refused; a restarted bridge is taken up after 3 frames in a
+  /// row), then handed to the backend (DroneBackend::OnMocapPose). Refusals are counted under "mocap_pose".
+  void OnMocapPose(const loop::MocapPoseSample& pose);
   /// Lands from where the drone is (DroneGatewayConfig::landing_*): commands are no longer applied; `why` is
   /// kept for finish_reason ("landed after <why>"). Idempotent.
   void BeginLanding(const std::string& why);
@@ -158,6 +162,8 @@ class DroneGatewayCore {
   std::optional<uint64_t> latest_goal_seq_;
   bool next_goal_from_other_writer_ = false;   ///< a refused writer's goal(k+1) arrived at step k (pacing only)
   loop::SingleWriterGate goal_writer_;         ///< the mission's writer
+  /// mocap_pose frames: a bridge may drop frames (a jump of up to 1000 is one stream), never go back.
+  loop::SequenceGate mocap_gate_{loop::SequenceGate::Options{1000, 3}};
   uint64_t failsafe_streak_ = 0;               ///< consecutive fail-safe steps
   struct Landing {
     std::string why;

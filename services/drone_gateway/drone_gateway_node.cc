@@ -21,6 +21,7 @@ DroneGatewayNode::DroneGatewayNode(const dds::Participant::Options& participant,
                    [this](const loop::GoalSample& s, const dds::WriterGuid& writer) { core_.OnGoal(s, writer); }),
       command_reader_(node_, dds::kCommandTopic,
                       [this](const loop::CommandSample& s) { core_.OnCommand(s, Clock::now()); }),
+      mocap_reader_(node_, dds::kMocapPoseTopic, [this](const loop::MocapPoseSample& s) { core_.OnMocapPose(s); }),
       health_reader_(node_.participant(), "drone_gateway", [this](msg::Health&& m) {
         const loop::HealthReport report = dds::Decode(m);
         if (report.drone_id != core_.drone_id() || report.status == loop::HealthStatus::kStarting) return;
@@ -149,7 +150,8 @@ loop::HealthReport DroneGatewayNode::HealthReport() const {
   report.status = c.failsafes > 0 && c.applied_commands == 0 ? loop::HealthStatus::kDegraded : loop::HealthStatus::kOk;
   report.processed = c.steps;
   report.rejected_samples =
-      core_.rejections().total() + command_reader_.malformed() + goal_reader_.malformed() + health_reader_.impostors();
+      core_.rejections().total() + command_reader_.malformed() + goal_reader_.malformed() + mocap_reader_.malformed() +
+      mocap_reader_.refused() + health_reader_.impostors();
   report.timeouts = c.failsafe_no_command;
   report.failsafes = c.failsafes;
   report.latency_us_p50 = core_.loop_latency_us().Percentile(50);
@@ -161,6 +163,7 @@ loop::HealthReport DroneGatewayNode::HealthReport() const {
                                         " tick_lateness_us_p99=" + std::to_string(core_.tick_lateness_us().Percentile(99))) +
                   (core_.landing() ? " landing steps=" + std::to_string(c.landing_steps) : "") +
                   (core_.finished() ? " finished=" + core_.finish_reason() : "") +
+                  (mocap_reader_.refused() ? " mocap_other_writer=" + std::to_string(mocap_reader_.refused()) : "") +
                   (health_reader_.impostors() ? " impostor_health=" + std::to_string(health_reader_.impostors()) : "") +
                   (core_.rejections().total() ? " rejected: " + core_.rejections().Summary() : "");
   return report;

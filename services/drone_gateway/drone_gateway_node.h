@@ -34,7 +34,7 @@ struct DroneGatewayNodeOptions {
 };
 
 /// Wires DroneGatewayCore to DDS on a dds::ServiceNode: publishes `state` and (simulation) `truth`, reads
-/// `command` and `goal`. After every sample and at the core's deadline the node asks the core whether step k is
+/// `command`, `goal` and `mocap_pose` (for the backend). After every sample and at the core's deadline the node asks the core whether step k is
 /// due. Lockstep: as soon as command(k) arrives (or its wait expires). Real time: at each control tick of the
 /// wall clock. Stops by itself when the flight has finished.
 class DroneGatewayNode {
@@ -66,6 +66,8 @@ class DroneGatewayNode {
   dds::TypedWriter<msg::TruthPubSubType> truth_writer_;
   dds::SourcedPostingReader<msg::GoalPubSubType> goal_reader_;
   dds::PostingReader<msg::CommandPubSubType> command_reader_;
+  /// One motion-capture bridge per drone: another writer's poses are refused while it is heard.
+  dds::OneWriterReader<msg::MocapPosePubSubType> mocap_reader_;
   std::atomic<bool> flying_{false};
   std::mutex ready_mutex_;
   std::set<std::string> ready_services_;

@@ -15,6 +15,7 @@ namespace skyshield::cli {
 /// One reader per topic of the system, for the tools that watch everything (`skyshield record`, `top`): the loop
 /// topics with the record profile, goal and world with the durable one (TRANSIENT_LOCAL both: the last samples
 /// published before the tool joined arrive),
+/// mocap_pose with its own BEST_EFFORT profile (a motion-capture bridge's stream; a RELIABLE reader would not match it),
 /// health with its own BEST_EFFORT profile (a RELIABLE reader would never match its writers), through
 /// dds::HealthReader: a report is taken only from its service's own partition, so no participant ends a recording
 /// by speaking for the gateway. Every sample goes to `handler.OnMessage<PubSubType>(topic, message)`, on a Fast DDS
@@ -30,6 +31,7 @@ class AllTopicReaders {
         command_(Make<msg::CommandPubSubType>(p, h, dds::kCommandTopic, dds::kRecordReaderProfile)),
         world_(Make<msg::WorldPubSubType>(p, h, dds::kWorldTopic, dds::kRecordDurableReaderProfile)),
         truth_(Make<msg::TruthPubSubType>(p, h, dds::kTruthTopic, dds::kRecordReaderProfile)),
+        mocap_pose_(Make<msg::MocapPosePubSubType>(p, h, dds::kMocapPoseTopic, dds::ReaderProfile(dds::kMocapPoseTopic))),
         health_(std::make_unique<dds::HealthReader>(
             p, "monitor", [&h](msg::Health&& m) { h.template OnMessage<msg::HealthPubSubType>(dds::kHealthTopic, m); })) {}
 
@@ -43,7 +45,8 @@ class AllTopicReaders {
   /// Payloads of any topic that failed to deserialize.
   uint64_t malformed() const {
     return state_->malformed() + goal_->malformed() + proposal_->malformed() + bounds_->malformed() +
-           command_->malformed() + world_->malformed() + truth_->malformed() + health_->malformed();
+           command_->malformed() + world_->malformed() + truth_->malformed() + mocap_pose_->malformed() +
+           health_->malformed();
   }
 
   /// Health reports refused as spoken for another service (dds::HealthReader::impostors).
@@ -65,6 +68,7 @@ class AllTopicReaders {
   std::unique_ptr<dds::TypedReader<msg::CommandPubSubType>> command_;
   std::unique_ptr<dds::TypedReader<msg::WorldPubSubType>> world_;
   std::unique_ptr<dds::TypedReader<msg::TruthPubSubType>> truth_;
+  std::unique_ptr<dds::TypedReader<msg::MocapPosePubSubType>> mocap_pose_;
   std::unique_ptr<dds::HealthReader> health_;
 };
 

@@ -171,7 +171,8 @@ std::string SummaryLine(const RecordOptions& options, const recording::Recording
           << elapsed_s << " s (";
   const auto& per_topic = writer.samples_per_topic();
   const char* topics[] = {dds::kStateTopic,   dds::kGoalTopic,  dds::kProposalTopic, dds::kBoundsTopic,
-                          dds::kCommandTopic, dds::kWorldTopic, dds::kTruthTopic,    dds::kHealthTopic};
+                          dds::kCommandTopic, dds::kWorldTopic, dds::kTruthTopic,    dds::kHealthTopic,
+                          dds::kMocapPoseTopic};
   bool first = true;
   for (const char* topic : topics) {
     const auto it = per_topic.find(topic);

@@ -60,6 +60,7 @@ bool Valid(const loop::LoopSample& sample) {
         if constexpr (std::is_same_v<T, loop::CommandSample>) return !loop::CheckCommand(s, drone, any_lower, any_upper);
         if constexpr (std::is_same_v<T, loop::WorldSample>) return !loop::CheckWorld(s, drone);
         if constexpr (std::is_same_v<T, loop::TruthSample>) return !loop::CheckTruth(s, drone);
+        if constexpr (std::is_same_v<T, loop::MocapPoseSample>) return !loop::CheckMocapPose(s, drone);
         if constexpr (std::is_same_v<T, loop::HealthSample>) {
           const loop::HealthReport& r = s.report;
           return !r.service.empty() && r.service.size() <= 64 && r.drone_id.size() <= 64 && std::isfinite(r.latency_us_p50) &&
@@ -74,7 +75,7 @@ bool Valid(const loop::LoopSample& sample) {
 
 const std::vector<std::string>& TopTopics() {
   static const std::vector<std::string> topics = {"state", "goal", "action_proposal", "disturbance_bounds",
-                                                  "command", "world", "truth", "health"};
+                                                  "command", "world", "truth", "health", "mocap_pose"};
   return topics;
 }
 

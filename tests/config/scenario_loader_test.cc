@@ -497,6 +497,11 @@ TEST(ScenarioLoaderTest, TheCrazyflieBlockIsReadWithItsDefaults) {
   EXPECT_DOUBLE_EQ(s.crazyflie->link_lost_after_s, 0.3);
   EXPECT_DOUBLE_EQ(s.crazyflie->thrust_a, 2.130295e-11);
   EXPECT_DOUBLE_EQ(s.crazyflie->request_timeout_s, 0.1);
+  EXPECT_EQ(s.crazyflie->state_source, CrazyflieStateSource::kOnboard);
+  const Scenario mocap = ParseScenario(With("crazyflie { uri: \"udp://127.0.0.1:19850\" state_source: \"mocap\" }"), "c");
+  EXPECT_EQ(mocap.crazyflie->state_source, CrazyflieStateSource::kMocap);
+  const Scenario onboard = ParseScenario(With("crazyflie { uri: \"udp://127.0.0.1:19850\" state_source: \"onboard\" }"), "c");
+  EXPECT_EQ(onboard.crazyflie->state_source, CrazyflieStateSource::kOnboard);
 }
 
 TEST(ScenarioLoaderTest, BadCrazyflieFieldsAreNamed) {
@@ -507,6 +512,9 @@ TEST(ScenarioLoaderTest, BadCrazyflieFieldsAreNamed) {
   ExpectFieldError(With("crazyflie { uri: \"udp://127.0.0.1:19850\" link_lost_after_s: 0 }"), "crazyflie.link_lost_after_s", "");
   ExpectFieldError(With("crazyflie { uri: \"udp://127.0.0.1:19850\" thrust_a: nan }"), "crazyflie.thrust_a", "");
   ExpectFieldError(With("crazyflie { uri: \"udp://127.0.0.1:19850\" request_timeout_s: 60 }"), "crazyflie.request_timeout_s", "<= 10");
+  ExpectFieldError(With("crazyflie { uri: \"udp://127.0.0.1:19850\" state_source: \"vicon\" }"), "crazyflie.state_source",
+                   "\"onboard\" or \"mocap\", got \"vicon\"");
+  ExpectFieldError(With("crazyflie { uri: \"udp://127.0.0.1:19850\" state_source: \"\" }"), "crazyflie.state_source", "");
 }
 
 }  // namespace

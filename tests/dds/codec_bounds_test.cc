@@ -45,6 +45,29 @@ TEST(CodecBoundsTest, KeysAndWorldsBeyondTheirBoundsAreRefused) {
   EXPECT_EQ(Encode(r).detail().size(), kDetailBound);
 }
 
+// mocap_pose: every field through Encode and Decode, the quaternion in x, y, z, w order; its key is bounded.
+TEST(CodecBoundsTest, AMocapPoseRoundTripsAndItsKeyIsBounded) {
+  loop::MocapPoseSample s;
+  s.drone_id = "cf3";
+  s.seq = 123456789012ull;
+  s.stamp_ns = -42;
+  s.position_m << 1.25, -2.5, 0.125;
+  s.quaternion_xyzw << 0.1, 0.2, 0.3, 0.9273618495495704;
+  const msg::MocapPose m = Encode(s);
+  EXPECT_EQ(m.drone_id(), "cf3");
+  EXPECT_EQ(m.position_m().y(), -2.5);
+  EXPECT_EQ(m.quaternion_xyzw()[0], 0.1);
+  EXPECT_EQ(m.quaternion_xyzw()[3], 0.9273618495495704);
+  const loop::MocapPoseSample back = Decode(m);
+  EXPECT_EQ(back.drone_id, s.drone_id);
+  EXPECT_EQ(back.seq, s.seq);
+  EXPECT_EQ(back.stamp_ns, s.stamp_ns);
+  EXPECT_EQ(back.position_m, s.position_m);
+  EXPECT_EQ(back.quaternion_xyzw, s.quaternion_xyzw);
+  s.drone_id = std::string(65, 'd');
+  EXPECT_THROW(Encode(s), std::invalid_argument);
+}
+
 // The largest world the bounds allow serializes into the type's maximum size (so a writer's buffer sized by
 // the type holds it) and decodes back.
 TEST(CodecBoundsTest, TheLargestWorldFitsTheTypesMaximumSize) {

@@ -135,8 +135,18 @@ loop::HealthSample AHealth() {
   return h;
 }
 
+loop::MocapPoseSample AMocapPose() {
+  loop::MocapPoseSample m;
+  m.drone_id = "cf7";
+  m.seq = 90210;
+  m.stamp_ns = 1700000000000000083;
+  m.position_m << 0.25, -1.5, 0.75;
+  m.quaternion_xyzw << 0.5, -0.5, 0.5, 0.5;
+  return m;
+}
+
 std::vector<loop::LoopSample> OneOfEach() {
-  return {AState(), AGoal(), AProposal(), ABounds(), ACommand(), AWorld(), ATruth(), AHealth()};
+  return {AState(), AGoal(), AProposal(), ABounds(), ACommand(), AWorld(), ATruth(), AHealth(), AMocapPose()};
 }
 
 void ExpectEqual(const loop::LoopSample& a, const loop::LoopSample& b) {
@@ -219,6 +229,13 @@ void ExpectEqual(const loop::LoopSample& a, const loop::LoopSample& b) {
     EXPECT_EQ(t->disturbance_accel_mps2, u.disturbance_accel_mps2);
     EXPECT_EQ(t->collided, u.collided);
     EXPECT_EQ(t->min_clearance_m, u.min_clearance_m);
+  } else if (const auto* m = std::get_if<loop::MocapPoseSample>(&a)) {
+    const auto& n = std::get<loop::MocapPoseSample>(b);
+    EXPECT_EQ(m->drone_id, n.drone_id);
+    EXPECT_EQ(m->seq, n.seq);
+    EXPECT_EQ(m->stamp_ns, n.stamp_ns);
+    EXPECT_EQ(m->position_m, n.position_m);
+    EXPECT_EQ(m->quaternion_xyzw, n.quaternion_xyzw);
   } else {
     const auto& h = std::get<loop::HealthSample>(a);
     const auto& i = std::get<loop::HealthSample>(b);
@@ -270,11 +287,13 @@ TEST(RecordingCodecTest, BytesAreThoseOfTheGeneratedPubSubType) {
 TEST(RecordingCodecTest, TopicNamesAreTheBusNames) {
   const std::vector<loop::LoopSample> samples = OneOfEach();
   const std::vector<std::string> expected = {dds::kStateTopic,   dds::kGoalTopic,  dds::kProposalTopic, dds::kBoundsTopic,
-                                             dds::kCommandTopic, dds::kWorldTopic, dds::kTruthTopic,    dds::kHealthTopic};
+                                             dds::kCommandTopic, dds::kWorldTopic, dds::kTruthTopic,    dds::kHealthTopic,
+                                             dds::kMocapPoseTopic};
   ASSERT_EQ(samples.size(), expected.size());
   for (size_t i = 0; i < samples.size(); ++i) EXPECT_EQ(loop::TopicOf(samples[i]), expected[i]);
   EXPECT_EQ(TypeNameOfTopic("state"), "skyshield::msg::State");
   EXPECT_EQ(TypeNameOfTopic("action_proposal"), "skyshield::msg::ActionProposal");
+  EXPECT_EQ(TypeNameOfTopic("mocap_pose"), "skyshield::msg::MocapPose");
   EXPECT_EQ(TypeNameOfTopic("nonsense"), "");
 }
 

@@ -544,5 +544,96 @@ TEST_F(CrazyflieBackendTest, LowBatteryIsTroubleAfterLowBatterySamples) {
   EXPECT_NE(backend.HealthDetail().find("vbat=2.9"), std::string::npos) << backend.HealthDetail();
 }
 
+/// A motion-capture pose of drone cf1 (as the gateway hands it to the backend after validation).
+loop::MocapPoseSample MocapPose(uint64_t seq, const Eigen::Vector3d& position_m, const Eigen::Vector4d& quaternion_xyzw) {
+  loop::MocapPoseSample m;
+  m.drone_id = "cf1";
+  m.seq = seq;
+  m.position_m = position_m;
+  m.quaternion_xyzw = quaternion_xyzw;
+  return m;
+}
+
+// Every pose goes to the copter as an external pose (localization port), the values as float32; the onboard
+// state source is not changed by it.
+TEST_F(CrazyflieBackendTest, MocapPosesAreForwardedAsExternalPoses) {
+  CopterRig rig(SimCopterConfig(scenario_, crtp_sim::ClockMode::kPerSetpoint));
+  CrazyflieBackend backend(BackendConfig(scenario_, /*lockstep=*/true), rig.TakeHost());
+  ASSERT_EQ(BackendConfig(scenario_, true).state_source, loop::StateSource::kOnboard) << "the default";
+  EXPECT_EQ(rig.runner->CopterCountersNow().external_poses, 0u);
+  const Eigen::Vector4d quaternion(0.1, -0.2, 0.3, std::sqrt(1.0 - 0.14));
+  Eigen::Vector3d last_position;
+  for (uint64_t seq = 1; seq <= 5; ++seq) {
+    last_position = Eigen::Vector3d(0.123456789 * static_cast<double>(seq), -1.0 / 3.0, 0.5 + 0.01 * static_cast<double>(seq));
+    backend.OnMocapPose(MocapPose(seq, last_position, quaternion));
+    backend.Apply(TestInput(scenario_.quadrotor, backend.Measure(), static_cast<int>(seq)));
+  }
+  ASSERT_TRUE(WaitFor([&] { return rig.runner->CopterCountersNow().external_poses == 5; }, 2000ms))
+      << rig.runner->CopterCountersNow().external_poses;
+  EXPECT_EQ(backend.mocap_poses(), 5u);
+  EXPECT_EQ(backend.mocap_send_failures(), 0u);
+  EXPECT_EQ(HealthCounter(backend.HealthDetail(), "mocap_poses"), 5u);
+  const loop::StateSample measured = backend.Measure();
+  EXPECT_EQ(measured.source, loop::StateSource::kOnboard);
+  EXPECT_FALSE(NearFloat(measured.x.head<3>(), last_position)) << "onboard: the estimate, not the pose";
+
+  rig.runner->Stop();  // the copter may be read now
+  const auto& external = rig.copter.external_measurement();
+  ASSERT_TRUE(external.has_value());
+  EXPECT_TRUE(NearFloat(external->position_m, last_position));
+  ASSERT_TRUE(external->quaternion_xyzw.has_value()) << "a pose, not a position";
+  EXPECT_TRUE(NearFloat(*external->quaternion_xyzw, quaternion));
+  EXPECT_EQ(rig.copter.counters().external_positions, 0u);
+}
+
+// state_source mocap: Measure's position is the latest pose's (source MOCAP), velocity and attitude stay the
+// estimator's; no pose yet, or one older than link_lost_after, is trouble, and Measure falls back to the onboard
+// estimate (for the landing).
+TEST_F(CrazyflieBackendTest, MocapStateSourceMeasuresTheLatestPoseAndAStaleOneIsTrouble) {
+  CopterRig rig(SimCopterConfig(scenario_, crtp_sim::ClockMode::kPerSetpoint));
+  CrazyflieBackendConfig config = BackendConfig(scenario_, /*lockstep=*/true);
+  config.state_source = loop::StateSource::kMocap;
+  config.link_lost_after = 150ms;
+  CrazyflieBackend backend(config, rig.TakeHost());
+
+  const loop::StateSample before = backend.Measure();
+  EXPECT_EQ(before.source, loop::StateSource::kOnboard) << "no pose yet";
+  EXPECT_NE(backend.Trouble().find("no motion-capture pose yet"), std::string::npos) << backend.Trouble();
+
+  const Eigen::Vector4d level(0.0, 0.0, 0.0, 1.0);
+  const Eigen::Vector3d pose_position(0.31, -0.27, 0.42);
+  backend.OnMocapPose(MocapPose(1, pose_position, level));
+  const loop::StateSample measured = backend.Measure();
+  EXPECT_EQ(measured.source, loop::StateSource::kMocap);
+  EXPECT_EQ(measured.x.head<3>(), pose_position) << "the pose as received, not through float32";
+  EXPECT_EQ(measured.x.tail<3>(), before.x.tail<3>()) << "velocity from the estimator (no new sample since)";
+  EXPECT_EQ(measured.attitude_rad, before.attitude_rad);
+  EXPECT_EQ(measured.position_std_m, Eigen::Vector3d::Constant(config.position_std_m));
+  EXPECT_EQ(backend.Trouble(), "");
+
+  // Flying on: each step the latest pose is the position.
+  for (uint64_t seq = 2; seq <= 10; ++seq) {
+    const Eigen::Vector3d p(0.3, -0.27, 0.4 + 0.01 * static_cast<double>(seq));
+    backend.OnMocapPose(MocapPose(seq, p, level));
+    backend.Apply(TestInput(scenario_.quadrotor, backend.Measure(), static_cast<int>(seq)));
+    const loop::StateSample s = backend.Measure();
+    ASSERT_EQ(s.source, loop::StateSource::kMocap) << "seq " << seq;
+    ASSERT_EQ(s.x.head<3>(), p) << "seq " << seq;
+    ASSERT_EQ(backend.Trouble(), "") << "seq " << seq;
+  }
+
+  // The bridge falls silent: after link_lost_after the pose is stale.
+  std::this_thread::sleep_for(250ms);
+  EXPECT_NE(backend.Trouble().find("no motion-capture pose for "), std::string::npos) << backend.Trouble();
+  const loop::StateSample stale = backend.Measure();
+  EXPECT_EQ(stale.source, loop::StateSource::kOnboard) << "the landing flies on the onboard estimate";
+  EXPECT_NE(stale.x.head<3>(), Eigen::Vector3d(0.3, -0.27, 0.5));
+  // A new pose clears it.
+  backend.OnMocapPose(MocapPose(11, pose_position, level));
+  EXPECT_EQ(backend.Trouble(), "");
+  EXPECT_EQ(backend.Measure().source, loop::StateSource::kMocap);
+  EXPECT_EQ(HealthCounter(backend.HealthDetail(), "mocap_poses"), 11u);
+}
+
 }  // namespace
 }  // namespace skyshield::drone_gateway

@@ -30,8 +30,10 @@ class LinearBackend final : public DroneBackend {
   std::optional<loop::TruthSample> Truth() const override { return std::nullopt; }
   bool collided() const override { return collided_; }
   std::string name() const override { return "linear"; }
+  void OnMocapPose(const loop::MocapPoseSample& pose) override { mocap_poses_.push_back(pose); }
 
   std::vector<dynamics::Input> applied_;
+  std::vector<loop::MocapPoseSample> mocap_poses_;
   bool collided_ = false;
 
  private:
@@ -125,6 +127,41 @@ TEST_F(GatewayTest, InvalidCommandsAreRejectedCountedAndTheFailsafeFlies) {
   EXPECT_EQ(core_->rejections().count("command"), 7u);
   core_->Advance(t0_ + 1s);
   EXPECT_EQ(backend_->applied_.back(), Command(1).u);
+}
+
+loop::MocapPoseSample MocapPose(uint64_t seq) {
+  loop::MocapPoseSample m;
+  m.drone_id = "cf1";
+  m.seq = seq;
+  m.position_m << 0.1, 0.2, 0.3 + 0.01 * static_cast<double>(seq);
+  m.quaternion_xyzw << 0.0, 0.0, 0.0, 1.0;
+  return m;
+}
+
+// mocap_pose: valid poses of this drone in increasing frames reach the backend; another drone's, non-finite,
+// non-unit or repeated frames are rejected and counted under "mocap_pose", never forwarded.
+TEST_F(GatewayTest, MocapPosesAreValidatedAndHandedToTheBackend) {
+  core_->OnMocapPose(MocapPose(1));
+  core_->OnMocapPose(MocapPose(2));
+  loop::MocapPoseSample other = MocapPose(3);
+  other.drone_id = "cf2";
+  core_->OnMocapPose(other);
+  loop::MocapPoseSample nan = MocapPose(3);
+  nan.position_m.x() = std::numeric_limits<double>::quiet_NaN();
+  core_->OnMocapPose(nan);
+  loop::MocapPoseSample not_unit = MocapPose(3);
+  not_unit.quaternion_xyzw << 0.0, 0.0, 0.0, 2.0;
+  core_->OnMocapPose(not_unit);
+  core_->OnMocapPose(MocapPose(2));  // repeated frame
+  core_->OnMocapPose(MocapPose(1));  // older frame
+  core_->OnMocapPose(MocapPose(40));  // frames dropped by the bridge: still the stream
+  ASSERT_EQ(backend_->mocap_poses_.size(), 3u);
+  EXPECT_EQ(backend_->mocap_poses_[0].seq, 1u);
+  EXPECT_EQ(backend_->mocap_poses_[1].seq, 2u);
+  EXPECT_EQ(backend_->mocap_poses_[2].seq, 40u);
+  EXPECT_EQ(backend_->mocap_poses_[2].position_m, MocapPose(40).position_m);
+  EXPECT_EQ(core_->rejections().count("mocap_pose"), 5u);
+  EXPECT_NE(core_->rejections().Summary().find("mocap_pose"), std::string::npos) << core_->rejections().Summary();
 }
 
 TEST_F(GatewayTest, FinishesOnPlanCompleteCollisionOrMaxSteps) {

@@ -9,9 +9,9 @@
 
 namespace skyshield::fuzz {
 
-/// The eight topics of idl/skyshield.idl, in the order of loop::LoopSample's alternatives.
-inline constexpr std::array<const char*, 8> kCdrFuzzTopics = {
-    "state", "goal", "action_proposal", "disturbance_bounds", "command", "world", "truth", "health"};
+/// The nine topics of idl/skyshield.idl, in the order of loop::LoopSample's alternatives.
+inline constexpr std::array<const char*, 9> kCdrFuzzTopics = {
+    "state", "goal", "action_proposal", "disturbance_bounds", "command", "world", "truth", "health", "mocap_pose"};
 
 /// The topic selected by an input's first byte.
 std::string CdrFuzzTopic(uint8_t selector);

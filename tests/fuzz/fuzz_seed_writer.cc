@@ -4,7 +4,7 @@
 //                                          the generated PubSubType's serialize);
 //   <corpus>/fuzz_recording_reader/eight_topics.rec   a recording (recording::RecordingWriter) of those samples.
 // Every seed is checked on the way: each sample decodes back (dds::DecodeRecordedSample) and is valid for drone
-// "cf1" (loop::Check*), and the recording reads back clean with all eight samples; otherwise exit 1.
+// "cf1" (loop::Check*), and the recording reads back clean with one sample per topic; otherwise exit 1.
 // Usage: fuzz_seed_writer CORPUS_DIR
 
 #include <cstdio>
@@ -112,7 +112,14 @@ std::vector<loop::LoopSample> OneSamplePerTopic() {
   health.report.detail = "ok";
   health.stamp_ns = 1700000000000000012;
 
-  return {state, goal, proposal, bounds, command, world, truth, health};
+  loop::MocapPoseSample mocap;
+  mocap.drone_id = "cf1";
+  mocap.seq = 41;
+  mocap.stamp_ns = 1700000000000000013;
+  mocap.position_m << 0.4, -0.1, 0.8;
+  mocap.quaternion_xyzw << 0.0, 0.0, 0.38268343236508978, 0.92387953251128674;  // 45° about z
+
+  return {state, goal, proposal, bounds, command, world, truth, health, mocap};
 }
 
 void WriteFile(const std::filesystem::path& path, const std::string& bytes) {

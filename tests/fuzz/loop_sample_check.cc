@@ -27,6 +27,8 @@ std::optional<std::string> CheckLoopSample(const loop::LoopSample& sample, const
           return loop::CheckWorld(s, drone_id);
         } else if constexpr (std::is_same_v<T, loop::TruthSample>) {
           return loop::CheckTruth(s, drone_id);
+        } else if constexpr (std::is_same_v<T, loop::MocapPoseSample>) {
+          return loop::CheckMocapPose(s, drone_id);
         } else {
           return std::nullopt;
         }

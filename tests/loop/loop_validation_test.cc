@@ -199,5 +199,51 @@ TEST(CheckStateTest, RejectsABadPositionStandardDeviation) {
   }
 }
 
+MocapPoseSample MocapPose() {
+  MocapPoseSample m;
+  m.drone_id = "cf1";
+  m.seq = 12;
+  m.stamp_ns = 1700000000000000000;
+  m.position_m << 0.5, -1.0, 0.8;
+  m.quaternion_xyzw << 0.0, 0.0, 0.70710678118654752, 0.70710678118654752;  // 90° about z
+  return m;
+}
+
+TEST(CheckMocapPoseTest, AcceptsAValidPose) { EXPECT_EQ(CheckMocapPose(MocapPose(), "cf1"), std::nullopt); }
+
+TEST(CheckMocapPoseTest, RejectsAnotherDroneOrATooLongId) {
+  EXPECT_EQ(CheckMocapPose(MocapPose(), "cf2"), "wrong drone 'cf1'");
+  MocapPoseSample m = MocapPose();
+  m.drone_id = std::string(65, 'x');
+  EXPECT_EQ(CheckMocapPose(m, m.drone_id), "drone_id too long");
+}
+
+TEST(CheckMocapPoseTest, RejectsANonFiniteOrFarPosition) {
+  for (double bad : {kNaN, kInf, -kInf}) {
+    MocapPoseSample m = MocapPose();
+    m.position_m.y() = bad;
+    EXPECT_EQ(CheckMocapPose(m, "cf1"), "non-finite mocap position") << bad;
+  }
+  MocapPoseSample far = MocapPose();
+  far.position_m.z() = 1000.5;
+  EXPECT_EQ(CheckMocapPose(far, "cf1"), "mocap position out of range");
+  far.position_m.z() = -1000.0;  // the limit itself is in range
+  EXPECT_EQ(CheckMocapPose(far, "cf1"), std::nullopt);
+}
+
+TEST(CheckMocapPoseTest, RejectsANonFiniteOrNonUnitQuaternion) {
+  MocapPoseSample nan = MocapPose();
+  nan.quaternion_xyzw.w() = kNaN;
+  EXPECT_EQ(CheckMocapPose(nan, "cf1"), "non-finite mocap quaternion");
+  MocapPoseSample zero = MocapPose();
+  zero.quaternion_xyzw.setZero();
+  EXPECT_EQ(CheckMocapPose(zero, "cf1"), "mocap quaternion not of unit norm");
+  MocapPoseSample off = MocapPose();
+  off.quaternion_xyzw << 0.0, 0.0, 0.0, 1.0011;  // norm 1.0011: beyond 1e-3
+  EXPECT_EQ(CheckMocapPose(off, "cf1"), "mocap quaternion not of unit norm");
+  off.quaternion_xyzw << 0.0, 0.0, 0.0, 1.0009;  // within 1e-3
+  EXPECT_EQ(CheckMocapPose(off, "cf1"), std::nullopt);
+}
+
 }  // namespace
 }  // namespace skyshield::loop

@@ -17,9 +17,12 @@ bool Has(const std::vector<std::string>& list, const std::string& item) {
 
 TEST(AccessTable, TopicsAreTheProjectsTopics) {
   const std::vector<std::string> expected = {dds::kStateTopic,   dds::kGoalTopic,  dds::kProposalTopic, dds::kBoundsTopic,
-                                             dds::kCommandTopic, dds::kWorldTopic, dds::kTruthTopic,    dds::kHealthTopic};
+                                             dds::kCommandTopic, dds::kWorldTopic, dds::kTruthTopic,    dds::kMocapPoseTopic,
+                                             dds::kHealthTopic};
   EXPECT_EQ(AllTopics(), expected);
-  EXPECT_EQ(LoopTopics().size(), 7u);
+  // The seven loop topics and mocap_pose: encrypted, one writer each.
+  EXPECT_EQ(LoopTopics().size(), 8u);
+  EXPECT_TRUE(Has(LoopTopics(), "mocap_pose"));
   EXPECT_FALSE(Has(LoopTopics(), "health"));
 }
 
@@ -27,7 +30,7 @@ TEST(AccessTable, EveryLoopTopicHasExactlyOneWriterIdentity) {
   const std::map<std::string, std::string> writer = {
       {"state", "drone_gateway"},       {"truth", "drone_gateway"}, {"command", "safety_verifier"},
       {"action_proposal", "policy"},    {"disturbance_bounds", "disturbance_predictor"},
-      {"goal", "mission"},              {"world", "mission"}};
+      {"goal", "mission"},              {"world", "mission"},       {"mocap_pose", "mocap"}};
   for (const std::string& topic : LoopTopics()) {
     std::set<std::string> writers;
     for (const TopicGrant& grant : LeastPrivilegeGrants()) {
@@ -45,12 +48,22 @@ TEST(AccessTable, MonitoringToolsReadEverythingAndTopWritesNothing) {
 }
 
 TEST(AccessTable, ServicesReadWhatTheirNodesRead) {
-  EXPECT_EQ(GrantFor("drone_gateway").subscribe, (std::vector<std::string>{"command", "goal", "health"}));
+  EXPECT_EQ(GrantFor("drone_gateway").subscribe, (std::vector<std::string>{"command", "goal", "health", "mocap_pose"}));
   EXPECT_EQ(GrantFor("safety_verifier").subscribe,
             (std::vector<std::string>{"state", "goal", "action_proposal", "disturbance_bounds", "world"}));
   EXPECT_FALSE(Has(GrantFor("disturbance_predictor").subscribe, "command"));
   for (const char* service : {"drone_gateway", "policy", "disturbance_predictor", "safety_verifier", "mission"}) {
     EXPECT_TRUE(Has(GrantFor(service).publish, "health")) << service;
+  }
+}
+
+TEST(AccessTable, TheMocapBridgePublishesOnlyItsPoseAndReadsNothing) {
+  EXPECT_EQ(GrantFor("mocap").publish, std::vector<std::string>{"mocap_pose"});
+  EXPECT_TRUE(GrantFor("mocap").subscribe.empty());
+  for (const TopicGrant& grant : LeastPrivilegeGrants()) {
+    const bool reads = Has(grant.subscribe, "mocap_pose");
+    const bool should = grant.identity == "drone_gateway" || grant.identity == "record" || grant.identity == "top";
+    EXPECT_EQ(reads, should) << grant.identity;
   }
 }
 
@@ -62,7 +75,7 @@ TEST(AccessTable, UnknownIdentityThrowsNamingTheKnownOnes) {
     EXPECT_NE(std::string(e.what()).find("attacker"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("safety_verifier"), std::string::npos);
   }
-  EXPECT_EQ(IdentityNames().size(), 8u);
+  EXPECT_EQ(IdentityNames().size(), 9u);  // five services, record, top, mocap, discovery_server
   EXPECT_TRUE(GrantFor("discovery_server").publish.empty());
   EXPECT_TRUE(GrantFor("discovery_server").subscribe.empty());
 }

@@ -27,12 +27,14 @@ TEST(Governance, ProtectsDiscoveryAndLivelinessAndControlsEveryTopic) {
   EXPECT_NE(xml.find("<liveliness_protection_kind>ENCRYPT</liveliness_protection_kind>"), std::string::npos);
   EXPECT_NE(xml.find("<rtps_protection_kind>SIGN</rtps_protection_kind>"), std::string::npos);
   EXPECT_NE(xml.find("<id_range><min>0</min><max>232</max></id_range>"), std::string::npos);
-  EXPECT_EQ(Count(xml, "<topic_rule>"), 8u);
-  EXPECT_EQ(Count(xml, "<enable_read_access_control>true</enable_read_access_control>"), 8u);
-  EXPECT_EQ(Count(xml, "<enable_write_access_control>true</enable_write_access_control>"), 8u);
-  EXPECT_EQ(Count(xml, "<enable_discovery_protection>true</enable_discovery_protection>"), 8u);
-  EXPECT_EQ(Count(xml, "<enable_liveliness_protection>true</enable_liveliness_protection>"), 8u);
-  for (const std::string topic : {"state", "goal", "action_proposal", "disturbance_bounds", "command", "world", "truth"}) {
+  // One rule per topic: the seven loop topics, mocap_pose, health.
+  EXPECT_EQ(Count(xml, "<topic_rule>"), 9u);
+  EXPECT_EQ(Count(xml, "<enable_read_access_control>true</enable_read_access_control>"), 9u);
+  EXPECT_EQ(Count(xml, "<enable_write_access_control>true</enable_write_access_control>"), 9u);
+  EXPECT_EQ(Count(xml, "<enable_discovery_protection>true</enable_discovery_protection>"), 9u);
+  EXPECT_EQ(Count(xml, "<enable_liveliness_protection>true</enable_liveliness_protection>"), 9u);
+  for (const std::string topic :
+       {"state", "goal", "action_proposal", "disturbance_bounds", "command", "world", "truth", "mocap_pose"}) {
     const std::string rule = RuleOf(xml, topic);
     EXPECT_NE(rule.find("<data_protection_kind>ENCRYPT</data_protection_kind>"), std::string::npos) << topic;
     EXPECT_NE(rule.find("<metadata_protection_kind>ENCRYPT</metadata_protection_kind>"), std::string::npos) << topic;

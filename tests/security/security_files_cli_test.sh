@@ -25,7 +25,7 @@ expect_bad() {
 fresh() { rm -rf "$work/p"; cp -a "$work/pki" "$work/p"; }
 
 "$skyshield" pki init "$work/pki" --domain 5 --days 10 > "$work/init.json"
-grep -q '"identities":\["drone_gateway","policy","disturbance_predictor","safety_verifier","mission","record","top","discovery_server"\]' "$work/init.json" \
+grep -q '"identities":\["drone_gateway","policy","disturbance_predictor","safety_verifier","mission","record","top","mocap","discovery_server"\]' "$work/init.json" \
   || { echo "FAIL: pki init: $(cat "$work/init.json")"; exit 1; }
 expected="$work/pki/ca/key.pem: a CA exists already" expect_bad "$skyshield" pki init "$work/pki"
 # The independent tool agrees with what pki init wrote.
