@@ -5,7 +5,8 @@
 # Prints the flight's summary figures, the gateway's control-tick figures and each process's peak resident memory.
 # Usage: tests/integration/flood_measure.sh BUILD_DIR [RATE_HZ] [DOMAIN] [--forged]
 # SKYSHIELD_FLOOD_RT_PRIORITY=N runs the six processes of the flight SCHED_FIFO at priority N (`fly --rt-priority`,
-# root), the publisher at normal priority.
+# root), the publisher at normal priority; SKYSHIELD_FLOOD_PUBLISHER_PREFIX (e.g. "chrt -f 10") prefixes the publisher's
+# command.
 set -euo pipefail
 build="$(cd "${1:?build directory}" && pwd)"
 rate="${2:-100000}"
@@ -28,7 +29,7 @@ sample_memory() {
   done
 }
 sleep 3
-"$build/tests/integration/flood_publisher" --domain "$domain" --rate-hz "$rate" --duration-s 15 $forged > "$work/flood.txt" &
+${SKYSHIELD_FLOOD_PUBLISHER_PREFIX:-} "$build/tests/integration/flood_publisher" --domain "$domain" --rate-hz "$rate" --duration-s 15 $forged > "$work/flood.txt" &
 flood=$!
 while kill -0 "$fly" 2>/dev/null; do sample_memory; sleep 1; done
 wait "$fly" || true
