@@ -24,6 +24,10 @@ fi
 if [[ ! -f "$build/CMakeCache.txt" ]]; then
   CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DSKYSHIELD_FUZZ=ON -DSKYSHIELD_WERROR=OFF \
     -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+else
+  # An existing tree is configured again first: make knows only the targets of its last configuration, so a fuzz
+  # target added since would be "no rule to make target".
+  cmake -S "$root" -B "$build" >/dev/null
 fi
 cmake --build "$build" -j "$jobs" --target "${targets[@]}"
 
