@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "crtp/commander_packets.h"
+
 namespace skyshield::crtp_sim {
 
 CopterRunner::CopterRunner(SimulatedCopter& copter, radio::CopterPort& port) : copter_(copter), port_(port) {
@@ -34,9 +36,9 @@ void CopterRunner::Loop() {
     const Clock::time_point now = Clock::now();
     if (packet) {
       ++counters_.received;
-      // RPYT setpoint: port 3 channel 0, header 0x3C from a host (link bits set) or 0x30.
-      // Only setpoints with thrust (the bytes 13-14 of the payload): the arming setpoint's gap is no jitter.
-      if (packet->size() == 15 && ((*packet)[0] & 0xF3) == 0x30 && ((*packet)[13] != 0 || (*packet)[14] != 0)) {
+      // Only attitude setpoints with thrust: the arming setpoint's gap is no jitter.
+      const auto rpyt = crtp::DecodeRpytSetpoint(crtp::AsSpan(*packet));
+      if (rpyt.ok() && rpyt.value().thrust != 0) {
         if (last_setpoint_) {
           const double ms = std::chrono::duration<double, std::milli>(now - *last_setpoint_).count();
           if (ms <= 1000.0) setpoint_intervals_ms_.Add(ms);
