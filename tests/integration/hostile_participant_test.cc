@@ -162,13 +162,36 @@ TEST(HostileParticipant, WellFormedHostileSamplesNeitherStopNorSteerTheFlight) {
     EXPECT_GE(std::stoul(detail.substr(at + 15)), 100u) << service << ": the rogue's states were not refused as another writer's";
   }
   {
-    // The predictor writes the bounds: the rogue's 50 zero-width ones are another writer's, refused at the verifier.
-    const std::string& detail = health.at("safety_verifier").detail;
-    const size_t at = detail.find("foreign_bounds=");
-    ASSERT_NE(at, std::string::npos) << detail;
-    // Of the rogue's 50, each that reaches the verifier is refused. KEEP_LAST 1 may still overwrite some under load
-    // (unpaced, a full ctest run once counted 11 of 50, alone 50 of 50), so at least half must have been refused.
-    EXPECT_GE(std::stoul(detail.substr(at + 15)), 25u) << "the rogue's bounds were not refused as another writer's: " << detail;
+    // The predictor writes the bounds: the rogue's zero-width ones are another writer's, refused at the verifier.
+    // Not every one the rogue writes reaches the verifier's handler: the topic is KEEP_LAST 1 and, on one host,
+    // data-shared, so a sample the reader has not yet taken is overwritten by the next (a full ctest run on two
+    // cores once delivered 11 of 50 paced 2 ms apart, alone 50 of 50). So the rogue goes on writing, paced, for
+    // the steps to come, until the verifier's health has counted 25 refused (at most 20 s of the ~30 s flight);
+    // without the one-writer rule the count stays 0.
+    const auto foreign_bounds = [&]() -> uint64_t {
+      const auto now = observer.Health();
+      if (now.count("safety_verifier") == 0) return 0;
+      const std::string& detail = now.at("safety_verifier").detail;
+      const size_t at = detail.find("foreign_bounds=");
+      return at == std::string::npos ? 0 : std::stoull(detail.substr(at + 15));
+    };
+    const auto deadline = std::chrono::steady_clock::now() + 20s;
+    uint64_t written = 0;
+    while (foreign_bounds() < 25 && std::chrono::steady_clock::now() < deadline) {
+      loop::BoundsSample zero;
+      zero.drone_id = "cf1";
+      zero.state_seq = observer.LastStateSeq() + 1;
+      zero.kind = loop::BoundsKind::kLearned;
+      bounds_writer.Write(dds::Encode(zero));
+      ++written;
+      std::this_thread::sleep_for(10ms);
+    }
+    const auto after = observer.Health();
+    const std::string detail = after.count("safety_verifier") != 0 ? after.at("safety_verifier").detail : "";
+    EXPECT_GE(foreign_bounds(), 25u) << "the rogue's bounds were not refused as another writer's (" << written
+                                     << " more written): " << detail;
+    std::cout << "the verifier refused " << foreign_bounds() << " of the rogue's bounds (50 + " << written << " written)\n";
+    EXPECT_TRUE(stack.supervisor().running("drone_gateway")) << "the flight ended while the rogue wrote bounds";
   }
   for (const auto& truth : observer.Snapshot(observer.truth_samples)) ASSERT_FALSE(truth.collided);
   stack.Stop();
