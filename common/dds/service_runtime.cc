@@ -114,10 +114,16 @@ int RunServiceMain(const std::string& service, CLI::App& app, ServiceOptions& op
   auto mutex = std::make_shared<std::mutex>();
   auto stop = std::make_shared<std::function<void()>>();
   auto requested = std::make_shared<bool>(false);
-  // The first SIGINT / SIGTERM stops (the gateway lands); a second one, or SIGUSR1, is an emergency stop where a
-  // service installed one (SetEmergencyStop: the gateway cuts the motors), else it is ignored.
+  // The first SIGINT / SIGTERM / SIGHUP stops (the gateway lands); a second SIGINT or SIGTERM, or SIGUSR1, is an
+  // emergency stop where a service installed one (SetEmergencyStop: the gateway cuts the motors), else it is
+  // ignored. SIGHUP never is: a dying supervisor's children get it once per thread of it (PR_SET_PDEATHSIG,
+  // util::ProcessSupervisor), and a dropped ssh session is no reason to cut the motors in the air.
   util::HandleEveryTerminationSignal([mutex, stop, requested](int signal) {
     std::lock_guard<std::mutex> lock(*mutex);
+    if (signal == SIGHUP && *requested) {
+      spdlog::info("signal {} received, already stopping", signal);
+      return;
+    }
     if (signal == SIGUSR1 || *requested) {
       std::function<void()> emergency = EmergencyStopAction();
       if (emergency) {

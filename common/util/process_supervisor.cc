@@ -6,6 +6,7 @@
 #include <cstring>
 #include <fcntl.h>
 #include <stdexcept>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -29,6 +30,7 @@ pid_t ProcessSupervisor::Start(const Spec& spec) {
     log_fd = open(spec.log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (log_fd < 0) throw std::runtime_error("cannot open log '" + spec.log_path + "': " + std::strerror(errno));
   }
+  const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) {
     if (log_fd >= 0) close(log_fd);
@@ -41,6 +43,16 @@ pid_t ProcessSupervisor::Start(const Spec& spec) {
     sigprocmask(SIG_SETMASK, &none, nullptr);
     signal(SIGINT, SIG_DFL);
     signal(SIGTERM, SIG_DFL);
+    signal(SIGHUP, SIG_DFL);
+    signal(SIGUSR1, SIG_DFL);
+    // A process group of its own: a terminal's Ctrl-C reaches the supervisor alone, which stops its children in
+    // order; were it to reach them too, the supervisor's own SIGTERM to a landing gateway would be its second
+    // stop request, an emergency stop.
+    setpgid(0, 0);
+    // A stop request (SIGHUP) when the supervisor dies; if it died before this line, the child was already
+    // reparented and stops at once.
+    prctl(PR_SET_PDEATHSIG, SIGHUP);
+    if (getppid() != parent) _exit(128 + SIGHUP);
     if (log_fd >= 0) {
       dup2(log_fd, STDOUT_FILENO);
       dup2(log_fd, STDERR_FILENO);
@@ -119,6 +131,11 @@ bool ProcessSupervisor::Kill(const std::string& name) {
 
 bool ProcessSupervisor::running(const std::string& name) const {
   return std::any_of(children_.begin(), children_.end(), [&](const Child& c) { return c.name == name; });
+}
+
+pid_t ProcessSupervisor::pid(const std::string& name) const {
+  const auto it = std::find_if(children_.begin(), children_.end(), [&](const Child& c) { return c.name == name; });
+  return it == children_.end() ? 0 : it->pid;
 }
 
 std::vector<std::string> ProcessSupervisor::running_names() const {

@@ -29,6 +29,11 @@ class ProcessSupervisor {
   ProcessSupervisor(const ProcessSupervisor&) = delete;
   ProcessSupervisor& operator=(const ProcessSupervisor&) = delete;
 
+  /// Starts `spec` in a process group of its own (a terminal's signals reach the supervisor, not the child). The
+  /// child gets SIGHUP when the thread that started it ends (prctl PR_SET_PDEATHSIG; once more for each further
+  /// thread of the dying supervisor), so that a supervisor killed outright (SIGKILL, a crash) does not leave its
+  /// services flying: every Skyshield process takes SIGHUP as one stop request, the gateway lands. So call Start
+  /// from a thread that outlives the child (main's). The child's pid is also `pid(name)`.
   /// @throws std::runtime_error if the process cannot be started (missing executable, fork failure).
   pid_t Start(const Spec& spec);
   /// Waits up to `timeout` for any child to exit; returns it, or nullopt on timeout.
@@ -40,6 +45,8 @@ class ProcessSupervisor {
   /// SIGKILL, no grace (for fault-injection tests).
   bool Kill(const std::string& name);
   bool running(const std::string& name) const;
+  /// The pid of a running child, or 0.
+  pid_t pid(const std::string& name) const;
   std::vector<std::string> running_names() const;
 
  private:

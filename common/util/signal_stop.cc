@@ -11,6 +11,7 @@ void StopOnTerminationSignals(std::function<void(int signal)> on_signal) {
   sigemptyset(&set);
   sigaddset(&set, SIGINT);
   sigaddset(&set, SIGTERM);
+  sigaddset(&set, SIGHUP);
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
   std::thread([set, on_signal = std::move(on_signal)]() {
     int signal = 0;
@@ -24,6 +25,7 @@ void HandleEveryTerminationSignal(std::function<void(int signal)> on_signal) {
   sigaddset(&set, SIGINT);
   sigaddset(&set, SIGTERM);
   sigaddset(&set, SIGUSR1);
+  sigaddset(&set, SIGHUP);
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
   std::thread([set, on_signal = std::move(on_signal)]() {
     int signal = 0;

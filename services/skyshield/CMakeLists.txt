@@ -2,7 +2,7 @@
 # and `top`. The measures and the report it prints live in common/metrics and common/report, the recording codec
 # in common/dds, the verifier's replay driver in services/safety_verifier. Headers of services/ are included
 # with their folder ("skyshield/fly_command.h") from outside it.
-add_library(skyshield_cli STATIC local_stack.cc mode_option.cc verify_case.cc)
+add_library(skyshield_cli STATIC local_stack.cc mode_option.cc stop_request.cc verify_case.cc)
 target_include_directories(skyshield_cli PUBLIC ${PROJECT_SOURCE_DIR}/services)
 target_link_libraries(skyshield_cli PUBLIC skyshield::config skyshield::shield skyshield::control skyshield::dynamics
                                            skyshield::util nlohmann_json::nlohmann_json CLI11::CLI11)

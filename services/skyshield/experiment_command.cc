@@ -28,6 +28,7 @@
 #include "report/experiment_manifest.h"
 #include "report/experiment_report.h"
 #include "report/number_format.h"
+#include "stop_request.h"
 #include "util/input_error.h"
 
 namespace skyshield::cli {
@@ -71,6 +72,7 @@ class ProgressMonitor {
 
 struct FlightOutcome {
   bool services_ok = false;
+  bool interrupted = false;  ///< the operator's stop request ended it (stop_request.h)
   std::string problem;
 };
 
@@ -116,7 +118,7 @@ std::optional<fs::path> CreateRunDirectory(const std::string& out, std::ostream&
 }
 
 /// Flies one flight through a LocalStack, showing the progress line; returns when the gateway ended the
-/// flight, a process failed, or the time limit passed, with everything stopped.
+/// flight, a process failed, the time limit passed or the operator asked to stop, with everything stopped.
 FlightOutcome FlyOnce(const LocalStackOptions& stack_options, const ExperimentOptions& options, const std::string& qos_path,
                       const SecurityProperties& security, std::chrono::milliseconds timeout, ExperimentProgress& progress, std::ostream& out) {
   FlightOutcome outcome;
@@ -131,6 +133,11 @@ FlightOutcome FlyOnce(const LocalStackOptions& stack_options, const ExperimentOp
       int last_decile = -1;
       const auto deadline = Clock::now() + timeout;
       while (!gateway_finished && !failed && Clock::now() < deadline) {
+        if (StopRequested()) {
+          outcome.interrupted = true;
+          outcome.problem = "stop requested";
+          break;
+        }
         for (const auto& exit : stack.WaitForFlight(std::chrono::milliseconds(250))) {
           if (exit.name == "drone_gateway") gateway_finished = true;
           if (exit.status != 0) {
@@ -233,9 +240,10 @@ LocalStackOptions StackOptionsFor(const ExperimentOptions& options, const fs::pa
 
 /// Flies every flight of the plan, mode after mode, and lists each one that left a recording in the manifest
 /// (rewritten after every flight, so that an interrupted experiment can still be reported). False in
-/// `all_ok` if a flight's services failed; kExitOk, or kExitFailure if the manifest cannot be written.
+/// `all_ok` if a flight's services failed; `interrupted` if the operator's stop request ended a flight (no
+/// further flight is flown); kExitOk, or kExitFailure if the manifest cannot be written.
 int FlyAllFlights(const ExperimentOptions& options, const ExperimentPlan& plan, const fs::path& run_dir,
-                  report::ExperimentManifest& manifest, std::ostream& out, std::ostream& err, bool& all_ok) {
+                  report::ExperimentManifest& manifest, std::ostream& out, std::ostream& err, bool& all_ok, bool& interrupted) {
   const std::vector<config::ShieldMode>& modes = plan.scenario.experiment.modes;
   const int plan_length = mission::FlightPlan(plan.scenario.flight_plan).plan_length();
   const int total = plan.flights * static_cast<int>(modes.size());
@@ -256,6 +264,7 @@ int FlyAllFlights(const ExperimentOptions& options, const ExperimentPlan& plan, 
       const LocalStackOptions stack_options = StackOptionsFor(options, run_dir, run, name);
       progress.BeginFlight(mode, i + 1, plan.flights, number, total, run.seed, plan_length);
       const FlightOutcome outcome = FlyOnce(stack_options, options, plan.qos_path, plan.security, flight_timeout, progress, out);
+      interrupted = interrupted || outcome.interrupted;
       if (!outcome.services_ok) {
         all_ok = false;
         err << "skyshield experiment: " << name << ": " << outcome.problem << " (logs in " << stack_options.log_dir << ")\n";
@@ -267,6 +276,7 @@ int FlyAllFlights(const ExperimentOptions& options, const ExperimentPlan& plan, 
         err << "skyshield experiment: " << e.what() << '\n';
         return kExitFailure;
       }
+      if (interrupted) return kExitOk;
     }
   }
   return kExitOk;
@@ -320,7 +330,14 @@ int RunExperiment(const ExperimentOptions& options, std::ostream& out, std::ostr
       << " … " << plan.base_seed + static_cast<uint64_t>(plan.flights) - 1 << ", into " << run_dir.string() << '\n';
   bool all_ok = true;
   const auto started = Clock::now();
-  if (const int code = FlyAllFlights(options, plan, run_dir, manifest, out, err, all_ok); code != kExitOk) return code;
+  bool interrupted = false;
+  if (const int code = FlyAllFlights(options, plan, run_dir, manifest, out, err, all_ok, interrupted); code != kExitOk) return code;
+  if (interrupted) {
+    // The flight in progress was stopped (its gateway landed): the report of what was flown is one command away.
+    err << "skyshield experiment: stopped on request after " << manifest.flights.size() << " flight(s) with a recording; "
+        << "skyshield report " << run_dir.string() << " reports them\n";
+    return kExitFailure;
+  }
   if (manifest.flights.empty()) {
     err << "skyshield experiment: no flight left a recording\n";
     return kExitFailure;
@@ -369,6 +386,7 @@ void AddExperimentCommand(CLI::App& app) {
   cmd->add_flag("--no-progress", *quiet, "no progress line");
   cmd->callback([options, quiet]() {
     options->progress = !*quiet;
+    WatchStopSignals();  // a SIGINT or SIGTERM stops the flight in progress the orderly way (stop_request.h)
     throw CLI::RuntimeError(RunExperimentCommand(*options, std::cout, std::cerr));
   });
 }

@@ -17,6 +17,7 @@
 #include "fly_dds.h"
 #include "mode_option.h"
 #include "sim/closed_loop_flight.h"
+#include "stop_request.h"
 #include "util/input_error.h"
 
 namespace skyshield::cli {
@@ -290,8 +291,11 @@ void AddFlyCommand(CLI::App& app) {
                   "--calibrate-fixed-box: share of N-step windows of measured w inside the box")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
-  fly->callback(
-      [options]() { throw CLI::RuntimeError(RunFlyCommand(*options, std::cout, std::cerr)); });
+  fly->callback([options]() {
+    // Through the services: a SIGINT or SIGTERM stops them the orderly way (the gateway lands), see stop_request.h.
+    if (options->stack == "dds") WatchStopSignals();
+    throw CLI::RuntimeError(RunFlyCommand(*options, std::cout, std::cerr));
+  });
 }
 
 }  // namespace skyshield::cli

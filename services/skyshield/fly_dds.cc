@@ -20,6 +20,7 @@
 #include "mission/flight_plan.h"
 #include "report/summary_json.h"
 #include "stack_security.h"
+#include "stop_request.h"
 #include "util/input_error.h"
 
 namespace skyshield::cli {
@@ -144,7 +145,15 @@ int RunFlyThroughServices(const FlyCommandOptions& options, std::ostream& out, s
   const auto timeout = std::chrono::duration_cast<std::chrono::milliseconds>(
       std::chrono::duration<double>(scenario.max_duration_s * (options.real_time ? 1.5 : 1.0) + 60.0));
   const auto started = std::chrono::steady_clock::now();
-  const auto exits = stack.WaitForFlight(timeout);
+  // Until the gateway ends the flight, the time limit, or the operator's stop request (stop_request.h).
+  std::vector<util::ProcessSupervisor::Exit> exits;
+  bool flight_over = false;
+  while (!flight_over && !StopRequested() && std::chrono::steady_clock::now() - started < timeout) {
+    for (const auto& exit : stack.WaitForFlight(std::chrono::milliseconds(200))) exits.push_back(exit);
+    flight_over = stack.FlightOver();
+  }
+  const bool interrupted = !flight_over && StopRequested();
+  if (interrupted) err << "skyshield fly: stop requested; stopping the services (the gateway lands)\n";
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   // The gateway ends the flight; the recorder may stop first (it saw the gateway's last state).
   bool gateway_finished = false;
@@ -177,6 +186,7 @@ int RunFlyThroughServices(const FlyCommandOptions& options, std::ostream& out, s
   summary["backend"] = !options.backend.empty() ? options.backend : (scenario.crazyflie || !options.uri.empty() ? "crazyflie" : "sim");
   summary["seed"] = options.seed ? *options.seed : scenario.seeds.simulation;
   summary["services_ok"] = services_ok;
+  summary["interrupted"] = interrupted;
   std::string gateway_end = GatewayEnd(samples, stack_options.drone_id);
   if (gateway_end == "unreported") {
     const std::string from_log = GatewayEndFromLog(stack.log_dir() + "/drone_gateway.log");

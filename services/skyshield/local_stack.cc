@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <unistd.h>
 
+#include "stop_request.h"
+
 namespace skyshield::cli {
 namespace {
 
@@ -110,7 +112,8 @@ void LocalStack::StartService(const std::string& name) {
   spec.executable = ServiceExecutable(name, options_.bin_dir);
   spec.args = ServiceArgs(name);
   spec.log_path = log_dir_ + "/" + name + ".log";
-  supervisor_.Start(spec);
+  const pid_t pid = supervisor_.Start(spec);
+  if (name == "drone_gateway") SetEmergencyStopTarget(pid);  // a second stop request reaches it (stop_request.h)
 }
 
 void LocalStack::Start() {
@@ -170,6 +173,7 @@ std::vector<util::ProcessSupervisor::Exit> LocalStack::WaitForFlight(std::chrono
     auto exit = supervisor_.WaitAny(std::chrono::milliseconds(100));
     if (!exit) continue;
     exits.push_back(*exit);
+    if (exit->name == "drone_gateway") SetEmergencyStopTarget(0);
     // The gateway ends the flight. A peer that died is reported, and the gateway keeps flying (its fail-safe).
     if (exit->name == "drone_gateway" || FlightOver()) break;
   }
@@ -195,6 +199,7 @@ std::vector<util::ProcessSupervisor::Exit> LocalStack::Stop() {
     // The gateway lands on SIGTERM (DroneGatewayConfig::max_landing_s bounds it): give it the time to.
     const auto grace = name == "drone_gateway" ? std::chrono::milliseconds(35000) : std::chrono::milliseconds(5000);
     if (auto exit = supervisor_.Stop(name, grace)) exits.push_back(*exit);
+    if (name == "drone_gateway") SetEmergencyStopTarget(0);
   }
   if (supervisor_.running("record")) {
     // The recorder stops by itself once the plan completed; give it a moment to write the tail.

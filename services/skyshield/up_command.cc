@@ -1,6 +1,5 @@
 #include "up_command.h"
 
-#include <atomic>
 #include <iostream>
 #include <memory>
 
@@ -12,7 +11,7 @@
 #include "local_stack.h"
 #include "mode_option.h"
 #include "stack_security.h"
-#include "util/signal_stop.h"
+#include "stop_request.h"
 
 namespace skyshield::cli {
 namespace {
@@ -38,8 +37,7 @@ int RunUp(const UpOptions& options) {
     std::cerr << "skyshield up: " << e.what() << '\n';
     return kExitBadInput;
   }
-  static std::atomic<bool> interrupted{false};
-  util::StopOnTerminationSignals([](int) { interrupted = true; });
+  WatchStopSignals();
 
   LocalStack stack(stack_options);
   try {
@@ -56,7 +54,7 @@ int RunUp(const UpOptions& options) {
   std::vector<util::ProcessSupervisor::Exit> early;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(options.timeout_s);
   bool flight_over = false;
-  while (!interrupted && !flight_over && std::chrono::steady_clock::now() < deadline) {
+  while (!StopRequested() && !flight_over && std::chrono::steady_clock::now() < deadline) {
     const auto exits = stack.WaitForFlight(std::chrono::milliseconds(200));
     for (const auto& exit : exits) {
       early.push_back(exit);
@@ -68,6 +66,7 @@ int RunUp(const UpOptions& options) {
     }
     flight_over = stack.FlightOver();
   }
+  const bool interrupted = StopRequested();
   const bool timed_out = !interrupted && !flight_over;
   const auto stopped = stack.Stop();
 

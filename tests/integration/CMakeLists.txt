@@ -79,3 +79,9 @@ set_tests_properties(chaos_integration_test PROPERTIES LABELS integration TIMEOU
 add_test(NAME radio_path_integration_test
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/radio_path_test.sh $<TARGET_FILE:skyshield> ${PROJECT_SOURCE_DIR})
 set_tests_properties(radio_path_integration_test PROPERTIES LABELS integration TIMEOUT 600 RUN_SERIAL TRUE)
+
+# Stopping the stack's supervisor: `fly --stack dds` and `experiment` on SIGTERM stop their services the orderly way
+# (the gateway lands); killed outright, they leave none running either (README "Running it").
+add_test(NAME stop_request_integration_test
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stop_request_test.sh $<TARGET_FILE:skyshield> ${PROJECT_SOURCE_DIR})
+set_tests_properties(stop_request_integration_test PROPERTIES LABELS integration TIMEOUT 600)
