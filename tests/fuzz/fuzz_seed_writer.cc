@@ -2,7 +2,7 @@
 //   <corpus>/fuzz_cdr_decode/<topic>.cdr   the topic's selector byte (cdr_fuzz_topics.h), then one sample's CDR
 //                                          bytes as dds::EncodeRecordedSample writes them (dds::Encode, then
 //                                          the generated PubSubType's serialize);
-//   <corpus>/fuzz_recording_reader/eight_topics.rec   a recording (recording::RecordingWriter) of those samples.
+//   <corpus>/fuzz_recording_reader/nine_topics.rec   a recording (recording::RecordingWriter) of those samples.
 // Every seed is checked on the way: each sample decodes back (dds::DecodeRecordedSample) and is valid for drone
 // "cf1" (loop::Check*), and the recording reads back clean with one sample per topic; otherwise exit 1.
 // Usage: fuzz_seed_writer CORPUS_DIR
@@ -138,7 +138,7 @@ void WriteSeeds(const std::filesystem::path& corpus) {
   header.set_scenario_name("fuzz");
   header.set_drone_id("cf1");
   header.set_mode(recording::proto::SHIELD_MODE_LEARNED);
-  recording::RecordingWriter writer((recording_dir / "eight_topics.rec").string(), header);
+  recording::RecordingWriter writer((recording_dir / "nine_topics.rec").string(), header);
 
   int64_t receive_time_ns = 1700000000000001000;
   for (const loop::LoopSample& sample : OneSamplePerTopic()) {
