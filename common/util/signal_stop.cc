@@ -5,13 +5,24 @@
 #include <thread>
 
 namespace skyshield::util {
+namespace {
+
+// SIGHUP is taken only where it is not ignored: a blocked signal is never discarded, so taking it under `nohup`
+// (which ignores it) would stop the process at logout, the one thing nohup is for.
+void AddHangupUnlessIgnored(sigset_t& set) {
+  struct sigaction current {};
+  if (sigaction(SIGHUP, nullptr, &current) == 0 && current.sa_handler == SIG_IGN) return;
+  sigaddset(&set, SIGHUP);
+}
+
+}  // namespace
 
 void StopOnTerminationSignals(std::function<void(int signal)> on_signal) {
   sigset_t set;
   sigemptyset(&set);
   sigaddset(&set, SIGINT);
   sigaddset(&set, SIGTERM);
-  sigaddset(&set, SIGHUP);
+  AddHangupUnlessIgnored(set);
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
   std::thread([set, on_signal = std::move(on_signal)]() {
     int signal = 0;
@@ -25,7 +36,7 @@ void HandleEveryTerminationSignal(std::function<void(int signal)> on_signal) {
   sigaddset(&set, SIGINT);
   sigaddset(&set, SIGTERM);
   sigaddset(&set, SIGUSR1);
-  sigaddset(&set, SIGHUP);
+  AddHangupUnlessIgnored(set);
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
   std::thread([set, on_signal = std::move(on_signal)]() {
     int signal = 0;

@@ -9,8 +9,9 @@ namespace skyshield::util {
 /// may lock, log and post). Call first in main, before any thread (DDS, logging) is created.
 void StopOnTerminationSignals(std::function<void(int signal)> on_signal);
 
-/// SIGHUP is a stop request too: a closed terminal or ssh session, and what ProcessSupervisor's children get when
-/// their supervisor dies (possibly once per thread of it, so it must never count as a second request).
+/// SIGHUP is a stop request too (unless the process started with it ignored, as under `nohup`): a closed terminal
+/// or ssh session, and what ProcessSupervisor's children get when their supervisor dies (possibly once per thread
+/// of it, so it must never count as a second request).
 ///
 /// As StopOnTerminationSignals, but for every SIGINT, SIGTERM, SIGHUP and SIGUSR1 the process receives, for as
 /// long as it lives: `on_signal` is called once per signal, in order, on the waiting thread. The services use it

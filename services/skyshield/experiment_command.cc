@@ -254,6 +254,10 @@ int FlyAllFlights(const ExperimentOptions& options, const ExperimentPlan& plan, 
   std::error_code ec;
   for (const config::ShieldMode mode : modes) {
     for (int i = 0; i < plan.flights; ++i) {
+      if (StopRequested()) {  // e.g. while the last flight's services were being stopped
+        interrupted = true;
+        return kExitOk;
+      }
       ++number;
       metrics::FlightRun run;
       run.mode = mode;
@@ -264,7 +268,7 @@ int FlyAllFlights(const ExperimentOptions& options, const ExperimentPlan& plan, 
       const LocalStackOptions stack_options = StackOptionsFor(options, run_dir, run, name);
       progress.BeginFlight(mode, i + 1, plan.flights, number, total, run.seed, plan_length);
       const FlightOutcome outcome = FlyOnce(stack_options, options, plan.qos_path, plan.security, flight_timeout, progress, out);
-      interrupted = interrupted || outcome.interrupted;
+      interrupted = interrupted || outcome.interrupted || StopRequested();
       if (!outcome.services_ok) {
         all_ok = false;
         err << "skyshield experiment: " << name << ": " << outcome.problem << " (logs in " << stack_options.log_dir << ")\n";

@@ -193,13 +193,18 @@ bool LocalStack::FlightOver() const {
 
 std::vector<util::ProcessSupervisor::Exit> LocalStack::Stop() {
   std::vector<util::ProcessSupervisor::Exit> exits;
-  // Services first (reverse start order keeps the recorder, started first, for last).
-  for (const std::string& name : supervisor_.running_names()) {
-    if (name == "record") continue;
-    // The gateway lands on SIGTERM (DroneGatewayConfig::max_landing_s bounds it): give it the time to.
-    const auto grace = name == "drone_gateway" ? std::chrono::milliseconds(35000) : std::chrono::milliseconds(5000);
-    if (auto exit = supervisor_.Stop(name, grace)) exits.push_back(*exit);
-    if (name == "drone_gateway") SetEmergencyStopTarget(0);
+  // The gateway first: it lands on SIGTERM (DroneGatewayConfig::max_landing_s bounds it) while its peers still run,
+  // so the flight ends `landed after stop requested`, not in the fail-safe landing a gateway without its verifier
+  // begins after `--failsafe-land-after-s`. Give it the time to.
+  if (supervisor_.running("drone_gateway")) {
+    if (auto exit = supervisor_.Stop("drone_gateway", std::chrono::milliseconds(35000))) exits.push_back(*exit);
+    SetEmergencyStopTarget(0);
+  }
+  // Then the other services, the last started first; the recorder, started first, last of all.
+  std::vector<std::string> names = supervisor_.running_names();
+  for (auto it = names.rbegin(); it != names.rend(); ++it) {
+    if (*it == "record") continue;
+    if (auto exit = supervisor_.Stop(*it, std::chrono::milliseconds(5000))) exits.push_back(*exit);
   }
   if (supervisor_.running("record")) {
     // The recorder stops by itself once the plan completed; give it a moment to write the tail.

@@ -16,6 +16,7 @@
 #include "record_command.h"
 #include "report_command.h"
 #include "replay_command.h"
+#include "stop_request.h"
 #include "top_command.h"
 #include "up_command.h"
 #include "verify_command.h"
@@ -59,6 +60,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {
+    skyshield::cli::ExitByTheStopSignal();  // a Ctrl-C that stopped `up`, `fly` or `experiment` ends a calling script too
     return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);

@@ -302,13 +302,14 @@ except Exception as e:
 fields = ["scenario", "stack", "mode", "timing", "seed", "steps", "completed", "collided", "min_clearance_m", "duration_s",
           "tracking_error_m", "commands", "safe", "replaced", "safe_share", "failsafe_steps", "learned_bounds_steps",
           "verify_time_us_p50", "verify_time_us_p99", "loop_latency_ms_p50", "loop_latency_ms_p99",
-          "gateway_round_trip_ms_p50", "gateway_round_trip_ms_p99", "services_ok", "gateway_end", "gateway_exit_status",
+          "gateway_round_trip_ms_p50", "gateway_round_trip_ms_p99", "services_ok", "interrupted", "gateway_end", "gateway_exit_status",
           "wall_time_s", "steps_per_s", "recording", "rejected_samples", "undecodable_samples", "log_dir"]
 missing = [f for f in fields if f not in s]
 if missing: problems.append("summary fields missing: %s" % missing)
 bad = [k for k, v in s.items() if isinstance(v, float) and not math.isfinite(v)]
 if bad: problems.append("summary numbers not finite: %s" % bad)
 if s.get("collided") is not False: problems.append("collided")
+if s.get("interrupted") is not False: problems.append("interrupted (a stop request ended the flight)")
 if s.get("timing") != timing: problems.append("timing %s" % s.get("timing"))
 if not s.get("services_ok"): problems.append("services_ok false (a process of skyshield fly failed)")
 if s.get("undecodable_samples", 1) != 0: problems.append("undecodable samples in the recording")

@@ -89,7 +89,7 @@ TEST(ModeFlown, WithoutModeTheScenariosModeIsFlownAndReported) {
       "scenario", "stack", "backend", "mode", "timing", "seed", "steps", "completed", "collided", "min_clearance_m", "duration_s",
       "tracking_error_m", "commands", "safe", "replaced", "safe_share", "failsafe_steps", "learned_bounds_steps",
       "verify_time_us_p50", "verify_time_us_p99", "loop_latency_ms_p50", "loop_latency_ms_p99",
-      "gateway_round_trip_ms_p50", "gateway_round_trip_ms_p99", "services_ok", "gateway_end", "gateway_exit_status",
+      "gateway_round_trip_ms_p50", "gateway_round_trip_ms_p99", "services_ok", "interrupted", "gateway_end", "gateway_exit_status",
       "wall_time_s", "steps_per_s", "recording", "rejected_samples", "undecodable_samples", "log_dir"};
   std::set<std::string> keys;
   for (const auto& item : f.summary.items()) keys.insert(item.key());

@@ -76,6 +76,8 @@ wait_exit 60
 line="$(grep "drone gateway stopped after" "$work/term/drone_gateway.log" || true)"
 grep -q "stop requested" <<<"$line" || { echo "FAIL ($case): the gateway did not land on the request: $line"; exit 1; }
 [ "$(field "$work/term.json" result)" = interrupted ] || { echo "FAIL ($case): up does not say interrupted:"; cat "$work/term.json"; exit 1; }
+# After the orderly stop, it dies by the SIGINT (130), so that a calling script stops too.
+[ "$status" = 130 ] || { echo "FAIL ($case): exit $status, expected 130 (death by SIGINT)"; exit 1; }
 wait_none_left 5
 echo "$case: exit $status; gateway: ${line#*] }"
 
@@ -98,7 +100,7 @@ grep -q "(emergency_stop)" <<<"$line" || { echo "FAIL ($case): the gateway did n
 wait_none_left 5
 echo "$case: exit $status; gateway: ${line#*] }"
 
-# 3. SIGKILL to `fly --stack dds` mid-flight: nothing can stop the services on its behalf; each gets SIGTERM
+# 3. SIGKILL to `fly --stack dds` mid-flight: nothing can stop the services on its behalf; each gets SIGHUP
 #    from the kernel (its supervisor died), the gateway lands.
 case="fly, SIGKILL"
 lease_domain
@@ -111,7 +113,7 @@ kill -KILL "$pid"
 wait_exit 10
 wait_none_left 40
 line="$(grep "drone gateway stopped after" "$work/kill/drone_gateway.log" || true)"
-grep -q "stop requested" <<<"$line" || { echo "FAIL ($case): the gateway did not land on its SIGTERM: $line"; exit 1; }
+grep -q "stop requested" <<<"$line" || { echo "FAIL ($case): the gateway did not land on its SIGHUP: $line"; exit 1; }
 echo "$case: every service gone; gateway: ${line#*] }"
 
 # 4. SIGTERM to `skyshield experiment` during its first flight: that flight is stopped (landed), no further one

@@ -64,7 +64,7 @@ TEST(ProcessSupervisor, AChildGetsSighupWhenItsSupervisorIsKilled) {
   std::remove(path.c_str());
   int pipe_fds[2];
   ASSERT_EQ(pipe(pipe_fds), 0);
-  const pid_t supervisor_pid = fork();
+  pid_t supervisor_pid = fork();
   ASSERT_GE(supervisor_pid, 0);
   if (supervisor_pid == 0) {
     // The supervisor's process: starts the child, says its pid, and waits to be killed.
@@ -80,17 +80,31 @@ TEST(ProcessSupervisor, AChildGetsSighupWhenItsSupervisorIsKilled) {
     for (;;) pause();
   }
   close(pipe_fds[1]);
+  // Whatever fails below, neither process outlives the test (a forked gtest in pause() would hold ctest's pipes).
   pid_t child = 0;
+  struct Reaper {
+    pid_t& supervisor;
+    pid_t& child;
+    ~Reaper() {
+      if (supervisor > 0) {
+        kill(supervisor, SIGKILL);
+        waitpid(supervisor, nullptr, 0);
+      }
+      if (child > 0) kill(child, SIGKILL);
+    }
+  } reaper{supervisor_pid, child};
   ASSERT_EQ(read(pipe_fds[0], &child, sizeof child), static_cast<ssize_t>(sizeof child));
   close(pipe_fds[0]);
   ASSERT_TRUE(WaitForText(path, "started", 10s));
   kill(supervisor_pid, SIGKILL);
   int status = 0;
   ASSERT_EQ(waitpid(supervisor_pid, &status, 0), supervisor_pid);
+  reaper.supervisor = 0;
   // The orphan is told: SIGHUP (a stop request that never escalates), not left running unaware.
   EXPECT_TRUE(WaitForText(path, "HUP", 10s)) << "the child was not told its supervisor died: " << ReadAll(path);
-  kill(child, SIGTERM);  // the recorder shell ignores nothing else; it is no child of ours, so it is reaped by init
+  kill(child, SIGTERM);  // it is no child of ours now: init reaps it
   EXPECT_TRUE(WaitForText(path, "TERM", 10s));
+  child = 0;
   std::remove(path.c_str());
 }
 
