@@ -91,6 +91,8 @@ struct CrazyflieConfig {
   std::string toc_cache_dir;  ///< empty: the default cache directory
   double request_timeout_s = 0.1;
   CrazyflieStateSource state_source = CrazyflieStateSource::kOnboard;
+  /// Real time: setpoints sent when the command arrives (true, "on_arrival") or at the next tick ("at_tick").
+  bool setpoints_on_arrival = true;
 };
 
 struct Scenario {

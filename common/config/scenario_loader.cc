@@ -816,6 +816,12 @@ std::optional<CrazyflieConfig> ReadCrazyflie(const proto::Scenario& s) {
       throw InputError(JoinPath(path, "state_source"), "must be \"onboard\" or \"mocap\", got \"" + p.state_source() + "\"");
     }
   }
+  if (p.has_setpoint_timing()) {
+    if (p.setpoint_timing() != "on_arrival" && p.setpoint_timing() != "at_tick") {
+      throw InputError(JoinPath(path, "setpoint_timing"), "must be \"on_arrival\" or \"at_tick\", got \"" + p.setpoint_timing() + "\"");
+    }
+    c.setpoints_on_arrival = p.setpoint_timing() == "on_arrival";
+  }
   return c;
 }
 

@@ -334,6 +334,18 @@ void SimulatedCopter::UpdateSupervisor(Clock::time_point at) {
   }
 }
 
+Clock::time_point SimulatedCopter::DueTime(const LogBlock& block) const {
+  return block.next_step >= 0 ? StepDeadline(block.next_step) : block.next_due;
+}
+
+void SimulatedCopter::ScheduleNextRun(LogBlock& block) {
+  if (block.next_step >= 0) {
+    block.next_step += block.period_steps;
+  } else {
+    block.next_due += block.period;
+  }
+}
+
 void SimulatedCopter::StepPhysics(Clock::time_point at) {
   const Eigen::Vector3d command = HeldCommand();
   drone_.Step(command);
@@ -348,15 +360,15 @@ void SimulatedCopter::AdvanceTo(Clock::time_point now, std::vector<radio::Packet
     const Clock::time_point next_step = StepDeadline(drone_.step_count() + 1);
     LogBlock* next_block = nullptr;
     for (LogBlock& block : blocks_) {
-      if (block.started && (next_block == nullptr || block.next_due < next_block->next_due)) next_block = &block;
+      if (block.started && (next_block == nullptr || DueTime(block) < DueTime(*next_block))) next_block = &block;
     }
-    const bool log_first = next_block != nullptr && next_block->next_due < next_step;
-    const Clock::time_point next = log_first ? next_block->next_due : next_step;
+    const bool log_first = next_block != nullptr && DueTime(*next_block) < next_step;
+    const Clock::time_point next = log_first ? DueTime(*next_block) : next_step;
     if (next > now) return;
     if (log_first) {
       out->push_back(LogDataPacket(*next_block, TimestampMs(next)));
       ++counters_.log_data_packets;
-      next_block->next_due += next_block->period;
+      ScheduleNextRun(*next_block);
     } else {
       // The setpoint held at the deadline is flown over the period that ends there; a log block due at the same
       // instant then reports the new state.
@@ -565,6 +577,16 @@ std::uint8_t SimulatedCopter::StartBlock(std::uint8_t id, milliseconds period, C
     block->started = true;
     block->period = period;
     block->next_due = now + period;
+    const double periods = static_cast<double>(period.count()) / (config_.sim.control_period_s * 1000.0);
+    block->next_step = -1;
+    if (config_.clock_mode == ClockMode::kWall && config_.log_phase == LogPhase::kPhysics &&
+        std::abs(periods - std::round(periods)) < 1e-9) {
+      // The first physics step at or after one period from now; then every period_steps steps.
+      std::int64_t step = drone_.step_count() + 1;
+      while (StepDeadline(step) < block->next_due) ++step;
+      block->next_step = step;
+      block->period_steps = std::llround(periods);
+    }
   } else {
     // Period 0: one run now (logRunBlock through the worker); a running timer keeps running.
     out->push_back(LogDataPacket(*block, TimestampMs(now)));

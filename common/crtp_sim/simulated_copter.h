@@ -86,6 +86,19 @@ enum class ClockMode {
   kPerSetpoint,
 };
 
+/// kWall: when a started log block with a period that is a whole number of control periods first runs.
+enum class LogPhase {
+  /// As the firmware's timers: one period after the start command (xTimerStart), whatever the physics' phase, so
+  /// a sample reports the state of the last physics step, up to a control period old.
+  kTimer,
+  /// On the physics deadlines: each run right after a physics step, so a sample reports the state just computed.
+  /// The simulated physics moves in control-period steps where a real copter's state (and the estimate its log
+  /// reports, updated at up to 1 kHz) moves continuously: a sample a whole period old is an artefact of the
+  /// simulation, not the copter's behaviour, and this phase removes it. A block whose period is not a whole
+  /// number of control periods runs on kTimer's phase.
+  kPhysics,
+};
+
 /// What a log variable reads, in m, m/s, degrees and V: kEstimate* Measurement::state (the estimate),
 /// kAttitude* the estimate's attitude in the firmware's signs (pitch inverted, yaw 0), kBatteryVolts the simulated
 /// battery, kTrue* Truth::state and Truth::attitude_rad (right-handed), kCollided Truth::collided (0 or 1),
@@ -163,6 +176,7 @@ struct CopterConfig {
   std::uint64_t seed = 1;
   crtp::ThrustModelConfig thrust_model;
   ClockMode clock_mode = ClockMode::kWall;
+  LogPhase log_phase = LogPhase::kPhysics;
   std::vector<LogTocEntry> log_toc = DefaultLogToc();
   std::vector<ParamEntry> param_toc = DefaultParamToc();
   BatteryConfig battery;
@@ -271,7 +285,11 @@ class SimulatedCopter {
     std::vector<BlockOp> ops;
     bool started = false;
     std::chrono::milliseconds period{0};
-    Clock::time_point next_due;
+    Clock::time_point next_due;  ///< LogPhase::kTimer's schedule
+    /// LogPhase::kPhysics: the physics step the next run follows (-1: on the timer's schedule), and the period
+    /// in steps. Due times come from StepDeadline, so a run and its step tie exactly and the step goes first.
+    std::int64_t next_step = -1;
+    std::int64_t period_steps = 0;
   };
   struct HeldSetpoint {
     std::uint16_t thrust_command = 0;  ///< what the motors get (after lock and limits)
@@ -282,6 +300,8 @@ class SimulatedCopter {
   // Time.
   void CheckTime(Clock::time_point now);
   Clock::time_point StepDeadline(std::int64_t step) const;
+  Clock::time_point DueTime(const LogBlock& block) const;
+  void ScheduleNextRun(LogBlock& block);
   std::uint32_t TimestampMs(Clock::time_point at) const;
   void AdvanceTo(Clock::time_point now, std::vector<radio::Packet>* out);
   void StepPhysics(Clock::time_point at);

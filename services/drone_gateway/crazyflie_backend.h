@@ -36,6 +36,9 @@ struct CrazyflieBackendConfig {
   /// The link counts as lost when no sample arrived for this long; with state_source kMocap, the motion-capture
   /// stream too when no pose arrived for this long.
   std::chrono::milliseconds link_lost_after{300};
+  /// Real time: each setpoint goes out when the verifier's command arrives (DroneBackend::AppliesOnArrival), not
+  /// at the next control tick (scenario `crazyflie { setpoint_timing }`).
+  bool setpoints_on_arrival = true;
 };
 
 /// The Crazyflie as a gateway backend, over any CRTP link (the Crazyradio, UDP to a firmware's software-in-the-
@@ -71,6 +74,7 @@ class CrazyflieBackend final : public DroneBackend {
   /// Forwards the pose to the copter (CrazyflieClient::SendExternalPose) and keeps it for Measure.
   void OnMocapPose(const loop::MocapPoseSample& pose) override;
   std::string HealthDetail() const override;
+  bool AppliesOnArrival() const override { return !config_.lockstep && config_.setpoints_on_arrival; }
 
   const crazyflie::ConnectReport& connect_report() const { return report_; }
   /// Steps whose sample did not come within lockstep_sample_timeout (lockstep only).

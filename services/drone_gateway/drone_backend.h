@@ -36,6 +36,12 @@ class DroneBackend {
   /// A motion-capture pose of the drone (topic `mocap_pose`), already validated by the gateway (loop::CheckMocapPose,
   /// this drone, a newer frame than the last). A real drone forwards it to its estimator; the simulation ignores it.
   virtual void OnMocapPose(const loop::MocapPoseSample& /*pose*/) {}
+  /// Real time only: the verifier's command(k) goes to Apply the moment it arrives instead of at the next control
+  /// tick, which then only measures (or flies the fail-safe if no command came). For a drone on its own clock (a
+  /// radio link) the setpoint then acts within step k, as the shield's model x(k+1) = f(x(k), u(k)) has it,
+  /// instead of one period late: at the tick the state is measured right after the setpoint is sent, before it
+  /// can have acted. The simulation steps at Apply, so for it the two are the same and it keeps the default.
+  virtual bool AppliesOnArrival() const { return false; }
   /// Extra words for the gateway's health detail (a radio's link quality and counters); empty for none.
   virtual std::string HealthDetail() const { return ""; }
 };

@@ -79,6 +79,10 @@ void DroneGatewayCore::OnCommand(const loop::CommandSample& command, Clock::time
   if (landing_) return;  // landing: no command is applied any more (not a fault of the command)
   if (published_) loop_latency_us_.Add(std::chrono::duration<double, std::micro>(now - published_at_).count());
   command_ = command;
+  if (config_.mode == TimingMode::kRealTime && published_ && backend_->AppliesOnArrival()) {
+    last_applied_ = backend_->Apply(command.u);  // validated above: finite and in U
+    applied_on_arrival_ = true;
+  }
 }
 
 void DroneGatewayCore::OnMocapPose(const loop::MocapPoseSample& pose) {
@@ -185,7 +189,14 @@ void DroneGatewayCore::Advance(Clock::time_point now) {
     if (!trouble.empty()) BeginLanding(trouble);
   }
   dynamics::Input u;
-  if (landing_) {
+  if (applied_on_arrival_) {
+    // command(k) went to the drone when it arrived; the tick only moves on (a landing begun since flies from
+    // the next step).
+    last_source_ = command_->source;
+    hold_goal_.reset();
+    failsafe_streak_ = 0;
+    ++counters_.applied_commands;
+  } else if (landing_) {
     u = LandingInput(backend_->Measure());
     last_source_ = loop::CommandSource::kFailsafe;
     ++counters_.landing_steps;
@@ -210,7 +221,8 @@ void DroneGatewayCore::Advance(Clock::time_point now) {
     if (config_.mode == TimingMode::kRealTime) ++counters_.missed_deadlines;
     ++failsafe_streak_;
   }
-  last_applied_ = backend_->Apply(u);
+  if (!applied_on_arrival_) last_applied_ = backend_->Apply(u);
+  applied_on_arrival_ = false;
   command_.reset();
   next_goal_from_other_writer_ = false;
   published_ = false;

@@ -114,7 +114,8 @@ class DroneGatewayCore {
   /// state; real time, the next control tick. time_point::max() before a publication and once finished. The
   /// node sleeps until then (or an input) instead of polling.
   Clock::time_point NextDeadline() const;
-  /// Flies step k (the verifier's command or the fail-safe) and moves to k + 1.
+  /// Flies step k (the verifier's command or the fail-safe) and moves to k + 1. Where the backend applies
+  /// commands on arrival (real time), a command already applied is not applied again: the tick then moves on.
   void Advance(Clock::time_point now);
 
   bool finished() const;
@@ -157,6 +158,7 @@ class DroneGatewayCore {
   std::optional<loop::CommandSample> command_;  ///< valid command(k), if it arrived
   std::optional<dynamics::State> hold_goal_;    ///< latched while consecutive fail-safes fly
   dynamics::Input last_applied_ = dynamics::Input::Zero();
+  bool applied_on_arrival_ = false;  ///< command(k) already went to the drone (DroneBackend::AppliesOnArrival)
   loop::CommandSource last_source_ = loop::CommandSource::kNone;
   std::optional<uint64_t> plan_complete_seq_;  ///< seq of the first plan_complete goal
   std::optional<uint64_t> latest_goal_seq_;

@@ -63,6 +63,10 @@ int RunSimCopter(const SimCopterOptions& options, std::ostream& out, std::ostrea
       throw util::InputError("--clock", "wall or per-setpoint, got \"" + options.clock + "\"");
     }
     config.clock_mode = options.clock == "wall" ? crtp_sim::ClockMode::kWall : crtp_sim::ClockMode::kPerSetpoint;
+    if (options.log_phase != "physics" && options.log_phase != "timer") {
+      throw util::InputError("--log-phase", "physics or timer, got \"" + options.log_phase + "\"");
+    }
+    config.log_phase = options.log_phase == "physics" ? crtp_sim::LogPhase::kPhysics : crtp_sim::LogPhase::kTimer;
     config.Validate();
   } catch (const std::exception& e) {
     err << "skyshield sim-copter: " << e.what() << '\n';
@@ -127,6 +131,10 @@ void AddSimCopterCommand(CLI::App& app) {
   command->add_option("--clock", options->clock, "wall (as the firmware: 50 Hz physics on its own clock) or per-setpoint "
                                                  "(one step per setpoint: a lockstep test mode)")
       ->check(CLI::IsMember({"wall", "per-setpoint"}))->capture_default_str();
+  command->add_option("--log-phase", options->log_phase,
+                      "wall clock: log blocks run right after each physics step (physics), or one period after their "
+                      "start command as the firmware's timers (timer; then a sample can be a whole period old)")
+      ->check(CLI::IsMember({"physics", "timer"}))->capture_default_str();
   command->add_option("--summary", options->summary_path, "write the JSON summary here at exit (default: stdout)");
   command->add_option("--duration-s", options->duration_s, "stop after this long (default: at SIGINT / SIGTERM)")
       ->check(CLI::NonNegativeNumber);

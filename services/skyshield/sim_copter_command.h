@@ -13,6 +13,7 @@ struct SimCopterOptions {
   std::string listen = "udp://127.0.0.1:19850";  ///< the copter's end: one CRTP packet per datagram
   std::optional<uint64_t> seed;                   ///< default: the scenario's simulation seed
   std::string clock = "wall";                     ///< wall (as the firmware) or per-setpoint (lockstep tests)
+  std::string log_phase = "physics";              ///< wall: log blocks right after each physics step, or "timer"
   std::string summary_path;                       ///< the JSON summary at exit (default: stdout)
   double duration_s = 0;                          ///< > 0: stop after this long (default: at SIGINT / SIGTERM)
 };

@@ -502,6 +502,11 @@ TEST(ScenarioLoaderTest, TheCrazyflieBlockIsReadWithItsDefaults) {
   EXPECT_EQ(mocap.crazyflie->state_source, CrazyflieStateSource::kMocap);
   const Scenario onboard = ParseScenario(With("crazyflie { uri: \"udp://127.0.0.1:19850\" state_source: \"onboard\" }"), "c");
   EXPECT_EQ(onboard.crazyflie->state_source, CrazyflieStateSource::kOnboard);
+  EXPECT_TRUE(s.crazyflie->setpoints_on_arrival);
+  EXPECT_FALSE(ParseScenario(With("crazyflie { uri: \"udp://127.0.0.1:19850\" setpoint_timing: \"at_tick\" }"), "c")
+                   .crazyflie->setpoints_on_arrival);
+  EXPECT_TRUE(ParseScenario(With("crazyflie { uri: \"udp://127.0.0.1:19850\" setpoint_timing: \"on_arrival\" }"), "c")
+                  .crazyflie->setpoints_on_arrival);
 }
 
 TEST(ScenarioLoaderTest, BadCrazyflieFieldsAreNamed) {
@@ -515,6 +520,8 @@ TEST(ScenarioLoaderTest, BadCrazyflieFieldsAreNamed) {
   ExpectFieldError(With("crazyflie { uri: \"udp://127.0.0.1:19850\" state_source: \"vicon\" }"), "crazyflie.state_source",
                    "\"onboard\" or \"mocap\", got \"vicon\"");
   ExpectFieldError(With("crazyflie { uri: \"udp://127.0.0.1:19850\" state_source: \"\" }"), "crazyflie.state_source", "");
+  ExpectFieldError(With("crazyflie { uri: \"udp://127.0.0.1:19850\" setpoint_timing: \"later\" }"), "crazyflie.setpoint_timing",
+                   "\"on_arrival\" or \"at_tick\", got \"later\"");
 }
 
 }  // namespace

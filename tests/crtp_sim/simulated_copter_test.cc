@@ -197,24 +197,41 @@ TEST(SimulatedCopterLogToc, CrcIsTheFirmwaresChainedCrc32) {
 
 // ---- Log blocks ----
 
+// Block 1 (kEstimate) as Tick(T(ms)) sends it, ms = first..last: each run's timestamp, when it went out and the
+// physics steps flown by then; every run's values must be the measurement's at that moment (float32).
+struct LogRuns {
+  std::vector<uint32_t> timestamps;
+  std::vector<uint32_t> emitted_at_ms;
+  std::vector<int64_t> steps_at_emission;
+};
+LogRuns TickEveryMs(SimulatedCopter& copter, const crtp::LogBlockLayout& layout, int first_ms, int last_ms) {
+  LogRuns runs;
+  for (int ms = first_ms; ms <= last_ms; ++ms) {
+    const Packets data = LogData(copter.Tick(T(ms)));
+    EXPECT_LE(data.size(), 1u);
+    if (data.empty()) continue;
+    uint32_t timestamp = 0;
+    const std::vector<double> values = Values(layout, data[0], 1, &timestamp);
+    runs.timestamps.push_back(timestamp);
+    runs.emitted_at_ms.push_back(static_cast<uint32_t>(ms));
+    runs.steps_at_emission.push_back(copter.Summary().steps);
+    const dynamics::State& x = copter.measurement().state;
+    for (int i = 0; i < 6; ++i) EXPECT_EQ(values[i], static_cast<double>(static_cast<float>(x(i)))) << i;
+  }
+  return runs;
+}
+
 TEST(SimulatedCopterLog, DataAtThePeriodWithTheMeasurementsValues) {
   SimulatedCopter copter(AirborneConfig());
   const auto toc = DownloadLogToc(copter, T(0));
   const crtp::LogBlockLayout layout = CreateBlock(copter, toc, 1, kEstimate, T(0));
   StartBlock(copter, 1, 100, T(0));
 
-  std::vector<uint32_t> timestamps;
-  for (int ms = 1; ms <= 1000; ++ms) {
-    const Packets data = LogData(copter.Tick(T(ms)));
-    ASSERT_LE(data.size(), 1u);
-    if (data.empty()) continue;
-    uint32_t timestamp = 0;
-    const std::vector<double> values = Values(layout, data[0], 1, &timestamp);
-    timestamps.push_back(timestamp);
-    EXPECT_EQ(static_cast<int>(timestamp), ms);  // due exactly at start + k·period
-    const dynamics::State& x = copter.measurement().state;
-    for (int i = 0; i < 6; ++i) EXPECT_EQ(values[i], static_cast<double>(static_cast<float>(x(i)))) << i;
+  const LogRuns runs = TickEveryMs(copter, layout, 1, 1000);
+  for (size_t i = 0; i < runs.timestamps.size(); ++i) {
+    EXPECT_EQ(runs.timestamps[i], runs.emitted_at_ms[i]);  // due exactly at start + k·period
   }
+  const std::vector<uint32_t>& timestamps = runs.timestamps;
   EXPECT_EQ(timestamps, (std::vector<uint32_t>{100, 200, 300, 400, 500, 600, 700, 800, 900, 1000}));
   EXPECT_EQ(copter.Summary().steps, 50);  // 50 Hz on absolute deadlines
   EXPECT_EQ(copter.counters().log_data_packets, 10u);
@@ -231,6 +248,39 @@ TEST(SimulatedCopterLog, DataAtThePeriodWithTheMeasurementsValues) {
   EXPECT_TRUE(LogData(copter.Tick(T(3000))).empty());
   StartBlock(copter, 1, 30, T(3000));
   EXPECT_EQ(LogData(copter.Tick(T(3300))).size(), 10u);
+}
+
+// When a block started between physics steps runs: LogPhase::kTimer one period after the start command, as the
+// firmware's timer (each sample then reports a state up to a period old: here 7 ms); kPhysics right after the
+// physics steps (at the same instant, the step first), so each sample reports the state just computed.
+TEST(SimulatedCopterLog, ThePhysicsPhaseRunsRightAfterTheStepsTheTimerPhaseOnePeriodAfterTheStart) {
+  for (const LogPhase phase : {LogPhase::kTimer, LogPhase::kPhysics}) {
+    CopterConfig config = AirborneConfig();
+    config.log_phase = phase;
+    SimulatedCopter copter(config);
+    const auto toc = DownloadLogToc(copter, T(0));
+    const crtp::LogBlockLayout layout = CreateBlock(copter, toc, 1, kEstimate, T(0));
+    StartBlock(copter, 1, 20, T(7));
+    const LogRuns runs = TickEveryMs(copter, layout, 8, 100);
+    const std::vector<uint32_t>& timestamps = runs.timestamps;
+    const std::vector<int64_t>& steps_at_emission = runs.steps_at_emission;
+    if (phase == LogPhase::kTimer) {
+      EXPECT_EQ(timestamps, (std::vector<uint32_t>{27, 47, 67, 87}));
+      EXPECT_EQ(steps_at_emission, (std::vector<int64_t>{1, 2, 3, 4}));  // the state of the step 7 ms before
+    } else {
+      EXPECT_EQ(timestamps, (std::vector<uint32_t>{40, 60, 80, 100}));
+      EXPECT_EQ(steps_at_emission, (std::vector<int64_t>{2, 3, 4, 5}));  // the step just flown
+    }
+  }
+  // A period that is no whole number of control periods runs on the timer's phase in either.
+  CopterConfig config = AirborneConfig();
+  config.log_phase = LogPhase::kPhysics;
+  SimulatedCopter copter(config);
+  const auto toc = DownloadLogToc(copter, T(0));
+  CreateBlock(copter, toc, 1, kEstimate, T(0));
+  StartBlock(copter, 1, 30, T(7));
+  EXPECT_TRUE(LogData(copter.Tick(T(36))).empty());
+  EXPECT_EQ(LogData(copter.Tick(T(37))).size(), 1u);
 }
 
 TEST(SimulatedCopterLog, AttitudeSimAndBatteryValues) {

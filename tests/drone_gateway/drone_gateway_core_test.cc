@@ -31,7 +31,9 @@ class LinearBackend final : public DroneBackend {
   bool collided() const override { return collided_; }
   std::string name() const override { return "linear"; }
   void OnMocapPose(const loop::MocapPoseSample& pose) override { mocap_poses_.push_back(pose); }
+  bool AppliesOnArrival() const override { return applies_on_arrival_; }
 
+  bool applies_on_arrival_ = false;
   std::vector<dynamics::Input> applied_;
   std::vector<loop::MocapPoseSample> mocap_poses_;
   bool collided_ = false;
@@ -294,6 +296,64 @@ TEST(DroneGatewayRealTime, ALoopLateEveryStepStillFliesAtTheControlRate) {
   }
   EXPECT_EQ(core.NextDeadline(), t0 + 3001 * 20ms);
   EXPECT_EQ(core.counters().late_ticks, 0u);
+}
+
+// A backend on its own clock (a radio): command(k) goes to the drone when it arrives, once; the tick only moves on
+// (or flies the fail-safe if no command came). Before, the setpoint went out at the next tick, right before the
+// state was measured: it could not have acted yet, a whole period of delay the shield's model does not know.
+TEST(DroneGatewayRealTime, ABackendThatAppliesOnArrivalGetsTheCommandWhenItArrivesAndOnlyOnce) {
+  DroneGatewayConfig config;
+  config.mode = TimingMode::kRealTime;
+  config.dt_s = 0.02;
+  auto owned = std::make_unique<LinearBackend>();
+  LinearBackend* backend = owned.get();
+  backend->applies_on_arrival_ = true;
+  DroneGatewayCore core(config, std::move(owned));
+  const Clock::time_point t0 = Clock::now();
+  core.MarkPublished(t0);
+  core.OnCommand(Command(0, 0.02), t0 + 2ms);
+  ASSERT_EQ(backend->applied_.size(), 1u) << "not applied on arrival";
+  EXPECT_EQ(backend->applied_[0], Command(0, 0.02).u);
+  EXPECT_FALSE(core.ReadyToAdvance(t0 + 19ms));  // the tick still paces the steps
+  core.OnCommand(Command(0, 0.03), t0 + 3ms);     // a repeat: refused, not applied
+  EXPECT_EQ(backend->applied_.size(), 1u);
+  core.Advance(t0 + 20ms);
+  EXPECT_EQ(backend->applied_.size(), 1u) << "applied again at the tick";
+  const loop::StateSample s1 = core.State();
+  EXPECT_EQ(s1.seq, 1u);
+  EXPECT_EQ(s1.applied, Command(0, 0.02).u);
+  EXPECT_EQ(s1.applied_source, loop::CommandSource::kPolicy);
+  EXPECT_EQ(core.counters().applied_commands, 1u);
+  EXPECT_EQ(core.counters().failsafes, 0u);
+  // No command for step 1: the fail-safe flies at the tick.
+  core.MarkPublished(t0 + 20ms);
+  core.Advance(t0 + 40ms);
+  ASSERT_EQ(backend->applied_.size(), 2u);
+  EXPECT_EQ(core.State().applied_source, loop::CommandSource::kFailsafe);
+  EXPECT_EQ(core.counters().failsafes, 1u);
+  // Landing: commands are no longer applied, on arrival or otherwise.
+  core.MarkPublished(t0 + 40ms);
+  core.BeginLanding("stop requested");
+  core.OnCommand(Command(2), t0 + 42ms);
+  EXPECT_EQ(backend->applied_.size(), 2u);
+  core.Advance(t0 + 60ms);
+  EXPECT_EQ(backend->applied_.size(), 3u);
+  EXPECT_EQ(core.counters().landing_steps, 1u);
+}
+
+TEST(DroneGatewayLockstep, ABackendThatAppliesOnArrivalIsAppliedAtTheStepInLockstep) {
+  DroneGatewayConfig config;
+  config.lockstep_command_timeout = 500ms;
+  auto owned = std::make_unique<LinearBackend>();
+  LinearBackend* backend = owned.get();
+  backend->applies_on_arrival_ = true;  // real time only: lockstep applies when it advances
+  DroneGatewayCore core(config, std::move(owned));
+  const Clock::time_point t0 = Clock::now();
+  core.MarkPublished(t0);
+  core.OnCommand(Command(0), t0 + 1ms);
+  EXPECT_TRUE(backend->applied_.empty());
+  core.Advance(t0 + 1ms);
+  EXPECT_EQ(backend->applied_.size(), 1u);
 }
 
 const WriterId kMission{1, 2, 3};

@@ -4,7 +4,10 @@
 # (on its own 50 Hz clock), each through `skyshield fly --stack dds` with the direct backend and with the
 # crazyflie backend over udp:// to `skyshield sim-copter`. Prints one table row per flight.
 #   tests/integration/radio_experiment.sh BUILD_DIR [SCENARIO] [DOMAIN]
-# SKYSHIELD_RADIO_TIMINGS (default "lockstep real_time") and SKYSHIELD_RADIO_MODES (default all four) choose the rows.
+# SKYSHIELD_RADIO_TIMINGS (default "lockstep real_time") and SKYSHIELD_RADIO_MODES (default all four) choose the rows;
+# SKYSHIELD_RADIO_BACKENDS (default "sim crazyflie") the backends. The variants of the real-time radio path:
+# SKYSHIELD_RADIO_SETPOINTS (on_arrival, the default, or at_tick: the scenario's crazyflie { setpoint_timing }) and
+# SKYSHIELD_RADIO_LOG_PHASE (physics, the default, or timer: sim-copter --log-phase).
 set -euo pipefail
 build="$1"
 root="$(cd "$(dirname "$0")/../.." && pwd)"
@@ -32,14 +35,23 @@ for timing in ${SKYSHIELD_RADIO_TIMINGS:-lockstep real_time}; do
     extra=()
     clock=per-setpoint
     if [ "$timing" = real_time ]; then extra=(--real-time); clock=wall; fi
-    "$skyshield" fly --stack dds --scenario "$scenario" --mode "$mode" --domain "$domain" "${extra[@]}" \
-      > "$work/direct.json" 2> "$work/direct.err" || true
-    row "$timing" "$mode" sim "$work/direct.json"
+    backends="${SKYSHIELD_RADIO_BACKENDS:-sim crazyflie}"
+    if [[ " $backends " == *" sim "* ]]; then
+      "$skyshield" fly --stack dds --scenario "$scenario" --mode "$mode" --domain "$domain" "${extra[@]}" \
+        > "$work/direct.json" 2> "$work/direct.err" || true
+      row "$timing" "$mode" sim "$work/direct.json"
+    fi
+    [[ " $backends " == *" crazyflie "* ]] || continue
+    # The radio flight's scenario: the same, with a crazyflie block for the setpoint timing.
+    radio_scenario="$work/radio.textproto"
+    cp "$scenario" "$radio_scenario"
+    printf '\ncrazyflie { uri: "udp://127.0.0.1:%s" setpoint_timing: "%s" }\n' "$port" "${SKYSHIELD_RADIO_SETPOINTS:-on_arrival}" \
+      >> "$radio_scenario"
     "$skyshield" sim-copter --scenario "$scenario" --listen "udp://127.0.0.1:$port" --clock "$clock" \
-      --summary "$work/copter.json" 2> "$work/copter.err" &
+      --log-phase "${SKYSHIELD_RADIO_LOG_PHASE:-physics}" --summary "$work/copter.json" 2> "$work/copter.err" &
     copter_pid=$!
     sleep 0.3
-    "$skyshield" fly --stack dds --scenario "$scenario" --mode "$mode" --domain "$domain" "${extra[@]}" \
+    "$skyshield" fly --stack dds --scenario "$radio_scenario" --mode "$mode" --domain "$domain" "${extra[@]}" \
       --backend crazyflie --uri "udp://127.0.0.1:$port" > "$work/radio.json" 2> "$work/radio.err" || true
     kill -TERM "$copter_pid"; wait "$copter_pid" || true; copter_pid=""
     row "$timing" "$mode" "crazyflie (udp)" "$work/radio.json"
