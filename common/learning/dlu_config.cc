@@ -1,6 +1,7 @@
 #include "learning/dlu_config.h"
 
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 #include <stdexcept>
 
@@ -120,9 +121,11 @@ void DluConfig::Validate() const {
     throw std::invalid_argument("DluConfig: max_abs_value must be finite and > 0, got " +
                                 util::ExactNumberText(max_abs_value));
   }
-  if (log_capacity < 2 * horizon + 1) {
+  // In 64 bits: 2N + 1 overflows an int for a horizon above 2^30 (found by fuzz_dlu_config: {"horizon": 1188000000}).
+  const int64_t needed_capacity = 2 * static_cast<int64_t>(horizon) + 1;
+  if (static_cast<int64_t>(log_capacity) < needed_capacity) {
     throw std::invalid_argument("DluConfig: log_capacity must be >= 2 * horizon + 1 = " +
-                                std::to_string(2 * horizon + 1) + ", got " +
+                                std::to_string(needed_capacity) + ", got " +
                                 std::to_string(log_capacity));
   }
   sgd.Validate();

@@ -1,5 +1,6 @@
 #include "learning/disturbance_learning_unit.h"
 
+#include <climits>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -307,6 +308,12 @@ TEST(DisturbanceLearningUnitTest, ConfigValidateThrowsPerPrecondition) {
   expect_bad([](DluConfig* c) { c->min_training_samples = 0; });
   expect_bad([](DluConfig* c) { c->max_abs_value = 0.0; });
   expect_bad([](DluConfig* c) { c->log_capacity = 20; });  // < 2N + 1 = 21
+  // 2N + 1 past INT_MAX (fuzz_dlu_config's finding {"horizon": 1188000000}: a signed overflow, UBSan abort).
+  expect_bad([](DluConfig* c) { c->horizon = 1188000000; });
+  expect_bad([](DluConfig* c) {
+    c->horizon = INT_MAX;
+    c->log_capacity = INT_MAX;
+  });
   expect_bad([](DluConfig* c) { c->sgd.eta0 = 0.0; });
   expect_bad([](DluConfig* c) { c->calibration.target_coverage = 1.0; });
   expect_bad([](DluConfig* c) { c->calibration.window = 0; });
