@@ -62,6 +62,16 @@ wait_exit() {
   pid=""
 }
 
+# Starts `fly --stack dds` in real time (its summary, stderr and logs under $work/$1), its pid in $pid, and returns
+# a second after the flight began.
+fly_until_flying() {
+  "$skyshield" fly --stack dds --real-time --scenario "$scenario" --domain "$domain" --log-dir "$work/$1" \
+    > "$work/$1.json" 2> "$work/$1.err" &
+  pid=$!
+  wait_flying "$work/$1" 60
+  sleep 1
+}
+
 # 1. Ctrl-C, as a terminal sends it, to `skyshield up` mid-flight: one stop request, the gateway lands, every
 #    service stops. (setsid: the command leads a process group, as a shell's foreground job does.)
 case="up, Ctrl-C"
@@ -84,11 +94,7 @@ echo "$case: exit $status; gateway: ${line#*] }"
 # 2. SIGTERM, and again while the gateway lands: the second is an emergency stop.
 case="fly, SIGTERM twice"
 lease_domain
-"$skyshield" fly --stack dds --real-time --scenario "$scenario" --domain "$domain" --log-dir "$work/twice" \
-  > "$work/twice.json" 2> "$work/twice.err" &
-pid=$!
-wait_flying "$work/twice" 60
-sleep 1
+fly_until_flying twice
 kill -TERM "$pid"
 for ((i = 0; i < 100; i++)); do grep -q "stop requested at step" "$work/twice/drone_gateway.log" && break; sleep 0.05; done
 kill -TERM "$pid"
@@ -104,11 +110,7 @@ echo "$case: exit $status; gateway: ${line#*] }"
 #    from the kernel (its supervisor died), the gateway lands.
 case="fly, SIGKILL"
 lease_domain
-"$skyshield" fly --stack dds --real-time --scenario "$scenario" --domain "$domain" --log-dir "$work/kill" \
-  > "$work/kill.json" 2> "$work/kill.err" &
-pid=$!
-wait_flying "$work/kill" 60
-sleep 1
+fly_until_flying kill
 kill -KILL "$pid"
 wait_exit 10
 wait_none_left 40
