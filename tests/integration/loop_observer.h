@@ -1,9 +1,11 @@
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <functional>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -38,6 +40,32 @@ class LoopObserver {
           latest_health[report.service] = report;
           changed_.notify_all();
         }) {}
+
+  ~LoopObserver() {
+    stop_announcing_ = true;
+    if (announcer_.joinable()) announcer_.join();
+  }
+
+  /// Publishes health as service `service` of `drone_id`, ready once the state, command, bounds and truth readers
+  /// each have a matched writer, then every 100 ms: a gateway started with `--wait-for ...,<service>` begins
+  /// only when this observer can see step 0 (the handshake of `skyshield record --announce-ready`).
+  void AnnounceReadyWhenMatched(const std::string& drone_id, const std::string& service = "test_observer") {
+    health_publisher_ = std::make_unique<dds::HealthPublisher>(participant_, service, drone_id);
+    announcer_ = std::thread([this] {
+      while (!stop_announcing_) {
+        if (!health_publisher_->ready() && states_.matched_writers() >= 1 && commands_.matched_writers() >= 1 &&
+            bounds_.matched_writers() >= 1 && truths_.matched_writers() >= 1) {
+          health_publisher_->MarkReady();
+        }
+        if (health_publisher_->ready()) {
+          loop::HealthReport report;
+          report.status = loop::HealthStatus::kOk;
+          health_publisher_->Publish(std::move(report));
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(health_publisher_->ready() ? 100 : 10));
+      }
+    });
+  }
 
   /// Waits until `predicate` (evaluated under the lock) holds or the timeout passes.
   bool WaitFor(const std::function<bool()>& predicate, std::chrono::milliseconds timeout) {
@@ -84,6 +112,9 @@ class LoopObserver {
   dds::TypedReader<msg::DisturbanceBoundsPubSubType> bounds_;
   dds::TypedReader<msg::TruthPubSubType> truths_;
   dds::HealthReader health_;
+  std::unique_ptr<dds::HealthPublisher> health_publisher_;
+  std::atomic<bool> stop_announcing_{false};
+  std::thread announcer_;  // last: joined before anything it uses goes
 };
 
 }  // namespace skyshield::testing
