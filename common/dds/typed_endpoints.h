@@ -11,6 +11,7 @@
 #include <array>
 
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
+#include <fastdds/dds/core/status/BaseStatus.hpp>
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -114,6 +115,16 @@ class TypedReader {
   /// Payloads of this topic that failed to deserialize (all readers of the topic in this participant share
   /// one type, and so one count).
   uint64_t malformed() const { return malformed_->load(std::memory_order_relaxed); }
+
+  /// Samples the middleware reports lost for this reader (SAMPLE_LOST: a writer's sequence number skipped, e.g.
+  /// a KEEP_LAST writer superseded a sample before this reader took it), since the reader was created. An upper
+  /// bound of what it missed, not an exact count: with Fast DDS 2.9.1 a recorder stopped (SIGSTOP) for 2 s
+  /// counted 100 samples per loop topic lost and yet recorded every one of them.
+  uint64_t lost() const {
+    eprosima::fastdds::dds::SampleLostStatus status;
+    if (reader_->get_sample_lost_status(status) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) return 0;
+    return static_cast<uint64_t>(std::max(0, status.total_count));
+  }
 
   int matched_writers() const {
     eprosima::fastdds::dds::SubscriptionMatchedStatus status;

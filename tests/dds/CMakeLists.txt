@@ -29,3 +29,11 @@ skyshield_add_test(dds_health_reader_test
   DEPS skyshield::dds
   LABEL integration)
 target_include_directories(dds_health_reader_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration)
+
+# TypedReader::lost(): a slow deep-history reader of a KEEP_LAST 1 topic loses superseded samples, and SAMPLE_LOST
+# counts each (default.xml; a leased domain).
+skyshield_add_test(dds_typed_reader_lost_test
+  SOURCES typed_reader_lost_test.cc
+  DEPS skyshield::dds
+  LABEL integration)
+target_include_directories(dds_typed_reader_lost_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration)

@@ -38,6 +38,8 @@ struct FlightRecord {
   std::vector<loop::CommandSample> commands;
   std::vector<loop::StateSample> states;
   std::vector<loop::TruthSample> truths;
+  uint64_t lost_commands = 0;  // what DDS told the observer it lost
+  uint64_t lost_truths = 0;
   bool finished = false;
 };
 
@@ -62,6 +64,8 @@ FlightRecord FlyOnce(const std::string& test_name) {
   record.commands = observer.Snapshot(observer.command_samples);
   record.states = observer.Snapshot(observer.state_samples);
   record.truths = observer.Snapshot(observer.truth_samples);
+  record.lost_commands = observer.LostCommands();
+  record.lost_truths = observer.LostTruths();
   return record;
 }
 
@@ -77,9 +81,9 @@ TEST(ClosedLoop, LockstepFlightIsReproducibleForTheSameSeed) {
   ASSERT_EQ(first.states.back().seq, second.states.back().seq);
   // Compared by step: everything both runs show must be identical. The observer is a subscriber like any other
   // on KEEP_LAST 1 topics: when its thread is held up (a loaded machine) a sample superseded before it was taken
-  // is gone for it, an artefact of observing, not of the flight (measured: a callback held 30 ms every 50 samples
-  // saw 290-376 of 1256 commands, with shared memory or UDP alike), and the answer to the very last state may
-  // come after the stack was stopped. It announces itself ready before state(0), so it does see the start.
+  // is gone for it, and DDS says so (SAMPLE_LOST): an artefact of observing, not of the flight (measured: a
+  // callback held 30 ms every 50 samples saw 290-593 of 1256 commands, with shared memory or UDP alike, and every
+  // missing one was counted lost), and the answer to the very last state may come after the stack was stopped. It announces itself ready before state(0), so it does see the start.
   std::map<uint64_t, loop::CommandSample> by_seq;
   for (const auto& c : second.commands) by_seq[c.state_seq] = c;
   size_t compared = 0, policy_steps = 0;
@@ -97,11 +101,15 @@ TEST(ClosedLoop, LockstepFlightIsReproducibleForTheSameSeed) {
     ASSERT_EQ(a.proposal_received, b.proposal_received) << "step " << a.state_seq;
     policy_steps += a.source == loop::CommandSource::kPolicy;
   }
-  std::cout << "compared " << compared << " of " << first.states.back().seq + 1 << " steps (observed commands "
-            << first.commands.size() << " / " << second.commands.size() << ")\n";
-  // At least half the flight compared step by step (on an idle machine: every step), and every true position
-  // both runs show, bit for bit: a divergence anywhere moves every position after it.
-  EXPECT_GE(2 * compared, static_cast<size_t>(first.states.back().seq + 1));
+  const size_t steps = static_cast<size_t>(first.states.back().seq + 1);
+  std::cout << "compared " << compared << " of " << steps << " steps (observed commands " << first.commands.size() << " / "
+            << second.commands.size() << ", lost in DDS " << first.lost_commands << " / " << second.lost_commands << ")\n";
+  // Every step not compared is accounted for: DDS reported its command lost to the observer in one of the runs,
+  // or it is the last step, whose command may come after the stop. And at least half the flight is compared
+  // (on an idle machine: every step), and every true position both runs show, bit for bit: a divergence
+  // anywhere moves every position after it.
+  EXPECT_LE(steps - compared, first.lost_commands + second.lost_commands + 1);
+  EXPECT_GE(2 * compared, steps);
   std::map<uint64_t, loop::TruthSample> truth_by_seq;
   for (const auto& t : second.truths) truth_by_seq[t.state_seq] = t;
   size_t truths_compared = 0;
@@ -112,7 +120,8 @@ TEST(ClosedLoop, LockstepFlightIsReproducibleForTheSameSeed) {
     ++truths_compared;
     ASSERT_EQ(truth.true_position_m, it->second.true_position_m) << "step " << truth.state_seq;
   }
-  EXPECT_GE(2 * truths_compared, static_cast<size_t>(first.states.back().seq + 1));
+  EXPECT_LE(steps - truths_compared, first.lost_truths + second.lost_truths);
+  EXPECT_GE(2 * truths_compared, steps);
   // The shield passed some of the policy's actions and replaced others.
   EXPECT_GT(policy_steps, 0u);
   EXPECT_LT(policy_steps, compared);

@@ -79,6 +79,10 @@ class LoopObserver {
     return samples;
   }
 
+  /// Samples DDS reported lost to this observer's readers (dds::TypedReader::lost): superseded before it took them.
+  uint64_t LostCommands() const { return commands_.lost(); }
+  uint64_t LostTruths() const { return truths_.lost(); }
+
   std::map<std::string, loop::HealthReport> Health() {
     std::lock_guard<std::mutex> lock(mutex_);
     return latest_health;
