@@ -93,6 +93,8 @@ struct CrazyflieConfig {
   CrazyflieStateSource state_source = CrazyflieStateSource::kOnboard;
   /// Real time: setpoints sent when the command arrives (true, "on_arrival") or at the next tick ("at_tick").
   bool setpoints_on_arrival = true;
+  /// Real time: the control tick follows the log stream ("after_state", true, the default) or runs free ("free").
+  bool tick_after_state = true;
 };
 
 struct Scenario {

@@ -822,6 +822,12 @@ std::optional<CrazyflieConfig> ReadCrazyflie(const proto::Scenario& s) {
     }
     c.setpoints_on_arrival = p.setpoint_timing() == "on_arrival";
   }
+  if (p.has_tick_phase()) {
+    if (p.tick_phase() != "free" && p.tick_phase() != "after_state") {
+      throw InputError(JoinPath(path, "tick_phase"), "must be \"free\" or \"after_state\", got \"" + p.tick_phase() + "\"");
+    }
+    c.tick_after_state = p.tick_phase() == "after_state";
+  }
   return c;
 }
 

@@ -90,6 +90,12 @@ loop::StateSample CrazyflieBackend::Measure() const {
   return s;
 }
 
+std::optional<std::chrono::steady_clock::time_point> CrazyflieBackend::StateReceivedAt() const {
+  const auto sample = client_->Latest();
+  if (!sample) return std::nullopt;
+  return sample->received_at;
+}
+
 const loop::MocapPoseSample* CrazyflieBackend::FreshMocapPose() const {
   if (config_.state_source != loop::StateSource::kMocap || !mocap_pose_) return nullptr;
   if (std::chrono::steady_clock::now() - mocap_received_at_ > config_.link_lost_after) return nullptr;

@@ -39,6 +39,9 @@ struct CrazyflieBackendConfig {
   /// Real time: each setpoint goes out when the verifier's command arrives (DroneBackend::AppliesOnArrival), not
   /// at the next control tick (scenario `crazyflie { setpoint_timing }`).
   bool setpoints_on_arrival = true;
+  /// Real time: the control tick follows the log stream (DroneBackend::LocksTickToState; scenario
+  /// `crazyflie { tick_phase }`).
+  bool tick_after_state = true;
 };
 
 /// The Crazyflie as a gateway backend, over any CRTP link (the Crazyradio, UDP to a firmware's software-in-the-
@@ -75,6 +78,9 @@ class CrazyflieBackend final : public DroneBackend {
   void OnMocapPose(const loop::MocapPoseSample& pose) override;
   std::string HealthDetail() const override;
   bool AppliesOnArrival() const override { return !config_.lockstep && config_.setpoints_on_arrival; }
+  /// When the last block of the latest log sample arrived.
+  std::optional<std::chrono::steady_clock::time_point> StateReceivedAt() const override;
+  bool LocksTickToState() const override { return !config_.lockstep && config_.tick_after_state; }
 
   const crazyflie::ConnectReport& connect_report() const { return report_; }
   /// Steps whose sample did not come within lockstep_sample_timeout (lockstep only).

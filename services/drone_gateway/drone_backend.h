@@ -1,5 +1,6 @@
 #pragma once
 
+#include <chrono>
 #include <optional>
 #include <string>
 
@@ -42,6 +43,14 @@ class DroneBackend {
   /// instead of one period late: at the tick the state is measured right after the setpoint is sent, before it
   /// can have acted. The simulation steps at Apply, so for it the two are the same and it keeps the default.
   virtual bool AppliesOnArrival() const { return false; }
+  /// Real time: when the state Measure() returns reached this host (a radio's last log block of it), for the
+  /// gateway's state-age figure and its tick phase; nullopt where the measurement is made on demand (the
+  /// simulation).
+  virtual std::optional<std::chrono::steady_clock::time_point> StateReceivedAt() const { return std::nullopt; }
+  /// Real time: the gateway moves its control tick to just after each state's arrival (StateReceivedAt), so the
+  /// state it publishes is the freshest and the setpoint reaches the drone before its next state (scenario
+  /// `crazyflie { tick_phase }`, default "after_state"). False: the tick runs free, at the phase of state(0).
+  virtual bool LocksTickToState() const { return false; }
   /// Extra words for the gateway's health detail (a radio's link quality and counters); empty for none.
   virtual std::string HealthDetail() const { return ""; }
 };

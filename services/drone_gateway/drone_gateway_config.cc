@@ -52,6 +52,7 @@ CrazyflieBackendConfig BuildCrazyflieBackendConfig(const config::Scenario& scena
   c.link_lost_after = std::chrono::milliseconds(std::lround(block.link_lost_after_s * 1000.0));
   c.state_source = block.state_source == config::CrazyflieStateSource::kMocap ? loop::StateSource::kMocap : loop::StateSource::kOnboard;
   c.setpoints_on_arrival = block.setpoints_on_arrival;
+  c.tick_after_state = block.tick_after_state;
   c.lockstep = lockstep;
   return c;
 }

@@ -53,6 +53,11 @@ void DroneGatewayCore::MarkPublished(Clock::time_point now) {
   published_ = true;
   // Real time: the first tick one period after state(0) (later ticks: one period after the previous, Advance).
   if (config_.mode == TimingMode::kRealTime && !next_tick_) next_tick_ = now + Period();
+  if (config_.mode == TimingMode::kRealTime) {
+    if (const auto received = backend_->StateReceivedAt()) {
+      state_age_ms_.Add(std::chrono::duration<double, std::milli>(now - *received).count());
+    }
+  }
 }
 
 Clock::duration DroneGatewayCore::Period() const {
@@ -183,6 +188,7 @@ void DroneGatewayCore::Advance(Clock::time_point now) {
       ++counters_.late_ticks;
       next_tick_ = now + Period();
     }
+    if (backend_->LocksTickToState()) LockTickToState(now);
   }
   if (!landing_) {
     const std::string trouble = backend_->Trouble();
@@ -232,6 +238,21 @@ void DroneGatewayCore::Advance(Clock::time_point now) {
       static_cast<double>(failsafe_streak_) * config_.dt_s >= config_.failsafe_land_after_s - 1e-9) {
     BeginLanding(std::to_string(failsafe_streak_) + " fail-safe steps");
   }
+}
+
+void DroneGatewayCore::LockTickToState(Clock::time_point now) {
+  // A first-order phase lock: the drone's states come once a period on its own clock (a log block per control
+  // period), the latest at `received`; the next is due one period later, and the tick is best just after it
+  // (kTickAfterState: the last block decoded, the state assembled). Each tick moves halfway towards that, at most
+  // a quarter period: from any phase it settles within a few ticks, and follows a drifting clock.
+  const auto received = backend_->StateReceivedAt();
+  const Clock::duration period = Period();
+  if (!received || now - *received >= period) return;  // no state this period: nothing to lock to
+  const Clock::duration target_error = (*received + period + kTickAfterState) - *next_tick_;
+  // The error modulo the period, in [−period/2, period/2): a tick one period early or late is in phase.
+  Clock::duration error = ((target_error + period / 2) % period + period) % period - period / 2;
+  error = std::clamp<Clock::duration>(error / 2, -period / 4, period / 4);
+  next_tick_ = *next_tick_ + error;
 }
 
 bool DroneGatewayCore::finished() const { return !finish_reason().empty(); }

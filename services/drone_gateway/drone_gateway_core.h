@@ -133,12 +133,17 @@ class DroneGatewayCore {
   const util::LatencyStats& tick_lateness_us() const { return tick_lateness_us_; }
   /// Real time: the interval between consecutive flown steps, ms (the last 4096): 20 ms at 50 Hz.
   const util::LatencyStats& tick_interval_ms() const { return tick_interval_ms_; }
+  /// Real time, where the backend says when its state arrived (DroneBackend::StateReceivedAt): the age of each
+  /// published state when it was published, ms (the last 4096).
+  const util::LatencyStats& state_age_ms() const { return state_age_ms_; }
   const DroneBackend& backend() const { return *backend_; }
   DroneBackend& backend() { return *backend_; }
   const std::string& drone_id() const { return config_.drone_id; }
 
  private:
   Clock::duration Period() const;  ///< dt_s
+  /// Real time, after the tick moved on: shifts the next tick towards kTickAfterState after the drone's next state.
+  void LockTickToState(Clock::time_point now);
   /// The input of a landing step: the fail-safe LQR toward the descending goal; ends the landing when down.
   dynamics::Input LandingInput(const loop::StateSample& now_state);
   /// The fail-safe LQR toward `goal` from the measured state.
@@ -180,6 +185,11 @@ class DroneGatewayCore {
   util::LatencyStats loop_latency_us_;
   util::LatencyStats tick_lateness_us_;
   util::LatencyStats tick_interval_ms_;
+  util::LatencyStats state_age_ms_;
+  /// The tick's place after a state's arrival when it is locked to the drone's states (DroneBackend::LocksTickToState).
+  /// 2 ms: a radio's arrival jitter (loopback UDP well under 1 ms; a Crazyradio's USB polling about 1 ms) must
+  /// not put the tick before the state it waits for.
+  static constexpr Clock::duration kTickAfterState = std::chrono::milliseconds(2);
   std::optional<Clock::time_point> last_flown_;
 };
 

@@ -75,6 +75,11 @@ int DroneGatewayNode::Run() {
     spdlog::info("control ticks: interval p50 {:.3f} ms p99 {:.3f} ms max {:.3f} ms, lateness p99 {:.0f} us, {} late ticks",
                  core_.tick_interval_ms().Percentile(50), core_.tick_interval_ms().Percentile(99), core_.tick_interval_ms().Max(),
                  core_.tick_lateness_us().Percentile(99), c.late_ticks);
+    if (core_.state_age_ms().count() > 0) {
+      spdlog::info("state age at publication: p50 {:.3f} ms p99 {:.3f} ms max {:.3f} ms (tick {})", core_.state_age_ms().Percentile(50),
+                   core_.state_age_ms().Percentile(99), core_.state_age_ms().Max(),
+                   core_.backend().LocksTickToState() ? "after each state" : "free");
+    }
   }
   // The last report says how the flight ended ("finished=..."), which the recorder stops on and `skyshield fly`
   // reports; health is best effort, so it goes out three times: one lost packet must not hide the end (measured
@@ -161,6 +166,8 @@ loop::HealthReport DroneGatewayNode::HealthReport() const {
                   " late_ticks=" + std::to_string(c.late_ticks) +
                   (lockstep_ ? "" : " tick_interval_ms_p99=" + std::to_string(core_.tick_interval_ms().Percentile(99)) +
                                         " tick_lateness_us_p99=" + std::to_string(core_.tick_lateness_us().Percentile(99))) +
+                  (core_.state_age_ms().count() == 0 ? "" : " state_age_ms_p50=" + std::to_string(core_.state_age_ms().Percentile(50)) +
+                                                                 " state_age_ms_p99=" + std::to_string(core_.state_age_ms().Percentile(99))) +
                   (core_.landing() ? " landing steps=" + std::to_string(c.landing_steps) : "") +
                   (core_.finished() ? " finished=" + core_.finish_reason() : "") +
                   (mocap_reader_.refused() ? " mocap_other_writer=" + std::to_string(mocap_reader_.refused()) : "") +

@@ -507,6 +507,11 @@ TEST(ScenarioLoaderTest, TheCrazyflieBlockIsReadWithItsDefaults) {
                    .crazyflie->setpoints_on_arrival);
   EXPECT_TRUE(ParseScenario(With("crazyflie { uri: \"udp://127.0.0.1:19850\" setpoint_timing: \"on_arrival\" }"), "c")
                   .crazyflie->setpoints_on_arrival);
+  EXPECT_TRUE(s.crazyflie->tick_after_state);
+  EXPECT_TRUE(ParseScenario(With("crazyflie { uri: \"udp://127.0.0.1:19850\" tick_phase: \"after_state\" }"), "c")
+                  .crazyflie->tick_after_state);
+  EXPECT_FALSE(ParseScenario(With("crazyflie { uri: \"udp://127.0.0.1:19850\" tick_phase: \"free\" }"), "c")
+                   .crazyflie->tick_after_state);
 }
 
 TEST(ScenarioLoaderTest, BadCrazyflieFieldsAreNamed) {
@@ -522,6 +527,8 @@ TEST(ScenarioLoaderTest, BadCrazyflieFieldsAreNamed) {
   ExpectFieldError(With("crazyflie { uri: \"udp://127.0.0.1:19850\" state_source: \"\" }"), "crazyflie.state_source", "");
   ExpectFieldError(With("crazyflie { uri: \"udp://127.0.0.1:19850\" setpoint_timing: \"later\" }"), "crazyflie.setpoint_timing",
                    "\"on_arrival\" or \"at_tick\", got \"later\"");
+  ExpectFieldError(With("crazyflie { uri: \"udp://127.0.0.1:19850\" tick_phase: \"locked\" }"), "crazyflie.tick_phase",
+                   "\"free\" or \"after_state\", got \"locked\"");
 }
 
 }  // namespace

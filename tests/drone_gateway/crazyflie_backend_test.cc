@@ -271,6 +271,39 @@ TEST_F(CrazyflieBackendTest, WallClockCopterStreamsAtTheLogRateAndSilenceIsTroub
   EXPECT_NE(backend.Trouble().find("no state from the copter"), std::string::npos) << backend.Trouble();
 }
 
+// The backend says when its latest state arrived (the gateway's state age and tick phase), and locks the tick to
+// the states only in real time and as the scenario says (crazyflie { tick_phase }, default "after_state").
+TEST_F(CrazyflieBackendTest, TheStatesArrivalIsReportedAndTheTickLockFollowsTheScenario) {
+  config::Scenario locked = scenario_;
+  if (!locked.crazyflie) locked.crazyflie.emplace();  // the defaults: the lock
+  config::Scenario free = locked;
+  free.crazyflie->tick_after_state = false;
+  EXPECT_TRUE(BackendConfig(locked, /*lockstep=*/false).tick_after_state);
+  EXPECT_FALSE(BackendConfig(free, /*lockstep=*/false).tick_after_state);
+
+  CopterRig rig(SimCopterConfig(locked, crtp_sim::ClockMode::kWall));
+  CrazyflieBackend backend(BackendConfig(locked, /*lockstep=*/false), rig.TakeHost());
+  EXPECT_TRUE(backend.LocksTickToState());
+  std::optional<std::chrono::steady_clock::time_point> previous;
+  int advanced = 0;
+  for (int step = 0; step < 10; ++step) {
+    backend.Apply(TestInput(scenario_.quadrotor, backend.Measure(), step));
+    std::this_thread::sleep_for(20ms);
+    const auto received = backend.StateReceivedAt();
+    ASSERT_TRUE(received.has_value());
+    const auto now = std::chrono::steady_clock::now();
+    EXPECT_LE(*received, now);
+    EXPECT_LT(now - *received, 100ms) << "a state at 50 Hz is never this old";
+    if (previous && *received > *previous) ++advanced;
+    previous = received;
+  }
+  EXPECT_GE(advanced, 5) << "each new sample moves the arrival time";
+
+  CopterRig lockstep_rig(SimCopterConfig(locked, crtp_sim::ClockMode::kPerSetpoint));
+  CrazyflieBackend lockstep_backend(BackendConfig(locked, /*lockstep=*/true), lockstep_rig.TakeHost());
+  EXPECT_FALSE(lockstep_backend.LocksTickToState()) << "lockstep has no tick to lock";
+}
+
 // A lossy, reordering channel costs samples, never the flight.
 TEST_F(CrazyflieBackendTest, LockstepFliesThroughLossAndReordering) {
   radio::LinkFaults faults;

@@ -7,7 +7,8 @@
 # SKYSHIELD_RADIO_TIMINGS (default "lockstep real_time") and SKYSHIELD_RADIO_MODES (default all four) choose the rows;
 # SKYSHIELD_RADIO_BACKENDS (default "sim crazyflie") the backends. The variants of the real-time radio path:
 # SKYSHIELD_RADIO_SETPOINTS (on_arrival, the default, or at_tick: the scenario's crazyflie { setpoint_timing }) and
-# SKYSHIELD_RADIO_LOG_PHASE (physics, the default, or timer: sim-copter --log-phase).
+# SKYSHIELD_RADIO_LOG_PHASE (physics, the default, or timer: sim-copter --log-phase) and SKYSHIELD_RADIO_TICK
+# (after_state, the default, or free: the scenario's crazyflie { tick_phase }).
 set -euo pipefail
 build="$1"
 root="$(cd "$(dirname "$0")/../.." && pwd)"
@@ -45,8 +46,8 @@ for timing in ${SKYSHIELD_RADIO_TIMINGS:-lockstep real_time}; do
     # The radio flight's scenario: the same, with a crazyflie block for the setpoint timing.
     radio_scenario="$work/radio.textproto"
     cp "$scenario" "$radio_scenario"
-    printf '\ncrazyflie { uri: "udp://127.0.0.1:%s" setpoint_timing: "%s" }\n' "$port" "${SKYSHIELD_RADIO_SETPOINTS:-on_arrival}" \
-      >> "$radio_scenario"
+    printf '\ncrazyflie { uri: "udp://127.0.0.1:%s" setpoint_timing: "%s" tick_phase: "%s" }\n' "$port" \
+      "${SKYSHIELD_RADIO_SETPOINTS:-on_arrival}" "${SKYSHIELD_RADIO_TICK:-after_state}" >> "$radio_scenario"
     "$skyshield" sim-copter --scenario "$scenario" --listen "udp://127.0.0.1:$port" --clock "$clock" \
       --log-phase "${SKYSHIELD_RADIO_LOG_PHASE:-physics}" --summary "$work/copter.json" 2> "$work/copter.err" &
     copter_pid=$!
@@ -56,5 +57,8 @@ for timing in ${SKYSHIELD_RADIO_TIMINGS:-lockstep real_time}; do
     kill -TERM "$copter_pid"; wait "$copter_pid" || true; copter_pid=""
     row "$timing" "$mode" "crazyflie (udp)" "$work/radio.json"
     python3 -c "import json; c=json.load(open('$work/copter.json')); print('|  |  | copter: setpoint interval p50/p99/max %.3f/%.3f/%.3f ms, collided %s |' % (c['setpoint_interval_ms_p50'], c['setpoint_interval_ms_p99'], c['setpoint_interval_ms_max'], c['collided']))" >&2
+    # The gateway's own figures of the flight: its control ticks and, in real time, the state's age at publication.
+    log_dir="$(python3 -c "import json; print(json.load(open('$work/radio.json')).get('log_dir', ''))")"
+    [ -n "$log_dir" ] && grep -h -E "control ticks:|state age at publication" "$log_dir/drone_gateway.log" | sed 's/^/|  |  | gateway: /' >&2 || true
   done
 done
