@@ -31,8 +31,9 @@ int PolicyNode::Run() {
   spdlog::info("policy running on domain {} (policy version {})", node_.participant().domain_id(), core_.learner().trained_steps());
   node_.Run();
   const auto& c = core_.counters();
-  spdlog::info("policy stopped: {} proposals, {} trained, {} skipped, {} rejected samples", c.proposals, c.trained, c.skipped,
-               core_.rejections().total());
+  spdlog::info("policy stopped: {} proposals, {} trained, {} skipped, {} rejected samples, lockstep waits expired: {} for "
+               "the goal, {} for the verdict",
+               c.proposals, c.trained, c.skipped, core_.rejections().total(), c.goal_timeouts, c.command_timeouts);
   try {
     core_.WriteCheckpoint();
   } catch (const learning::CheckpointError& e) {

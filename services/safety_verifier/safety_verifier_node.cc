@@ -29,8 +29,9 @@ int SafetyVerifierNode::Run() {
   node_.Run();
   const auto& c = core_.counters();
   spdlog::info("safety verifier stopped: {} commands, {} safe, {} replaced ({} with the backup unproven too), {} rejected "
-               "samples, {} decisions with bounds clipped or floored, {} goals refused",
-               c.commands, c.safe, c.replaced, c.backup_unproven, core_.rejections().total(), c.bounds_clipped, c.goals_refused);
+               "samples, {} decisions with bounds clipped or floored, {} goals refused, {} lockstep waits expired",
+               c.commands, c.safe, c.replaced, c.backup_unproven, core_.rejections().total(), c.bounds_clipped, c.goals_refused,
+               c.timeouts);
   return 0;
 }
 
