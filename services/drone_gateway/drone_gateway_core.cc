@@ -252,7 +252,8 @@ void DroneGatewayCore::LockTickToState(Clock::time_point now) {
   // The error modulo the period, in [−period/2, period/2): a tick one period early or late is in phase.
   Clock::duration error = ((target_error + period / 2) % period + period) % period - period / 2;
   error = std::clamp<Clock::duration>(error / 2, -period / 4, period / 4);
-  next_tick_ = *next_tick_ + error;
+  // Never closer than half a period after this tick, even when it was flown late: no burst of steps.
+  next_tick_ = std::max<Clock::time_point>(*next_tick_ + error, now + period / 2);
 }
 
 bool DroneGatewayCore::finished() const { return !finish_reason().empty(); }
