@@ -345,9 +345,14 @@ TEST(DroneGatewayRealTime, ABackendThatAppliesOnArrivalGetsTheCommandWhenItArriv
   EXPECT_EQ(core.counters().landing_steps, 1u);
 }
 
+struct LockedFlight {
+  std::unique_ptr<DroneGatewayCore> core;
+  std::vector<Clock::duration> offsets;  ///< each tick's offset after the latest state's arrival
+};
+
 // Flies `ticks` real-time steps of a drone whose states arrive once a period at `phase` after t0 (its own
-// clock), each tick right at its deadline; returns the offset of each tick after the latest state's arrival.
-std::vector<Clock::duration> TickOffsetsAfterStates(bool lock, Clock::duration phase, int ticks, DroneGatewayCore** out = nullptr) {
+// clock), each tick right at its deadline.
+LockedFlight FlyAgainstStates(bool lock, Clock::duration phase, int ticks) {
   DroneGatewayConfig config;
   config.mode = TimingMode::kRealTime;
   config.dt_s = 0.02;
@@ -355,9 +360,7 @@ std::vector<Clock::duration> TickOffsetsAfterStates(bool lock, Clock::duration p
   auto owned = std::make_unique<LinearBackend>();
   LinearBackend* backend = owned.get();
   backend->locks_tick_ = lock;
-  static std::unique_ptr<DroneGatewayCore> core;
-  core = std::make_unique<DroneGatewayCore>(config, std::move(owned));
-  if (out != nullptr) *out = core.get();
+  auto core = std::make_unique<DroneGatewayCore>(config, std::move(owned));
   const Clock::time_point t0 = Clock::now();
   const auto latest_state_before = [&](Clock::time_point t) {
     const auto n = (t - t0 - phase) / Clock::duration(20ms);  // states at t0 + phase + n·20 ms
@@ -375,27 +378,26 @@ std::vector<Clock::duration> TickOffsetsAfterStates(bool lock, Clock::duration p
     core->MarkPublished(tick);
     core->OnCommand(Command(core->step()), tick + 1ms);  // the shield answers: no fail-safe, no landing
   }
-  return offsets;
+  return LockedFlight{std::move(core), std::move(offsets)};
 }
 
 // Locked to the drone's states, the tick settles 2 ms after each arrival from any phase, within a few ticks, and
 // the state it publishes is then 2 ms old instead of up to a period. Free, it keeps the phase of state(0).
 TEST(DroneGatewayRealTime, ATickLockedToTheStatesSettlesJustAfterEachArrival) {
   for (const auto phase : {1ms, 5ms, 10ms, 15ms, 19ms}) {
-    const auto locked = TickOffsetsAfterStates(true, phase, 20);
+    const auto locked = FlyAgainstStates(true, phase, 20).offsets;
     for (size_t k = 10; k < locked.size(); ++k) {
       EXPECT_LE(std::chrono::abs(locked[k] - Clock::duration(2ms)), Clock::duration(50us)) << "phase " << phase.count() << " ms, tick " << k;
     }
-    const auto free = TickOffsetsAfterStates(false, phase, 20);
+    const auto free = FlyAgainstStates(false, phase, 20).offsets;
     for (size_t k = 1; k < free.size(); ++k) EXPECT_EQ(free[k], free[0]) << "the free tick moved";
   }
 }
 
 // The lock moves a tick by at most a quarter period, and the average rate stays the control rate.
 TEST(DroneGatewayRealTime, ALockedTickMovesAtMostAQuarterPeriodAndKeepsTheRate) {
-  DroneGatewayCore* core = nullptr;
-  TickOffsetsAfterStates(true, 12ms, 200, &core);  // the worst start: half a period from the target
-  ASSERT_NE(core, nullptr);
+  const auto flight = FlyAgainstStates(true, 12ms, 200);  // the worst start: half a period from the target
+  const DroneGatewayCore* core = flight.core.get();
   EXPECT_GE(core->tick_interval_ms().Percentile(0), 15.0 - 1e-6);
   EXPECT_LE(core->tick_interval_ms().Max(), 25.0 + 1e-6);
   EXPECT_NEAR(core->tick_interval_ms().Percentile(50), 20.0, 1e-6);
@@ -404,12 +406,9 @@ TEST(DroneGatewayRealTime, ALockedTickMovesAtMostAQuarterPeriodAndKeepsTheRate) 
 
 // The state's age at publication is measured where the backend says when its state arrived.
 TEST(DroneGatewayRealTime, TheStateAgeIsMeasuredFromTheBackendsArrivalTime) {
-  DroneGatewayCore* core = nullptr;
-  TickOffsetsAfterStates(false, 7ms, 50, &core);
-  ASSERT_NE(core, nullptr);
-  EXPECT_NEAR(core->state_age_ms().Percentile(50), 13.0, 1e-6);  // ticks at 20 ms multiples, states at 7 ms after
-  TickOffsetsAfterStates(true, 7ms, 50, &core);
-  EXPECT_NEAR(core->state_age_ms().Percentile(50), 2.0, 0.05);
+  // Ticks at 20 ms multiples, states 7 ms after them: 13 ms old when free, 2 ms when locked.
+  EXPECT_NEAR(FlyAgainstStates(false, 7ms, 50).core->state_age_ms().Percentile(50), 13.0, 1e-6);
+  EXPECT_NEAR(FlyAgainstStates(true, 7ms, 50).core->state_age_ms().Percentile(50), 2.0, 0.05);
 }
 
 TEST(DroneGatewayLockstep, ABackendThatAppliesOnArrivalIsAppliedAtTheStepInLockstep) {
