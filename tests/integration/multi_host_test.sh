@@ -25,6 +25,7 @@
 set -euo pipefail
 skyshield="$1"
 source_dir="$2"
+source "$source_dir/tests/integration/service_logs.sh"
 if [ "$(id -u)" -ne 0 ] || ! command -v ip >/dev/null; then
   echo "skipped: network namespaces need root and iproute2"
   exit 77
@@ -120,7 +121,8 @@ fly_three_hosts() {
   for h in verifier rest; do
     grep -q '"result":"interrupted"' "$work/$name-$h.json" || { echo "FAIL ($name): the $h host's stack: $(cat "$work/$name-$h.json")"; exit 1; }
   done
-  compare "$work/single.json" "$work/$name.json" "$name" || { explain_difference "$name"; exit 1; }
+  compare "$work/single.json" "$work/$name.json" "$name" || {
+    print_service_logs "$work/single" "$work/$name-gw" "$work/$name-verifier" "$work/$name-rest"; exit 1; }
   if [ ${#sec[@]} -gt 0 ]; then
     # Six participants (five services and the recorder): each must have authenticated the five others.
     local log count
@@ -137,18 +139,6 @@ fly_three_hosts() {
     echo "FAIL ($name): the verifier's host carried almost no traffic, so the flight did not cross hosts"
     exit 1
   fi
-}
-
-# When two lockstep flights differ, the services' own accounts of their waits say where: their last lines (the
-# counters of timeouts, rejections and fail-safes) and every warning, per flight and service.
-explain_difference() {
-  local log
-  for log in "$work/single"/*.log "$work/$1-gw"/*.log "$work/$1-verifier"/*.log "$work/$1-rest"/*.log; do
-    [ -f "$log" ] || continue
-    echo "== $log"
-    grep -E " (warning|error) " "$log" | head -n 10 || true
-    tail -n 3 "$log"
-  done
 }
 
 # Same summary, but for the timing figures and paths.

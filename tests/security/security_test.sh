@@ -33,6 +33,7 @@ trap cleanup EXIT
 
 # Leases a free domain id into $domain (the lock lives as long as this shell).
 source "$source_dir/tests/integration/lease_domain.sh"
+source "$source_dir/tests/integration/service_logs.sh"
 
 "$skyshield" pki init "$work/pki" > "$work/pki.json"
 
@@ -64,18 +65,8 @@ stop_attacker() {
   echo "$1 attacker: $(cat "$work/$1-attacker.json")"
 }
 # The summaries' decisions (every field but timing and paths) agree, or the test fails; prints both.
-# When they differ, every service's warnings and last lines of both flights (their counters of rejected samples
-# and expired lockstep waits) say where.
-explain_difference() {
-  local log
-  for log in "$work/$1"/*.log "$work/$2"/*.log; do
-    echo "== $log"
-    grep -E " (warning|error) " "$log" | head -n 10 || true
-    tail -n 3 "$log"
-  done
-}
 same_decisions() {
-  python3 - "$work/$1.json" "$work/$2.json" "$2" <<'PY' || { explain_difference "$1" "$2"; exit 1; }
+  python3 - "$work/$1.json" "$work/$2.json" "$2" <<'PY' || { print_service_logs "$work/$1" "$work/$2"; exit 1; }
 import json, sys
 a, b = (json.load(open(p)) for p in sys.argv[1:3])
 skip = {"log_dir", "recording", "wall_time_s", "steps_per_s", "loop_latency_ms_p50", "loop_latency_ms_p99",
